@@ -198,6 +198,9 @@ void Emitter::tensionerConstants(const ir::Tensioner& t) {
        << "constexpr double kArmLength_" << n << " = " << literal(t.armLength) << ";  // m\n"
        << "constexpr double kNominalAngle_" << n << " = " << literal(t.nominalAngle)
        << ";  // rad\n"
+       << "constexpr rt::Direction kNominalDirection_" << n << "{"
+       << literal(parameters.nominalDirection.cos) << ", "
+       << literal(parameters.nominalDirection.sin) << "};  // its cos, sin\n"
        << "// arm and pulley about the pivot: J_arm + m L^2 = " << literal(t.armInertia) << " + "
        << literal(t.pulleyMass) << " L^2\n"
        << "constexpr double kInertia_" << n << " = " << literal(parameters.inertia)
@@ -465,6 +468,8 @@ void Emitter::rigsFunction(const std::string& scope) {
          << "},\n"
          << "                     .armLength = " << literal(t.armLength) << ",\n"
          << "                     .nominalAngle = " << literal(t.nominalAngle) << ",\n"
+         << "                     .nominalDirection = {" << literal(t.nominalDirection.cos)
+         << ", " << literal(t.nominalDirection.sin) << "},\n"
          << "                     .inertia = " << literal(t.inertia) << ",\n"
          << "                     .intoBelt = " << t.intoBelt << ",\n"
          << "                     .springTorque = " << literal(t.springTorque) << ",\n"

@@ -412,8 +412,10 @@ void Emitter::kinematics(std::size_t harmonics, bool series) {
          << "    " << a << ".angle = kNominalAngle_" << n << " + y["
          << stateIndex(t.coordinate, false) << "];\n"
          << "    " << a << ".rate = y[" << stateIndex(t.coordinate, true) << "];\n"
+         << "    " << a << ".direction = rt::rotated(kNominalDirection_" << n << ", y["
+         << stateIndex(t.coordinate, false) << "]);\n"
          << "    " << a << ".position = rt::armPosition(kPivot_" << n << ", kArmLength_" << n
-         << ", " << a << ".angle);\n";
+         << ", " << a << ".direction);\n";
   }
   out_ << "    // Spans, eqs (3) and (6). Between fixed centres eq. (3) reduces to\n"
        << "    // stretch = u_arrive - u_leave; where an end moves with an arm, the geometry\n"
@@ -478,7 +480,7 @@ void Emitter::armTorques(const ir::Tensioner& t) {
     out_ << "    " << a << ".stop = 0.0;\n";
   if (hydraulic(t)) {
     out_ << "    " << a << ".strut = rt::strutGeometry(kPivot_" << n << ", kStrutAttachment_" << n
-         << ", " << a << ".angle, kStrutAnchor_" << n << ");\n"
+         << ", " << a << ".direction, kStrutAnchor_" << n << ");\n"
          << "    " << a << ".strutForce = rt::strutSpringForce(kStrut_" << n << ", " << a
          << ".strut.length);\n"
          << "    " << a << ".hydraulicForce = y[" << t.internalState << "];\n"

@@ -68,6 +68,7 @@ rt::TensionerParameters runtimeTensioner(const ir::Tensioner& t) {
   a.pivot = {t.pivot.x, t.pivot.y};
   a.armLength = t.armLength;
   a.nominalAngle = t.nominalAngle;
+  a.nominalDirection = rt::direction(t.nominalAngle);
   a.inertia = t.armInertia + t.pulleyMass * t.armLength * t.armLength;
   a.intoBelt = t.intoBelt;
   a.springTorque = t.springTorque;

@@ -154,7 +154,8 @@ void InterpretedModel::evaluate(double t, const State& y, Evaluation& e) const {
     rt::ArmState& a = e.arms[j];
     a.angle = t.nominalAngle + y[t.coordinate];
     a.rate = y[coordinates_ + t.coordinate];
-    a.position = rt::armPosition(t.pivot, t.armLength, a.angle);
+    a.direction = rt::rotated(t.nominalDirection, y[t.coordinate]);
+    a.position = rt::armPosition(t.pivot, t.armLength, a.direction);
     const std::size_t p = static_cast<std::size_t>(t.pulley);
     e.center[p] = a.position.center;
     e.centerVelocity[p] = {a.position.perAngle.x * a.rate, a.position.perAngle.y * a.rate};
@@ -190,7 +191,7 @@ void InterpretedModel::evaluateArm(const Tensioner& t, const State& y, Evaluatio
   // The static equilibrium is sought without the stops (analysis.hpp).
   a.stop = t.hasStops && !static_ ? rt::stopTorque(t.stops, t.stop, a.angle, a.rate) : 0.0;
   if (t.hydraulic) {
-    a.strut = rt::strutGeometry(t.pivot, t.strutAttachment, a.angle, t.strutAnchor);
+    a.strut = rt::strutGeometry(t.pivot, t.strutAttachment, a.direction, t.strutAnchor);
     a.strutForce = rt::strutSpringForce(t.strut, a.strut.length);
     a.hydraulicForce = y[t.internalState];
     a.spring = rt::strutTorque(a.strutForce, a.hydraulicForce, a.strut.lengthPerAngle);

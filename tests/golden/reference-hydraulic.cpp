@@ -117,6 +117,7 @@ constexpr rt::LoadTorque kLoad_AC{rt::LoadKind::Constant, 5.0, {}, {}};  // N*m
 constexpr rt::Point kPivot_Tensioner{-0.05, 0.2};  // m
 constexpr double kArmLength_Tensioner = 0.08;  // m
 constexpr double kNominalAngle_Tensioner = -1.5707963267948966;  // rad
+constexpr rt::Direction kNominalDirection_Tensioner{6.123233995736766e-17, -1.0};  // its cos, sin
 // arm and pulley about the pivot: J_arm + m L^2 = 0.00015 + 0.15 L^2
 constexpr double kInertia_Tensioner = 0.00111;  // kg*m^2
 constexpr int kIntoBelt_Tensioner = 1;
@@ -498,7 +499,8 @@ class Drive {
     // Tensioner: the arm places TensionerPulley
     arm_Tensioner.angle = kNominalAngle_Tensioner + y[6];
     arm_Tensioner.rate = y[13];
-    arm_Tensioner.position = rt::armPosition(kPivot_Tensioner, kArmLength_Tensioner, arm_Tensioner.angle);
+    arm_Tensioner.direction = rt::rotated(kNominalDirection_Tensioner, y[6]);
+    arm_Tensioner.position = rt::armPosition(kPivot_Tensioner, kArmLength_Tensioner, arm_Tensioner.direction);
     // Spans, eqs (3) and (6). Between fixed centres eq. (3) reduces to
     // stretch = u_arrive - u_leave; where an end moves with an arm, the geometry
     // and its derivatives are evaluated (geometry.hpp).
@@ -545,7 +547,7 @@ class Drive {
                                   force(k, kSpan_TensionerPulley__WaterPump), k.partials[kSpan_TensionerPulley__WaterPump].byLeavingCenter,
                                   force(k, kSpan_Crank__TensionerPulley), k.partials[kSpan_Crank__TensionerPulley].byArrivingCenter);
     arm_Tensioner.stop = static_ ? 0.0 : rt::stopTorque(kStops_Tensioner, stopModes_[kArm_Tensioner], arm_Tensioner.angle, arm_Tensioner.rate);
-    arm_Tensioner.strut = rt::strutGeometry(kPivot_Tensioner, kStrutAttachment_Tensioner, arm_Tensioner.angle, kStrutAnchor_Tensioner);
+    arm_Tensioner.strut = rt::strutGeometry(kPivot_Tensioner, kStrutAttachment_Tensioner, arm_Tensioner.direction, kStrutAnchor_Tensioner);
     arm_Tensioner.strutForce = rt::strutSpringForce(kStrut_Tensioner, arm_Tensioner.strut.length);
     arm_Tensioner.hydraulicForce = y[14];
     arm_Tensioner.spring = rt::strutTorque(arm_Tensioner.strutForce, arm_Tensioner.hydraulicForce, arm_Tensioner.strut.lengthPerAngle);

@@ -116,6 +116,7 @@ constexpr rt::LoadTorque kLoad_AC{rt::LoadKind::Constant, 5.0, {}, {}};  // N*m
 constexpr rt::Point kPivot_Tensioner{-0.05, 0.2};  // m
 constexpr double kArmLength_Tensioner = 0.08;  // m
 constexpr double kNominalAngle_Tensioner = -1.5707963267948966;  // rad
+constexpr rt::Direction kNominalDirection_Tensioner{6.123233995736766e-17, -1.0};  // its cos, sin
 // arm and pulley about the pivot: J_arm + m L^2 = 0.00015 + 0.15 L^2
 constexpr double kInertia_Tensioner = 0.00111;  // kg*m^2
 constexpr int kIntoBelt_Tensioner = 1;
@@ -507,7 +508,8 @@ class Drive {
     // Tensioner: the arm places TensionerPulley
     arm_Tensioner.angle = kNominalAngle_Tensioner + y[6];
     arm_Tensioner.rate = y[13];
-    arm_Tensioner.position = rt::armPosition(kPivot_Tensioner, kArmLength_Tensioner, arm_Tensioner.angle);
+    arm_Tensioner.direction = rt::rotated(kNominalDirection_Tensioner, y[6]);
+    arm_Tensioner.position = rt::armPosition(kPivot_Tensioner, kArmLength_Tensioner, arm_Tensioner.direction);
     // Spans, eqs (3) and (6). Between fixed centres eq. (3) reduces to
     // stretch = u_arrive - u_leave; where an end moves with an arm, the geometry
     // and its derivatives are evaluated (geometry.hpp).

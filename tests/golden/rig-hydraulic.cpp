@@ -20,6 +20,7 @@ const std::vector<rt::RigSpec>& rigs() {
                      .pivot = {-0.05, 0.2},
                      .armLength = 0.08,
                      .nominalAngle = -1.5707963267948966,
+                     .nominalDirection = {6.123233995736766e-17, -1.0},
                      .inertia = 0.00111,
                      .intoBelt = 1,
                      .springTorque = 0.0,

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -158,6 +159,47 @@ TEST(Geometry, StretchIsContinuousWhereTheDirectionWrapsAround) {
   // (counter-clockwise, through g = pi), which lengthens it by drho times
   // that; a wrap-around would add 2 pi drho = 0.13 m.
   EXPECT_NEAR(stretch(-1e-6) - stretch(1e-6), drho * 2e-6 / 0.3, 1e-6 * drho * 2e-6 / 0.3);
+}
+
+// The small-angle kernels against libm's long double functions: within a few
+// ulp over and beyond the range of their series (where they call libm).
+TEST(Geometry, AngleNearZeroMatchesTheArcTangent) {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  double worst = 0;
+  for (int i = -2000; i <= 2000; ++i) {
+    const double u = i * 1e-4;  // y / x from -0.2 to 0.2, the series to 0.125
+    for (const double x : {1.0, 0.37, 3e-3}) {
+      const double y = u * x;
+      const long double exact = std::atan2(static_cast<long double>(y), static_cast<long double>(x));
+      const double got = rt::angleNearZero(y, x);
+      if (exact == 0) {
+        EXPECT_EQ(got, 0.0);
+        continue;
+      }
+      worst = std::max(worst, static_cast<double>(std::abs((got - exact) / exact)));
+    }
+  }
+  EXPECT_LT(worst, 1.5 * eps) << worst / eps << " ulp";  // measured 0.75
+  // Outside the series' range it is atan2 itself, all round the circle.
+  for (const double a : {0.5, 2.0, 3.1, -1.0, -3.1})
+    EXPECT_EQ(rt::angleNearZero(std::sin(a), std::cos(a)), std::atan2(std::sin(a), std::cos(a)));
+}
+
+TEST(Geometry, RotatedMatchesTheSineAndCosineOfTheSum) {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  double worst = 0;
+  for (const double a0 : {-kPi / 2, 0.0, 0.3, 2.5, -3.0}) {
+    const rt::Direction reference = rt::direction(a0);
+    for (int i = -400; i <= 400; ++i) {
+      const double d = i * 1e-3;  // -0.4 to 0.4 rad, the series to 0.25
+      const long double sum = static_cast<long double>(a0) + d;
+      const rt::Direction got = rt::rotated(reference, d);
+      worst = std::max({worst, static_cast<double>(std::abs(got.cos - std::cos(sum))),
+                        static_cast<double>(std::abs(got.sin - std::sin(sum)))});
+    }
+  }
+  // The reference direction is itself rounded (half an ulp in each component).
+  EXPECT_LT(worst, 2 * eps) << worst / eps << " ulp";  // measured 0.88
 }
 
 TEST(Geometry, SegmentsCross) {

@@ -60,6 +60,53 @@ inline double wrapAngle(int sense, double directionIn, double directionOut) {
   return wrapPositive(sense * (directionOut - directionIn));
 }
 
+// ------------------------------------------------- angles near a reference
+// The run-time geometry measures angles as small deviations from the nominal
+// layout: a span's turn from its reference direction, an arm's swing from its
+// nominal angle. Their sine, cosine and arc tangent come from the Taylor
+// series where the deviation is small (no range reduction, a dozen
+// multiply-adds) and from libm elsewhere. Within the series' range the
+// truncation error is below 1e-17 relative, under the rounding of libm's own
+// result (tested against libm to a few ulp in tests/unit/geometry_test.cpp).
+
+// The direction (cos a, sin a) of an angle a.
+struct Direction {
+  double cos = 1, sin = 0;
+};
+
+inline Direction direction(double angle) {
+  return {std::cos(angle), std::sin(angle)};
+}
+
+// The angle of (x, y), y / x small: atan2(y, x). For |y| <= x / 8 the odd
+// series atan u = u - u^3/3 + ... to u^17/17 (remainder < u^19/19, relative
+// u^18/19 < 3e-18).
+inline double angleNearZero(double y, double x) {
+  if (x > 0 && std::abs(y) <= 0.125 * x) {
+    const double u = y / x, v = u * u;
+    constexpr double c3 = -1.0 / 3, c5 = 1.0 / 5, c7 = -1.0 / 7, c9 = 1.0 / 9, c11 = -1.0 / 11,
+                     c13 = 1.0 / 13, c15 = -1.0 / 15, c17 = 1.0 / 17;
+    return u + u * v * (c3 + v * (c5 + v * (c7 + v * (c9 + v * (c11 + v * (c13 + v * (c15 + v * c17)))))));
+  }
+  return std::atan2(y, x);
+}
+
+// The direction of a0 + d from the direction of a0: a rotation by d. For
+// |d| <= 1/4 rad, sin d to d^11 / 11! and cos d to d^12 / 12! (remainders
+// below 1e-17 relative).
+inline Direction rotated(Direction reference, double d) {
+  double c, s;
+  if (std::abs(d) <= 0.25) {
+    const double v = d * d;
+    s = d + d * v * (-1.0 / 6 + v * (1.0 / 120 + v * (-1.0 / 5040 + v * (1.0 / 362880 + v * (-1.0 / 39916800)))));
+    c = 1.0 + v * (-0.5 + v * (1.0 / 24 + v * (-1.0 / 720 + v * (1.0 / 40320 + v * (-1.0 / 3628800 + v * (1.0 / 479001600))))));
+  } else {
+    c = std::cos(d);
+    s = std::sin(d);
+  }
+  return {reference.cos * c - reference.sin * s, reference.sin * c + reference.cos * s};
+}
+
 // Stretch of a span relative to the reference configuration, eq. (3):
 //     dl = (l - l0) + r_a dphi_a - r_b dphi_b + (u_b - u_a)
 // Both tangent points turn with the span direction g, in the rotation sense of
@@ -102,7 +149,7 @@ inline SpanReference spanReference(Point leavingCenter, Point arrivingCenter, do
 // Q_q = -F * d(stretch)/dq (physics.md §2).
 //
 // The geometry without trigonometry: e by spanUnit, and the turn g - g0 as
-// the angle from e0 to e (continuous through g = +-pi).
+// the angle from e0 to e (continuous through g = +-pi; angleNearZero).
 // The partials with respect to the centres are e itself: with de = n dg and
 // dn = -e dg, dx_M = (dl + drho dg) e + l dg n, so d(l + drho g) = e . dx_M,
 // i.e. d(stretch)/dc_b = e and d(stretch)/dc_a = -e (the belt is pulled along
@@ -129,7 +176,7 @@ inline SpanStretchPartials spanStretchPartials(Point leavingCenter, Point arrivi
   const Point e =
       distanceSquared > 0 ? spanUnit(x, y, length, drho, distanceSquared) : reference.unit;
   const Point& e0 = reference.unit;
-  const double turn = std::atan2(e0.x * e.y - e0.y * e.x, e0.x * e.x + e0.y * e.y);
+  const double turn = angleNearZero(e0.x * e.y - e0.y * e.x, e0.x * e.x + e0.y * e.y);
   return {spanStretch(length, turn, reference.length, drho, uLeaving, uArriving),
           length,
           reference.direction + turn,

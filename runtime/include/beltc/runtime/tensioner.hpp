@@ -22,9 +22,13 @@ struct ArmPosition {
   Point perAngle;  // d center / d angle
 };
 
+// The arm along direction a = (cos, sin) from the pivot.
+inline ArmPosition armPosition(Point pivot, double length, Direction a) {
+  return {{pivot.x + length * a.cos, pivot.y + length * a.sin}, {-length * a.sin, length * a.cos}};
+}
+
 inline ArmPosition armPosition(Point pivot, double length, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {{pivot.x + length * c, pivot.y + length * s}, {-length * s, length * c}};
+  return armPosition(pivot, length, direction(angle));
 }
 
 // The strut from the point at `attachment` along the arm to a fixed anchor:
@@ -34,11 +38,15 @@ struct StrutGeometry {
   double lengthPerAngle;
 };
 
-inline StrutGeometry strutGeometry(Point pivot, double attachment, double angle, Point anchor) {
-  const ArmPosition p = armPosition(pivot, attachment, angle);
+inline StrutGeometry strutGeometry(Point pivot, double attachment, Direction arm, Point anchor) {
+  const ArmPosition p = armPosition(pivot, attachment, arm);
   const double dx = p.center.x - anchor.x, dy = p.center.y - anchor.y;
   const double length = std::sqrt(dx * dx + dy * dy);
   return {length, (dx * p.perAngle.x + dy * p.perAngle.y) / length};
+}
+
+inline StrutGeometry strutGeometry(Point pivot, double attachment, double angle, Point anchor) {
+  return strutGeometry(pivot, attachment, direction(angle), anchor);
 }
 
 // The belt's torque on an arm by virtual work: -F d(stretch)/d(angle) for each
@@ -281,6 +289,7 @@ struct TensionerParameters {
   bool hydraulic = false;
   Point pivot;
   double armLength = 0, nominalAngle = 0;
+  Direction nominalDirection;  // (cos, sin) of nominalAngle
   double inertia = 0;  // arm and pulley about the pivot
   int intoBelt = 1;    // the sense of rotation that presses the pulley into the belt
   double springTorque = 0, springRate = 0;
@@ -298,6 +307,7 @@ struct TensionerParameters {
 // one instant.
 struct ArmState {
   double angle = 0, rate = 0;  // absolute angle, rad; rate, rad/s
+  Direction direction;         // (cos, sin) of angle
   ArmPosition position;
   double belt = 0, spring = 0, stop = 0;  // torques on the arm (spring: or strut)
   double other = 0;                       // all of them but friction
