@@ -73,7 +73,7 @@ std::string Emitter::spanId(const ir::Span& s) {
 }
 
 // Guards: one per span, then for each tensioner its friction (2) or valve (1)
-// guards and its stop guards (2), as in the interpreter.
+// guards, its stop guards (2) and its contact guards, as in the interpreter.
 int Emitter::firstGuard(const ir::Tensioner& t) const {
   int g = static_cast<int>(m_.spans.size());
   for (const ir::Tensioner& other : m_.tensioners) {
@@ -81,6 +81,18 @@ int Emitter::firstGuard(const ir::Tensioner& t) const {
     g += guardCount(other);
   }
   return g;
+}
+
+std::string Emitter::center(int pulley) const {
+  const ir::Pulley& p = m_.pulleys[static_cast<std::size_t>(pulley)];
+  if (p.tensioner < 0) return "kCenter_" + p.name;
+  return arm(m_.tensioners[static_cast<std::size_t>(p.tensioner)]) + ".position.center";
+}
+
+bool Emitter::anyContact() const {
+  for (const ir::Tensioner& t : m_.tensioners)
+    if (!t.contacts.empty()) return true;
+  return false;
 }
 
 int Emitter::guardCount() const {
@@ -317,6 +329,8 @@ void Emitter::members(std::size_t harmonics, bool series) {
          << "  std::array<rt::StopMode, kArmCount> stopModes_{};    // arms with end stops\n"
          << "  std::array<rt::ValveMode, kArmCount> valveModes_{};  // hydraulic struts\n";
   out_ << "  bool static_ = false;\n";
+  if (anyContact())
+    out_ << "  std::string halt_;  // set by a contact guard: the simulation ends there\n";
   if (harmonics)
     out_ << "  std::array<rt::HarmonicCoefficients, " << harmonics << "> harmonics_{};\n";
   if (series) out_ << "  rt::PeriodicSpline series_;\n";

@@ -84,11 +84,15 @@ void Emitter::events() {
   if (!m_.tensioners.empty())
     out_ << "; arms stick and break loose,\n  // reach and leave their stops, check valves open "
             "and close";
+  if (anyContact()) out_ << ";\n  // a pulley on an arm touching another pulley ends the simulation";
   out_ << ".\n  int guardCount() const { return " << guardCount() << "; }\n";
   guardsFunction();
   guardNameFunction();
   switchModesFunction();
   resetModesFunction();
+  if (anyContact())
+    out_ << "  // Set when a pulley on an arm touches another pulley (hybrid.hpp).\n"
+         << "  std::string haltReason() const { return halt_; }\n\n";
 }
 
 void Emitter::guardsFunction() {
@@ -112,6 +116,9 @@ void Emitter::guardsFunction() {
       for (int side = 0; side < 2; ++side)
         out_ << "    g[" << g++ << "] = rt::stopGuard(kStops_" << n << ", stopModes_[" << i << "], "
              << side << ", " << a << ".angle);\n";
+    for (const int o : t.contacts)
+      out_ << "    g[" << g++ << "] = rt::contactGuard(" << a << ".position.center, " << center(o)
+           << ", kRadius_" << pulley(t.pulley).name << " + kRadius_" << pulley(o).name << ");\n";
   }
   out_ << "  }\n";
 }
@@ -136,6 +143,9 @@ void Emitter::guardNameFunction() {
         for (int side = 0; side < 2; ++side)
           out_ << "      case " << g++ << ": return rt::stopGuardName(" << n << ", stopModes_[" << i
                << "], " << side << ");\n";
+      for (const int o : t.contacts)
+        out_ << "      case " << g++ << ": return rt::contactGuardName("
+             << quoted(pulley(t.pulley).name) << ", " << quoted(pulley(o).name) << ");\n";
     }
     out_ << "    }\n";
   }
@@ -145,7 +155,8 @@ void Emitter::guardNameFunction() {
 void Emitter::switchModesFunction() {
   const bool anyMechanical = std::any_of(m_.tensioners.begin(), m_.tensioners.end(),
                                          [](const ir::Tensioner& t) { return !hydraulic(t); });
-  out_ << "  void switchModes(const std::vector<int>& fired, double " << (anyMechanical ? "t" : "")
+  out_ << "  void switchModes(const std::vector<int>& fired, double "
+       << (anyMechanical || anyContact() ? "t" : "")
        << ", State& " << (m_.tensioners.empty() ? "" : "y") << ") {\n"
        << "    for (const int g : fired) {\n"
        << "      if (g < kSpanCount) {\n"
@@ -182,7 +193,16 @@ void Emitter::switchModesFunction() {
              << "          stopModes_[" << i << "] = rt::switchStop(stopModes_[" << i << "], g - "
              << g << ");\n"
              << "          break;\n";
+        g += 2;
       }
+      for (const int o : t.contacts)
+        out_ << "        case " << g++ << ":  // " << pulley(t.pulley).name << " touches "
+             << pulley(o).name << ": the simulation ends\n"
+             << "          halt_ = rt::contactMessage(" << quoted(t.name) << ", "
+             << quoted(pulley(t.pulley).name) << ", " << quoted(pulley(o).name)
+             << ", kNominalAngle_" << t.name << " + y[" << stateIndex(t.coordinate, false)
+             << "], t);\n"
+             << "          break;\n";
     }
     out_ << "      }\n";
   }
@@ -205,6 +225,7 @@ void Emitter::switchModesFunction() {
 
 void Emitter::resetModesFunction() {
   out_ << "  void resetModes(double t, const State& y) {\n";
+  if (anyContact()) out_ << "    halt_.clear();\n";
   for (const ir::Tensioner& t : m_.tensioners)
     if (t.hasStops)
       out_ << "    stopModes_[" << armIndex(t) << "] = rt::stopModeOf(kStops_" << t.name

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "beltc/runtime/tensioner.hpp"
 #include "compiler/ir.hpp"
 
 namespace beltc::codegen {
@@ -52,9 +53,13 @@ class Emitter {
   std::string stateIndex(const ir::Pulley& p, bool rate) const { return stateIndex(p.coordinate, rate); }
   int firstGuard(const ir::Tensioner& t) const;
   static int guardCount(const ir::Tensioner& t) {
-    return (t.kind == ir::Tensioner::Kind::Hydraulic ? 1 : 2) + (t.hasStops ? 2 : 0);
+    return rt::armGuardCount(t.kind == ir::Tensioner::Kind::Hydraulic, t.hasStops,
+                             static_cast<int>(t.contacts.size()));
   }
+  // The centre of a pulley as the kinematics have it (fixed or on an arm).
+  std::string center(int pulley) const;
   int guardCount() const;
+  bool anyContact() const;
 
   // --- structure (emit.cpp)
   void header();

@@ -395,6 +395,7 @@ class Checker {
       return;
     }
     t.hasStops = true;
+    t.stopsLocation = stops->value->location;
     t.stopMin = *low;
     t.stopMax = *high;
     t.stopStiffness =

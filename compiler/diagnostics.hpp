@@ -61,6 +61,7 @@ enum class Code {
   SmallWrapAngle,      // W604
   InfeasibleArm,       // E605
   SpringPullsOut,      // W606
+  ContactWithinStops,  // W607
   // time series
   CsvMalformed,         // E700
   CsvColumnMissing,     // E701

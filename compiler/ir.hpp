@@ -83,6 +83,7 @@ struct Tensioner {
   double stopMin = 0, stopMax = 0;  // rad, absolute arm angles
   double stopStiffness = 0;         // N*m/rad
   double stopDamping = 0;           // N*m*s/rad^2 (Hunt-Crossley: per rad of penetration)
+  Location stopsLocation;           // for diagnostics about the stops
   // Hydraulic: the strut from a point on the arm to a fixed anchor.
   double strutAttachment = 0;  // m from the pivot along the arm
   Vec2 strutAnchor;
@@ -97,6 +98,11 @@ struct Tensioner {
   int internalState = -1;   // hydraulic: index of the damper force in the state
   int intoBelt = 0;         // +1 if a counter-clockwise turn presses the pulley into the belt
   double strutLength = 0;   // m, nominal
+  // The pulleys the arm's pulley can reach as the arm turns (fixed ones within
+  // r + r_o of the circle its centre moves on; another arm's pulley if the
+  // two arms can meet, listed by the first of the two tensioners): touching
+  // one of them ends the simulation (a contact guard each).
+  std::vector<int> contacts;
 };
 
 // A free span of the belt, from the pulley the belt leaves to the pulley it

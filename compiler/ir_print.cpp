@@ -106,6 +106,10 @@ std::string print(const Model& m) {
           << roundTrip(t.springRate) << " N*m/rad, friction " << roundTrip(t.frictionLoading)
           << " N*m loading / " << roundTrip(t.frictionUnloading) << " N*m unloading";
     if (hydraulic && t.internalState >= 0) out << ", state " << t.internalState;
+    if (!t.contacts.empty()) {
+      out << ", can touch";
+      for (const int i : t.contacts) out << " " << m.pulleys[static_cast<std::size_t>(i)].name;
+    }
     if (t.hasStops)
       out << ", stops " << roundTrip(t.stopMin) << " .. " << roundTrip(t.stopMax) << " rad ("
           << roundTrip(t.stopStiffness) << " N*m/rad, " << roundTrip(t.stopDamping)

@@ -289,6 +289,58 @@ class Lowering {
       t.intoBelt = lengthening > 0 ? 1 : -1;
       checkSpring(t);
     }
+    findContacts();
+  }
+
+  // Whether the stops let the arm bring its pulley into a fixed pulley: the
+  // arm swept between them in steps of at most 0.1 deg, both stops included.
+  void contactWithinStops(const ir::Tensioner& t, const ir::Pulley& own, const ir::Pulley& other) {
+    const double range = t.stopMax - t.stopMin;
+    const int steps = std::max(1, static_cast<int>(std::ceil(range / (0.1 * kPi / 180))));
+    double first = 0, last = 0;
+    bool touches = false;
+    for (int k = 0; k <= steps; ++k) {
+      const double angle = k == steps ? t.stopMax : t.stopMin + range * k / steps;
+      const rt::ArmPosition arm = rt::armPosition(point(t.pivot), t.armLength, angle);
+      if (std::hypot(other.center.x - arm.center.x, other.center.y - arm.center.y) >=
+          own.radius + other.radius)
+        continue;
+      if (!touches) first = angle;
+      touches = true;
+      last = angle;
+    }
+    if (!touches) return;
+    diagnostics_.report(Code::ContactWithinStops, t.stopsLocation,
+                        "within its stops, the arm of tensioner `" + t.name + "` can bring pulley `" +
+                            own.name + "` into pulley `" + other.name + "` (arm angles " +
+                            degreesText(first) + " to " + degreesText(last) +
+                            "); a run that gets there ends with the contact");
+    diagnostics_.note(other.location, "`" + other.name + "` is declared here");
+  }
+
+  // The pulleys each arm's pulley could touch (ir::Tensioner::contacts).
+  void findContacts() {
+    for (std::size_t j = 0; j < m_.tensioners.size(); ++j) {
+      ir::Tensioner& t = m_.tensioners[j];
+      const ir::Pulley& own = m_.pulleys[static_cast<std::size_t>(t.pulley)];
+      for (std::size_t i = 0; i < m_.pulleys.size(); ++i) {
+        const ir::Pulley& other = m_.pulleys[i];
+        if (static_cast<int>(i) == t.pulley) continue;
+        const double reach = own.radius + other.radius;
+        if (other.tensioner < 0) {
+          // The arm circle's nearest point to the other centre is | |c_o - pivot| - L | away.
+          const double d = std::hypot(other.center.x - t.pivot.x, other.center.y - t.pivot.y);
+          if (std::abs(d - t.armLength) < reach) {
+            t.contacts.push_back(static_cast<int>(i));
+            if (t.hasStops) contactWithinStops(t, own, other);
+          }
+        } else if (static_cast<std::size_t>(other.tensioner) > j) {
+          const ir::Tensioner& u = m_.tensioners[static_cast<std::size_t>(other.tensioner)];
+          const double d = std::hypot(u.pivot.x - t.pivot.x, u.pivot.y - t.pivot.y);
+          if (d < t.armLength + u.armLength + reach) t.contacts.push_back(static_cast<int>(i));
+        }
+      }
+    }
   }
 
   // Whether the spring (or the strut) presses the pulley into the belt, and

@@ -81,7 +81,8 @@ InterpretedModel::InterpretedModel(const ir::Model& model)
     a.internalState = t.internalState;
     a.pulley = t.pulley;
     a.firstGuard = guardCount_;
-    guardCount_ += (a.hydraulic ? 1 : 2) + (a.hasStops ? 2 : 0);
+    a.contacts = t.contacts;
+    guardCount_ += rt::armGuardCount(a.hydraulic, a.hasStops, static_cast<int>(a.contacts.size()));
     tensioners_.push_back(std::move(a));
   }
   const int e = ir_.pulleys[static_cast<std::size_t>(crank_)].excitation;
@@ -254,6 +255,11 @@ void InterpretedModel::guards(double t, const State& y, double* g) const {
       *h++ = rt::stopGuard(tn.stops, tn.stop, 0, a.angle);
       *h++ = rt::stopGuard(tn.stops, tn.stop, 1, a.angle);
     }
+    const Pulley& own = pulleys_[static_cast<std::size_t>(tn.pulley)];
+    for (const int o : tn.contacts)
+      *h++ = rt::contactGuard(e.center[static_cast<std::size_t>(tn.pulley)],
+                              e.center[static_cast<std::size_t>(o)],
+                              own.radius + pulleys_[static_cast<std::size_t>(o)].radius);
   }
 }
 
@@ -263,8 +269,16 @@ std::string InterpretedModel::guardName(int k) const {
                              modes_[static_cast<std::size_t>(k)]);
   for (const Tensioner& t : tensioners_) {
     const int local = k - t.firstGuard;
-    if (local < 0 || local >= (t.hydraulic ? 1 : 2) + (t.hasStops ? 2 : 0)) continue;
+    const int contacts = static_cast<int>(t.contacts.size());
+    if (local < 0 || local >= rt::armGuardCount(t.hydraulic, t.hasStops, contacts)) continue;
     const int frictionGuards = t.hydraulic ? 1 : 2;
+    const int stopGuards = t.hasStops ? 2 : 0;
+    if (local >= frictionGuards + stopGuards)
+      return rt::contactGuardName(
+          pulleys_[static_cast<std::size_t>(t.pulley)].name,
+          pulleys_[static_cast<std::size_t>(t.contacts[static_cast<std::size_t>(
+                       local - frictionGuards - stopGuards)])]
+              .name);
     if (local >= frictionGuards) return rt::stopGuardName(t.name, t.stop, local - frictionGuards);
     return t.hydraulic ? rt::valveGuardName(t.name, t.valve)
                        : rt::frictionGuardName(t.name, t.arm, local);
@@ -280,10 +294,17 @@ void InterpretedModel::switchModes(const std::vector<int>& fired, double t, Stat
   }
   for (Tensioner& tn : tensioners_) {
     const int frictionGuards = tn.hydraulic ? 1 : 2;
+    const int stopGuards = tn.hasStops ? 2 : 0;
+    const int contacts = static_cast<int>(tn.contacts.size());
     for (const int k : fired) {
       const int local = k - tn.firstGuard;
-      if (local < 0 || local >= frictionGuards + (tn.hasStops ? 2 : 0)) continue;
-      if (local >= frictionGuards) {
+      if (local < 0 || local >= rt::armGuardCount(tn.hydraulic, tn.hasStops, contacts)) continue;
+      if (local >= frictionGuards + stopGuards) {
+        const int other = tn.contacts[static_cast<std::size_t>(local - frictionGuards - stopGuards)];
+        halt_ = rt::contactMessage(tn.name, pulleys_[static_cast<std::size_t>(tn.pulley)].name,
+                                   pulleys_[static_cast<std::size_t>(other)].name,
+                                   tn.nominalAngle + y[tn.coordinate], t);
+      } else if (local >= frictionGuards) {
         tn.stop = rt::switchStop(tn.stop, local - frictionGuards);
       } else if (tn.hydraulic) {
         tn.valve = rt::switchValve(tn.valve);
@@ -309,6 +330,7 @@ void InterpretedModel::switchModes(const std::vector<int>& fired, double t, Stat
 
 void InterpretedModel::resetModes(double t, const State& y) {
   Evaluation& e = scratch_;
+  halt_.clear();
   for (Tensioner& tn : tensioners_) {
     const double angle = tn.nominalAngle + y[tn.coordinate];
     if (tn.hasStops) tn.stop = rt::stopModeOf(tn.stops, angle);

@@ -44,6 +44,7 @@ class InterpretedModel {
   std::string guardName(int k) const;
   void switchModes(const std::vector<int>& fired, double t, State& y);
   void resetModes(double t, const State& y);
+  std::string haltReason() const { return halt_; }
 
   const std::vector<rt::OutputColumn>& outputColumns() const { return columns_; }
   void outputs(double t, const State& y, double* values) const;
@@ -75,7 +76,8 @@ class InterpretedModel {
   };
   struct Tensioner : rt::TensionerParameters {
     int coordinate, internalState, pulley;
-    int firstGuard;  // friction (2) or valve (1), then stops (2)
+    int firstGuard;  // friction (2) or valve (1), then stops (2), then contacts
+    std::vector<int> contacts;  // pulleys its pulley can touch
     rt::ArmMode arm = rt::ArmMode::Stuck;
     rt::StopMode stop = rt::StopMode::Free;
     rt::ValveMode valve = rt::ValveMode::Open;
@@ -108,6 +110,7 @@ class InterpretedModel {
   std::vector<Span> spans_;
   std::vector<Tensioner> tensioners_;
   std::vector<rt::SpanMode> modes_;
+  std::string halt_;  // set by a contact guard: the simulation ends there
   // Excitation.
   const ir::Excitation* excitation_ = nullptr;
   std::vector<rt::HarmonicCoefficients> harmonics_;

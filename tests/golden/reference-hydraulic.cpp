@@ -284,8 +284,9 @@ class Drive {
 
   // Events: each span goes slack when its tension falls through zero and
   // becomes taut again when it rises through zero (eq. 6); arms stick and break loose,
-  // reach and leave their stops, check valves open and close.
-  int guardCount() const { return 10; }
+  // reach and leave their stops, check valves open and close;
+  // a pulley on an arm touching another pulley ends the simulation.
+  int guardCount() const { return 11; }
   void guards(double t, const State& y, double* g) const {
     const Kinematics k = kinematics(t, y);
     const rt::ArmState& arm_Tensioner = k.arms[kArm_Tensioner];
@@ -293,6 +294,7 @@ class Drive {
     g[7] = rt::valveGuard(valveModes_[kArm_Tensioner], arm_Tensioner.hydraulicForce, arm_Tensioner.strut.lengthPerAngle * arm_Tensioner.rate);
     g[8] = rt::stopGuard(kStops_Tensioner, stopModes_[kArm_Tensioner], 0, arm_Tensioner.angle);
     g[9] = rt::stopGuard(kStops_Tensioner, stopModes_[kArm_Tensioner], 1, arm_Tensioner.angle);
+    g[10] = rt::contactGuard(arm_Tensioner.position.center, kCenter_WaterPump, kRadius_TensionerPulley + kRadius_WaterPump);
   }
   std::string guardName(int g) const {
     if (g < kSpanCount) return rt::spanGuardName(kSpanNames[g], modes_[g]);
@@ -300,10 +302,11 @@ class Drive {
       case 7: return rt::valveGuardName("Tensioner", valveModes_[kArm_Tensioner]);
       case 8: return rt::stopGuardName("Tensioner", stopModes_[kArm_Tensioner], 0);
       case 9: return rt::stopGuardName("Tensioner", stopModes_[kArm_Tensioner], 1);
+      case 10: return rt::contactGuardName("TensionerPulley", "WaterPump");
     }
     return "guard " + std::to_string(g);
   }
-  void switchModes(const std::vector<int>& fired, double , State& y) {
+  void switchModes(const std::vector<int>& fired, double t, State& y) {
     for (const int g : fired) {
       if (g < kSpanCount) {
         modes_[g] = rt::otherSpanMode(modes_[g]);
@@ -318,10 +321,14 @@ class Drive {
         case 9:  // Tensioner's stops
           stopModes_[kArm_Tensioner] = rt::switchStop(stopModes_[kArm_Tensioner], g - 8);
           break;
+        case 10:  // TensionerPulley touches WaterPump: the simulation ends
+          halt_ = rt::contactMessage("Tensioner", "TensionerPulley", "WaterPump", kNominalAngle_Tensioner + y[6], t);
+          break;
       }
     }
   }
   void resetModes(double t, const State& y) {
+    halt_.clear();
     stopModes_[kArm_Tensioner] = rt::stopModeOf(kStops_Tensioner, kNominalAngle_Tensioner + y[6]);
     {
       const Kinematics k = kinematics(t, y);
@@ -332,6 +339,9 @@ class Drive {
     const rt::ArmState& arm_Tensioner = k.arms[kArm_Tensioner];
     valveModes_[kArm_Tensioner] = rt::valveModeOf(arm_Tensioner.hydraulicForce, arm_Tensioner.strut.lengthPerAngle * arm_Tensioner.rate);
   }
+
+  // Set when a pulley on an arm touches another pulley (hybrid.hpp).
+  std::string haltReason() const { return halt_; }
 
   // Outputs, in the order of outputColumns() (SI units).
   void outputs(double t, const State& y, double* out) const {
@@ -564,6 +574,7 @@ class Drive {
   std::array<rt::StopMode, kArmCount> stopModes_{};    // arms with end stops
   std::array<rt::ValveMode, kArmCount> valveModes_{};  // hydraulic struts
   bool static_ = false;
+  std::string halt_;  // set by a contact guard: the simulation ends there
   std::array<rt::HarmonicCoefficients, 2> harmonics_{};
 };
 

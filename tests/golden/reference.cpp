@@ -282,8 +282,9 @@ class Drive {
 
   // Events: each span goes slack when its tension falls through zero and
   // becomes taut again when it rises through zero (eq. 6); arms stick and break loose,
-  // reach and leave their stops, check valves open and close.
-  int guardCount() const { return 11; }
+  // reach and leave their stops, check valves open and close;
+  // a pulley on an arm touching another pulley ends the simulation.
+  int guardCount() const { return 12; }
   void guards(double t, const State& y, double* g) const {
     const Kinematics k = kinematics(t, y);
     const rt::ArmState& arm_Tensioner = k.arms[kArm_Tensioner];
@@ -292,6 +293,7 @@ class Drive {
     g[8] = rt::frictionGuard(kFriction_Tensioner, armModes_[kArm_Tensioner], 1, kIntoBelt_Tensioner, arm_Tensioner.rate, arm_Tensioner.other);
     g[9] = rt::stopGuard(kStops_Tensioner, stopModes_[kArm_Tensioner], 0, arm_Tensioner.angle);
     g[10] = rt::stopGuard(kStops_Tensioner, stopModes_[kArm_Tensioner], 1, arm_Tensioner.angle);
+    g[11] = rt::contactGuard(arm_Tensioner.position.center, kCenter_WaterPump, kRadius_TensionerPulley + kRadius_WaterPump);
   }
   std::string guardName(int g) const {
     if (g < kSpanCount) return rt::spanGuardName(kSpanNames[g], modes_[g]);
@@ -300,6 +302,7 @@ class Drive {
       case 8: return rt::frictionGuardName("Tensioner", armModes_[kArm_Tensioner], 1);
       case 9: return rt::stopGuardName("Tensioner", stopModes_[kArm_Tensioner], 0);
       case 10: return rt::stopGuardName("Tensioner", stopModes_[kArm_Tensioner], 1);
+      case 11: return rt::contactGuardName("TensionerPulley", "WaterPump");
     }
     return "guard " + std::to_string(g);
   }
@@ -323,6 +326,9 @@ class Drive {
         case 10:  // Tensioner's stops
           stopModes_[kArm_Tensioner] = rt::switchStop(stopModes_[kArm_Tensioner], g - 9);
           break;
+        case 11:  // TensionerPulley touches WaterPump: the simulation ends
+          halt_ = rt::contactMessage("Tensioner", "TensionerPulley", "WaterPump", kNominalAngle_Tensioner + y[6], t);
+          break;
       }
     }
     // An arm that came to rest sticks only if friction can hold it.
@@ -332,6 +338,7 @@ class Drive {
       armModes_[kArm_Tensioner] = rt::modeAtRest(kFriction_Tensioner, kIntoBelt_Tensioner, arm_Tensioner.other);
   }
   void resetModes(double t, const State& y) {
+    halt_.clear();
     stopModes_[kArm_Tensioner] = rt::stopModeOf(kStops_Tensioner, kNominalAngle_Tensioner + y[6]);
     {
       const Kinematics k = kinematics(t, y);
@@ -342,6 +349,9 @@ class Drive {
     const rt::ArmState& arm_Tensioner = k.arms[kArm_Tensioner];
     armModes_[kArm_Tensioner] = rt::modeOfRate(kFriction_Tensioner, kIntoBelt_Tensioner, arm_Tensioner.rate, arm_Tensioner.other);
   }
+
+  // Set when a pulley on an arm touches another pulley (hybrid.hpp).
+  std::string haltReason() const { return halt_; }
 
   // Outputs, in the order of outputColumns() (SI units).
   void outputs(double t, const State& y, double* out) const {
@@ -571,6 +581,7 @@ class Drive {
   std::array<rt::StopMode, kArmCount> stopModes_{};    // arms with end stops
   std::array<rt::ValveMode, kArmCount> valveModes_{};  // hydraulic struts
   bool static_ = false;
+  std::string halt_;  // set by a contact guard: the simulation ends there
   std::array<rt::HarmonicCoefficients, 2> harmonics_{};
 };
 

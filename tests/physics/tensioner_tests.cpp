@@ -13,6 +13,7 @@
 #include "compiler/results.hpp"
 #include "interpreter/interpreted_model.hpp"
 #include "physics_support.hpp"
+#include "test_paths.hpp"
 
 namespace beltc {
 namespace {
@@ -126,6 +127,49 @@ TEST(Tensioner, EquilibriumBeyondTheStopIsReportedPerOperatingPoint) {
         << line;
   }
   EXPECT_EQ(rows, 2);
+}
+
+// An arm's pulley swinging into another pulley ends the operating point where
+// the two discs touch: the event is located on the dense output, so at the
+// reported time the centres are r + r_o = 65 mm apart (the drive:
+// tests/differential/drives/arm-contact.belt). Without the load step the arm
+// stays clear and the run goes to its end.
+TEST(Tensioner, PulleyTouchingAnotherEndsTheRunWhereTheyTouch) {
+  const std::string text = testing::readFile(
+      testing::sourcePath("tests/differential/drives/arm-contact.belt"));
+  for (const bool step : {true, false}) {
+    std::string drive = text;
+    if (!step) drive.replace(drive.find("25 ms: 40 N*m"), 13, "25 ms: 2 N*m");
+    const auto ir = compileOrFail(drive);
+    ASSERT_TRUE(ir);
+    ASSERT_EQ(ir->tensioners[0].contacts.size(), 1u);  // the alternator only
+    InterpretedModel model(*ir);
+    model.setOperatingPoint(800 * 2 * kPi / 60);
+    InterpretedModel::State y(model.stateSize());
+    std::string why;
+    ASSERT_TRUE(rt::staticEquilibrium(model, y, why)) << why;
+    rt::DormandPrince54<InterpretedModel> integrator(model, rt::Tolerances{1e-9, 1e-12});
+    const rt::SimulationResult r = rt::simulate(integrator, model, 0.0, y, 0.1,
+                                                rt::OutputGrid{0, 1e-3, 101},
+                                                [](double, const InterpretedModel::State&) {});
+    if (!step) {
+      EXPECT_TRUE(r.ok) << r.message;
+      continue;
+    }
+    ASSERT_FALSE(r.ok);
+    EXPECT_NE(r.message.find("pulley Idler on the arm of tensioner T touches pulley Alt"),
+              std::string::npos)
+        << r.message;
+    EXPECT_GT(r.timeReached, 0.025);
+    EXPECT_LT(r.timeReached, 0.035);
+    // The state at the contact, from the step in which it was located.
+    integrator.denseOutput(r.timeReached, y);
+    const ir::Tensioner& t = ir->tensioners[0];
+    const double angle = t.nominalAngle + y[t.coordinate];
+    const double x = t.pivot.x + t.armLength * std::cos(angle);
+    const double yc = t.pivot.y + t.armLength * std::sin(angle);
+    EXPECT_NEAR(std::hypot(x - 0.0, yc - 0.3), 0.065, 1e-9);
+  }
 }
 
 // (b) A friction arm under a slowly rising and falling belt load: the arm

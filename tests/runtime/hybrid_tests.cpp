@@ -157,6 +157,39 @@ TYPED_TEST(HybridWithEachIntegrator, BouncingBallEventTimesMatchTheClosedForm) {
   EXPECT_LE(worstOutput, 1e-8);  // outputs follow the piecewise parabola across impacts
 }
 
+// A ball that breaks on the floor: its switch sets haltReason() (hybrid.hpp), which ends
+// the simulation at the impact with that message, outputs delivered up to there.
+struct BreakingBall : BouncingBall {
+  std::string halt;
+  void switchModes(const std::vector<int>&, double, State&) { halt = "the ball broke"; }
+  std::string haltReason() const { return halt; }
+};
+
+TYPED_TEST(HybridWithEachIntegrator, HaltReasonEndsTheSimulationAtTheEvent) {
+  BreakingBall ball;
+  typename TypeParam::template Integrator<BreakingBall> integrator(ball, tight());
+  double lastOutput = -1;
+  const SimulationResult result =
+      simulate(integrator, ball, 0.0, BouncingBall::State(1.0, 0.0), 3.0,
+               OutputGrid{0.0, 0.01, 301},
+               [&](double t, const BouncingBall::State&) { lastOutput = t; });
+  ASSERT_FALSE(result.ok);
+  EXPECT_EQ(result.message, "the ball broke");
+  EXPECT_NEAR(result.timeReached, ball.firstImpact(), 1e-9);
+  EXPECT_EQ(result.events, 1);
+  EXPECT_LE(lastOutput, result.timeReached);
+  EXPECT_GT(lastOutput, result.timeReached - 0.01);
+  // A state already past the event at the start halts before the first step.
+  BreakingBall fallen;
+  typename TypeParam::template Integrator<BreakingBall> again(fallen, tight());
+  const SimulationResult atStart =
+      simulate(again, fallen, 0.0, BouncingBall::State(-0.1, 0.0), 1.0, OutputGrid{},
+               [](double, const BouncingBall::State&) {});
+  EXPECT_FALSE(atStart.ok);
+  EXPECT_EQ(atStart.message, "the ball broke");
+  EXPECT_EQ(atStart.timeReached, 0.0);
+}
+
 // ---------------------------------------------------------------------------------------
 // A one-sided spring without state change at the switches: a mass flies freely between two
 // contact springs at x = +-L (stiffness omega^2 per unit mass) that only push. Free mode:

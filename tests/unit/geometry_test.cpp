@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <vector>
 
 #include "compiler/results.hpp"
 #include "test_paths.hpp"
@@ -200,6 +201,34 @@ TEST(Geometry, RotatedMatchesTheSineAndCosineOfTheSum) {
   }
   // The reference direction is itself rounded (half an ulp in each component).
   EXPECT_LT(worst, 2 * eps) << worst / eps << " ulp";  // measured 0.88
+}
+
+// The pulleys an arm's pulley can touch (contact guards): sampling the arm
+// all round its pivot, the discs overlap somewhere exactly for the listed ones.
+TEST(Geometry, ContactsAreThePulleysTheArmCanReach) {
+  const auto c = compile(testing::readExample("reference.belt"));
+  ASSERT_TRUE(c->model) << c->messages();
+  const ir::Model& m = *c->model;
+  ASSERT_EQ(m.tensioners.size(), 1u);
+  const ir::Tensioner& t = m.tensioners[0];
+  const ir::Pulley& own = m.pulleys[static_cast<std::size_t>(t.pulley)];
+  std::vector<int> reached;
+  for (std::size_t i = 0; i < m.pulleys.size(); ++i) {
+    if (static_cast<int>(i) == t.pulley) continue;
+    const ir::Pulley& other = m.pulleys[i];
+    for (int k = 0; k < 36000; ++k) {
+      const double a = k * 0.01 * kDegree;
+      const double x = t.pivot.x + t.armLength * std::cos(a) - other.center.x;
+      const double y = t.pivot.y + t.armLength * std::sin(a) - other.center.y;
+      if (std::hypot(x, y) < own.radius + other.radius) {
+        reached.push_back(static_cast<int>(i));
+        break;
+      }
+    }
+  }
+  EXPECT_EQ(t.contacts, reached);
+  ASSERT_EQ(reached.size(), 1u);
+  EXPECT_EQ(m.pulleys[static_cast<std::size_t>(reached[0])].name, "WaterPump");
 }
 
 TEST(Geometry, SegmentsCross) {

@@ -7,7 +7,11 @@
 //   void guards(double t, const State& y, double* g) const;  // g_k >= 0: mode still valid
 //   void switchModes(const std::vector<int>& firedGuards, double t, State& y);
 //   std::string guardName(int k) const;
-// A model without these members is simulated without events.
+// A model without these members is simulated without events. A model may also have
+//   std::string haltReason() const;  // non-empty: the last switch ended the simulation
+// for events past which the model does not hold (an arm's pulley touching another pulley):
+// after a switch that sets it, the simulation stops there with ok = false and the reason
+// as its message.
 //
 // Event location, per accepted step [ta, tb]:
 //  * the guards are sampled at ta + (tb - ta) s / (m + 1), s = 1..m+1 (m interior points,
@@ -168,7 +172,7 @@ class EventMonitor {
         return failure("chattering: guard '" + name(fired_.front()) + "' still fires after " +
                        std::to_string(switches) + " mode switches at t = " + formatNumber(t));
       }
-      applySwitch(t, y);
+      if (!applySwitch(t, y)) return false;
       ++switches;
     }
   }
@@ -221,7 +225,7 @@ class EventMonitor {
                      "guard '" +
                      name(fired_.front()) + "' at t = " + formatNumber(t));
     }
-    applySwitch(t, y);
+    if (!applySwitch(t, y)) return false;
     return settle(t, y, 1);
   }
 
@@ -292,9 +296,16 @@ class EventMonitor {
     if constexpr (HybridModel<Model>) model_.guards(t, y, g.data());
   }
 
-  void applySwitch(double t, State& y) {
+  // False when the switch halts the simulation (the model's haltReason()).
+  bool applySwitch(double t, State& y) {
     if constexpr (HybridModel<Model>) model_.switchModes(fired_, t, y);
     ++events_;
+    if constexpr (requires(const Model& m) {
+                    { m.haltReason() } -> std::convertible_to<std::string>;
+                  }) {
+      if (std::string why = model_.haltReason(); !why.empty()) return failure(std::move(why));
+    }
+    return true;
   }
 
   std::string name(int k) const {

@@ -5,6 +5,7 @@
 // valve. Angles are absolute and counter-clockwise positive.
 #pragma once
 
+#include <charconv>
 #include <cmath>
 #include <span>
 #include <string>
@@ -339,6 +340,40 @@ constexpr double strutTorque(double springForce, double hydraulicForce, double l
 constexpr double frictionArmAcceleration(ArmMode mode, double inertia, double otherTorque,
                                          double friction) {
   return mode == ArmMode::Stuck ? 0.0 : (otherTorque + friction) / inertia;
+}
+
+// --------------------------------------------------------------- contact
+
+// An arm's guards, in this order: friction (2, mechanical) or check valve
+// (1, hydraulic), end stops (2), contacts (one per pulley it can touch).
+constexpr int armGuardCount(bool hydraulic, bool hasStops, int contacts) {
+  return (hydraulic ? 1 : 2) + (hasStops ? 2 : 0) + contacts;
+}
+
+// The model has no contact between pulleys: an arm's pulley that touches
+// another pulley ends the simulation (hybrid.hpp, haltReason). The guard is
+// the clearance in squared form, |c - c_o|^2 - (r + r_o)^2: no square root,
+// >= 0 while the discs are apart, zero where they touch.
+constexpr double contactGuard(Point center, Point otherCenter, double radii) {
+  const double dx = otherCenter.x - center.x, dy = otherCenter.y - center.y;
+  return dx * dx + dy * dy - radii * radii;
+}
+
+inline std::string contactGuardName(std::string_view pulley, std::string_view other) {
+  return std::string(pulley) + " touching " + std::string(other);
+}
+
+// Why the simulation ends at time t with the arm at `angle` (rad).
+inline std::string contactMessage(std::string_view tensioner, std::string_view pulley,
+                                  std::string_view other, double angle, double t) {
+  char time[32];
+  const auto written = std::to_chars(time, time + sizeof time, t, std::chars_format::general, 6);
+  return "at t = " + std::string(time, written.ptr) + " s pulley " + std::string(pulley) +
+         " on the arm of tensioner " + std::string(tensioner) + " touches pulley " +
+         std::string(other) + " (the arm at " +
+         std::to_string(static_cast<long>(std::lround(angle * 180 / 3.14159265358979323846))) +
+         " deg): the belt model has no contact between pulleys; end stops would keep the arm "
+         "clear";
 }
 
 // ---------------------------------------------------------- feasibility
