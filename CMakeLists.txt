@@ -14,6 +14,7 @@ find_package(SUNDIALS REQUIRED)
 find_package(antlr4-runtime REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
 
 # -Wno-restrict: GCC 12 reports false positives for `"(" + std::string` (GCC bug 105651).
 set(BELTC_WARNINGS -Wall -Wextra -Wpedantic -Wno-restrict)

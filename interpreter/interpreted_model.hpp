@@ -29,6 +29,11 @@ class InterpretedModel {
   using State = Eigen::VectorXd;
 
   explicit InterpretedModel(const ir::Model& model);
+  // A copy is wired anew from the IR: the load tables and the excitation
+  // point into the model's own data. (rt::runAnalyses copies the model for
+  // each worker thread.)
+  InterpretedModel(const InterpretedModel& other) : InterpretedModel(other.ir_) {}
+  InterpretedModel& operator=(const InterpretedModel&) = delete;
 
   std::string_view name() const { return name_; }
   int stateSize() const { return 2 * coordinates_ + internalStates_; }

@@ -11,5 +11,5 @@ add_library(beltc_runtime STATIC
 target_include_directories(beltc_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(beltc_runtime PUBLIC
   Eigen3::Eigen SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
-  SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
+  SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared Threads::Threads)
 target_compile_options(beltc_runtime PRIVATE ${BELTC_WARNINGS})

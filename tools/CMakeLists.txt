@@ -4,7 +4,7 @@ get_target_property(BELTC_SUNDIALS_INCLUDE SUNDIALS::cvode_shared INTERFACE_INCL
 set(BELTC_RUNTIME_INCLUDE ${PROJECT_SOURCE_DIR}/runtime/include)
 set(BELTC_RUNTIME_LIBRARY $<TARGET_FILE:beltc_runtime>)
 set(BELTC_LINK_LIBRARIES
-  "$<TARGET_FILE:SUNDIALS::cvode_shared>;$<TARGET_FILE:SUNDIALS::nvecserial_shared>;$<TARGET_FILE:SUNDIALS::sunlinsoldense_shared>;$<TARGET_FILE:SUNDIALS::sunmatrixdense_shared>")
+  "$<TARGET_FILE:SUNDIALS::cvode_shared>;$<TARGET_FILE:SUNDIALS::nvecserial_shared>;$<TARGET_FILE:SUNDIALS::sunlinsoldense_shared>;$<TARGET_FILE:SUNDIALS::sunmatrixdense_shared>;-pthread")
 # The flags of every generated program, and its precompiled runtime header,
 # built with exactly these flags (GCC uses a .gch only when they match).
 set(BELTC_PROGRAM_FLAGS -std=c++20 -O2 -DNDEBUG -Wall -Wextra -I${BELTC_RUNTIME_INCLUDE})

@@ -27,6 +27,10 @@ int main(int argc, char** argv) {
         "--no-series", [&](std::int64_t) { options.writeSeries = false; },
         "write summary.csv only, no time series");
     command->add_flag("--quiet", options.quiet, "no progress lines");
+    command
+        ->add_option("-j,--jobs", options.jobs,
+                     "operating points simulated at once (default: one per hardware thread)")
+        ->check(CLI::PositiveNumber);
   }
   options.outputDirectory.clear();
   CLI11_PARSE(app, argc, argv);

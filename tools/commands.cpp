@@ -56,6 +56,7 @@ std::vector<std::string> programArguments(const std::string& executable, const r
   if (!o.onlyAnalysis.empty()) args.insert(args.end(), {"--analysis", o.onlyAnalysis});
   if (!o.writeSeries) args.push_back("--no-series");
   if (o.quiet) args.push_back("--quiet");
+  if (o.jobs > 0) args.insert(args.end(), {"--jobs", std::to_string(o.jobs)});
   return args;
 }
 

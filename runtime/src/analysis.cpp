@@ -1,48 +1,141 @@
 #include "beltc/runtime/analysis.hpp"
 
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
 #include <cstdio>
+#include <exception>
 #include <iostream>
+#include <mutex>
+#include <optional>
+#include <thread>
 
 namespace beltc::rt {
 
+namespace {
+
+struct OperatingPoint {
+  const AnalysisSpec* analysis;
+  double speed;  // rpm
+};
+
+struct Outcome {
+  bool written = true;  // false: the time series file could not be opened
+  OperatingPointResult result;
+};
+
+// Opens the point's time series (when asked for) and simulates it. An
+// exception (out of memory, say) becomes a failed operating point.
+Outcome simulatePoint(const OperatingPoint& p, const RunOptions& options,
+                      const std::vector<std::string>& seriesHeader,
+                      const OperatingPointRunner& run) {
+  Outcome o;
+  CsvWriter series;
+  if (options.writeSeries &&
+      !series.openResults(options.outputDirectory,
+                          p.analysis->name + "-" + speedLabel(p.speed) + "rpm.csv", seriesHeader)) {
+    o.written = false;
+    return o;
+  }
+  try {
+    o.result = run(*p.analysis, p.speed, options.writeSeries ? &series : nullptr);
+  } catch (const std::exception& e) {
+    o.result.ok = false;
+    o.result.message = std::string("internal error: ") + e.what();
+  }
+  return o;
+}
+
+int workerCount(int jobs, int maxWorkers, std::size_t points) {
+  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+  const long wanted = jobs > 0 ? jobs : static_cast<long>(hardware);
+  return static_cast<int>(
+      std::max(1L, std::min({wanted, static_cast<long>(maxWorkers), static_cast<long>(points)})));
+}
+
+}  // namespace
+
 int runAnalyses(std::string_view modelName, const std::vector<OutputColumn>& columns,
                 const std::vector<AnalysisSpec>& analyses, const RunOptions& options,
-                const OperatingPointRunner& runOperatingPoint) {
+                const RunnerFactory& makeRunner, int maxWorkers) {
   CsvWriter summary;
   if (!summary.openResults(options.outputDirectory, "summary.csv", summaryHeader(columns)))
     return 1;
   std::vector<std::string> seriesHeader = {"time [s]"};
   for (const OutputColumn& c : columns) seriesHeader.push_back(c.name + " [" + c.unit + "]");
-  int failures = 0;
+  std::vector<OperatingPoint> points;
   for (const AnalysisSpec& analysis : analyses) {
     if (!options.onlyAnalysis.empty() && analysis.name != options.onlyAnalysis) continue;
-    for (const double speed : analysis.speeds) {
-      const std::string label = analysis.name + " at " + speedLabel(speed) + " rpm";
-      CsvWriter series;
-      if (options.writeSeries &&
-          !series.openResults(options.outputDirectory,
-                              analysis.name + "-" + speedLabel(speed) + "rpm.csv", seriesHeader))
-        return 1;
-      const OperatingPointResult r =
-          runOperatingPoint(analysis, speed, options.writeSeries ? &series : nullptr);
-      std::vector<std::string> cells = {analysis.name, speedLabel(speed),
-                                        r.ok ? std::string("ok") : "failed: " + r.message};
-      const std::vector<std::string> values =
-          r.ok ? summaryCells(columns, r.statistics) : emptySummaryCells(columns);
-      cells.insert(cells.end(), values.begin(), values.end());
-      summary.rawRow(cells);
-      if (!r.ok) {
-        ++failures;
-        std::cerr << "error: " << modelName << ": " << label << ": " << r.message << "\n";
-      } else if (!options.quiet) {
-        char line[256];
-        std::snprintf(line, sizeof line, "%s: %ld steps (%ld rejected), %ld events, %.3f s\n",
-                      label.c_str(), r.simulation.stats.steps, r.simulation.stats.rejectedSteps,
-                      r.simulation.events, r.wallSeconds);
-        std::cout << line;
-      }
-    }
+    for (const double speed : analysis.speeds) points.push_back({&analysis, speed});
   }
+
+  int failures = 0;
+  // The summary row, and the error or progress line, of point k.
+  const auto record = [&](const OperatingPoint& p, const OperatingPointResult& r) {
+    const std::string label = p.analysis->name + " at " + speedLabel(p.speed) + " rpm";
+    std::vector<std::string> cells = {p.analysis->name, speedLabel(p.speed),
+                                      r.ok ? std::string("ok") : "failed: " + r.message};
+    const std::vector<std::string> values =
+        r.ok ? summaryCells(columns, r.statistics) : emptySummaryCells(columns);
+    cells.insert(cells.end(), values.begin(), values.end());
+    summary.rawRow(cells);
+    if (!r.ok) {
+      ++failures;
+      std::cerr << "error: " << modelName << ": " << label << ": " << r.message << "\n";
+    } else if (!options.quiet) {
+      char line[256];
+      std::snprintf(line, sizeof line, "%s: %ld steps (%ld rejected), %ld events, %.3f s\n",
+                    label.c_str(), r.simulation.stats.steps, r.simulation.stats.rejectedSteps,
+                    r.simulation.events, r.wallSeconds);
+      std::cout << line << std::flush;
+    }
+  };
+
+  const int workers = workerCount(options.jobs, maxWorkers, points.size());
+  if (workers == 1) {
+    const OperatingPointRunner run = makeRunner();
+    for (const OperatingPoint& p : points) {
+      const Outcome o = simulatePoint(p, options, seriesHeader, run);
+      if (!o.written) return 1;
+      record(p, o.result);
+    }
+    return failures ? 2 : 0;
+  }
+
+  // Workers take the points in order; this thread writes each one's results
+  // as soon as it and every point before it are done.
+  std::vector<OperatingPointRunner> runners;
+  for (int w = 0; w < workers; ++w) runners.push_back(makeRunner());
+  std::vector<std::optional<Outcome>> outcomes(points.size());
+  std::mutex mutex;
+  std::condition_variable done;
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> threads;
+  for (int w = 0; w < workers; ++w) {
+    threads.emplace_back([&, w] {
+      for (std::size_t k; !stop && (k = next++) < points.size();) {
+        Outcome o = simulatePoint(points[k], options, seriesHeader, runners[w]);
+        {
+          const std::lock_guard<std::mutex> lock(mutex);
+          outcomes[k] = std::move(o);
+        }
+        done.notify_one();
+      }
+    });
+  }
+  bool written = true;
+  for (std::size_t k = 0; k < points.size() && written; ++k) {
+    std::unique_lock<std::mutex> lock(mutex);
+    done.wait(lock, [&] { return outcomes[k].has_value(); });
+    const Outcome o = std::move(*outcomes[k]);
+    lock.unlock();
+    written = o.written;
+    if (written) record(points[k], o.result);
+  }
+  stop = true;
+  for (std::thread& t : threads) t.join();
+  if (!written) return 1;
   return failures ? 2 : 0;
 }
 

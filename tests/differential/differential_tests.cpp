@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "test_paths.hpp"
@@ -99,6 +100,75 @@ INSTANTIATE_TEST_SUITE_P(Drives, Differential, ::testing::ValuesIn(drives()), []
   std::replace(name.begin(), name.end(), '-', '_');
   return name;
 });
+
+// Every file of a results directory, by name.
+std::map<std::string, std::string> filesIn(const fs::path& directory) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::directory_iterator(directory))
+    files[entry.path().filename().string()] = testing::readFile(entry.path().string());
+  return files;
+}
+
+// Operating points are independent runs, each from its own static
+// equilibrium: simulated on several threads (--jobs) they give the same files
+// byte for byte, and the same messages in the same order, as one after
+// another. The reference drive has six operating points; the drive with an
+// arm beyond its stop fails at both of its points (messages on stderr).
+TEST(Parallel, OperatingPointsOnSeveralThreadsWriteTheSameFiles) {
+  const fs::path work = fs::temp_directory_path() / "beltc-parallel";
+  fs::remove_all(work);
+  fs::create_directories(work);
+  setenv("BELTC_CACHE_DIR", (work / "cache").c_str(), 1);
+  for (const char* file : {"examples/reference.belt", "tests/differential/drives/arm-beyond-stop.belt"}) {
+    const std::string drive = testing::sourcePath(file);
+    const std::string program = (work / "program").string();
+    const ProcessResult build = runProcess({beltcPath(), "build", drive, "-o", program}, true);
+    ASSERT_EQ(build.exitCode, 0) << build.output;
+    // With one thread, per program (beltc sim also prints the checker's warnings).
+    std::map<bool, std::map<std::string, std::string>> reference;
+    std::map<bool, std::string> referenceMessages;
+    std::map<bool, int> referenceStatus;
+    for (const std::string jobs : {"1", "2", "4"}) {
+      for (const bool generated : {true, false}) {
+        const fs::path out = work / ((generated ? "generated-" : "interpreted-") + jobs);
+        std::vector<std::string> command =
+            generated ? std::vector<std::string>{program}
+                      : std::vector<std::string>{beltcPath(), "sim", drive};
+        command.insert(command.end(), {"--out", out.string(), "--quiet", "--jobs", jobs});
+        const ProcessResult r = runProcess(command, true);
+        const auto files = filesIn(out);
+        if (jobs == "1") {
+          referenceStatus[generated] = r.exitCode;
+          referenceMessages[generated] = r.output;
+          reference[generated] = files;
+          continue;
+        }
+        EXPECT_EQ(r.exitCode, referenceStatus[generated]) << file << " --jobs " << jobs;
+        EXPECT_EQ(r.output, referenceMessages[generated]) << file << " --jobs " << jobs;
+        EXPECT_EQ(files.size(), reference[generated].size()) << file << " --jobs " << jobs;
+        for (const auto& [name, text] : reference[generated]) {
+          const auto found = files.find(name);
+          ASSERT_NE(found, files.end()) << name;
+          EXPECT_TRUE(found->second == text) << file << ": " << name << " differs with --jobs " << jobs;
+        }
+      }
+    }
+    EXPECT_EQ(referenceStatus[true], referenceStatus[false]);
+    const std::string& messages = referenceMessages[true];
+    const std::size_t files = reference[true].size();
+    if (std::string(file).find("arm-beyond-stop") != std::string::npos) {
+      EXPECT_EQ(referenceStatus[true], 2);
+      // Both failures, the lower speed first.
+      const std::size_t first = messages.find("at 700 rpm");
+      EXPECT_NE(first, std::string::npos) << messages;
+      EXPECT_NE(messages.find("at 900 rpm", first), std::string::npos) << messages;
+    } else {
+      EXPECT_EQ(referenceStatus[true], 0);
+      EXPECT_EQ(files, 7u);  // the summary and six time series
+    }
+  }
+  fs::remove_all(work);
+}
 
 }  // namespace
 }  // namespace beltc

@@ -7,7 +7,11 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -26,6 +30,10 @@ struct RunOptions {
   bool writeSeries = true;   // the time series per operating point
   std::string onlyAnalysis;  // empty: all
   bool quiet = false;
+  // Operating points simulated at once, each by its own copy of the model
+  // (they are independent runs); 0: one per hardware thread. The files and
+  // messages are the same, in the same order, whatever the number.
+  int jobs = 0;
 };
 
 // The static equilibrium (physics.md §2): the positions q with dq/dt = 0 at
@@ -163,21 +171,43 @@ OperatingPointResult runOperatingPoint(M& model, const AnalysisSpec& analysis, d
 // `series` when that is open.
 using OperatingPointRunner =
     std::function<OperatingPointResult(const AnalysisSpec&, double crankSpeed, CsvWriter* series)>;
+// Makes the runner of one worker, with a model of its own; called on the
+// calling thread, once per worker, before any runs.
+using RunnerFactory = std::function<OperatingPointRunner()>;
 
-// Runs the analyses one operating point after another and writes
-// summary.csv row by row; returns 0 if every operating point succeeded, 2 if
-// some failed (their errors are on stderr and in summary.csv), 1 if the
-// output cannot be written. Not a template: it lives in the runtime library.
+// Runs the analyses' operating points, each from its own static equilibrium,
+// on up to `maxWorkers` (and options.jobs) threads, and writes summary.csv
+// row by row in the order of the analyses; returns 0 if every operating
+// point succeeded, 2 if some failed (their errors are on stderr and in
+// summary.csv), 1 if the output cannot be written. Not a template: it lives
+// in the runtime library.
 int runAnalyses(std::string_view modelName, const std::vector<OutputColumn>& columns,
                 const std::vector<AnalysisSpec>& analyses, const RunOptions& options,
-                const OperatingPointRunner& runOperatingPoint);
+                const RunnerFactory& makeRunner, int maxWorkers);
 
+// A copyable model runs on several threads, a copy each; any other on one.
 template <DriveModel M>
 int runAnalyses(M& model, const std::vector<AnalysisSpec>& analyses, const RunOptions& options) {
-  return runAnalyses(model.name(), model.outputColumns(), analyses, options,
-                     [&model](const AnalysisSpec& a, double crankSpeed, CsvWriter* series) {
-                       return runOperatingPoint(model, a, crankSpeed, series);
-                     });
+  const auto runnerOn = [](M& m) {
+    return OperatingPointRunner([&m](const AnalysisSpec& a, double crankSpeed, CsvWriter* series) {
+      return runOperatingPoint(m, a, crankSpeed, series);
+    });
+  };
+  if constexpr (std::is_copy_constructible_v<M>) {
+    std::vector<std::unique_ptr<M>> copies;  // for the workers after the first
+    bool first = true;
+    return runAnalyses(
+        model.name(), model.outputColumns(), analyses, options,
+        [&] {
+          if (std::exchange(first, false)) return runnerOn(model);
+          copies.push_back(std::make_unique<M>(model));
+          return runnerOn(*copies.back());
+        },
+        std::numeric_limits<int>::max());
+  } else {
+    return runAnalyses(
+        model.name(), model.outputColumns(), analyses, options, [&] { return runnerOn(model); }, 1);
+  }
 }
 
 }  // namespace beltc::rt
