@@ -89,10 +89,6 @@ std::string csvEscape(const std::string& cell) {
   return quoted + "\"";
 }
 
-std::string formatNumber(double value) {
-  return roundTrip(value);
-}
-
 std::string decimalLabel(double value) {
   const double rounded = std::round(value * 1000) / 1000;
   char text[32];
@@ -151,29 +147,29 @@ std::vector<std::string> summaryCells(const std::vector<OutputColumn>& columns,
       case Statistic::None:
         break;
       case Statistic::MinMeanMax:
-        cells.push_back(formatNumber(s.min));
-        cells.push_back(formatNumber(s.mean()));
-        cells.push_back(formatNumber(s.max));
+        cells.push_back(roundTrip(s.min));
+        cells.push_back(roundTrip(s.mean()));
+        cells.push_back(roundTrip(s.max));
         break;
       case Statistic::MinMax:
-        cells.push_back(formatNumber(s.min));
-        cells.push_back(formatNumber(s.max));
+        cells.push_back(roundTrip(s.min));
+        cells.push_back(roundTrip(s.max));
         break;
       case Statistic::Irregularity: {
         const double mean = s.mean();
-        cells.push_back(formatNumber(mean));
-        cells.push_back(formatNumber(mean != 0 ? 100 * (s.max - s.min) / mean : 0));
+        cells.push_back(roundTrip(mean));
+        cells.push_back(roundTrip(mean != 0 ? 100 * (s.max - s.min) / mean : 0));
         break;
       }
       case Statistic::MeanAmplitude:
-        cells.push_back(formatNumber(s.mean()));
-        cells.push_back(formatNumber(0.5 * (s.max - s.min)));
+        cells.push_back(roundTrip(s.mean()));
+        cells.push_back(roundTrip(0.5 * (s.max - s.min)));
         break;
       case Statistic::Amplitude:
-        cells.push_back(formatNumber(0.5 * (s.max - s.min)));
+        cells.push_back(roundTrip(0.5 * (s.max - s.min)));
         break;
       case Statistic::Fraction:
-        cells.push_back(formatNumber(100 * s.mean()));
+        cells.push_back(roundTrip(100 * s.mean()));
         break;
     }
   }

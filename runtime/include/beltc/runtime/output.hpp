@@ -49,7 +49,6 @@ class CsvWriter {
 };
 
 std::string csvEscape(const std::string& cell);
-std::string formatNumber(double value);
 // A number with at most three decimals, trailing zeros dropped ("2", "0.5").
 std::string decimalLabel(double value);
 // "800" for 800 rpm, "812.5" for 812.5 rpm.

@@ -15,6 +15,8 @@
 #include <string>
 #include <utility>
 
+#include "beltc/runtime/format.hpp"
+
 namespace beltc::rt {
 
 // rtol/atol enter the error norm through sc_i = atol + rtol * max(|y0_i|, |y1_i|)
@@ -38,9 +40,7 @@ struct IntegratorStats {
 
 // Shortest text that reads back to the same double, for messages ("at t = 0.25").
 inline std::string formatNumber(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
+  return roundTrip(value);
 }
 
 // Three significant digits, for sizes in messages ("within 3e-09 s").
