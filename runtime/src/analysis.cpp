@@ -5,9 +5,11 @@
 #include <condition_variable>
 #include <cstdio>
 #include <exception>
+#include <functional>
 #include <iostream>
 #include <mutex>
 #include <optional>
+#include <system_error>
 #include <thread>
 
 namespace beltc::rt {
@@ -91,16 +93,17 @@ int runAnalyses(std::string_view modelName, const std::vector<OutputColumn>& col
     }
   };
 
-  const int workers = workerCount(options.jobs, maxWorkers, points.size());
-  if (workers == 1) {
-    const OperatingPointRunner run = makeRunner();
+  // One point after another on this thread.
+  const auto oneAfterAnother = [&](const OperatingPointRunner& run) {
     for (const OperatingPoint& p : points) {
       const Outcome o = simulatePoint(p, options, seriesHeader, run);
       if (!o.written) return 1;
       record(p, o.result);
     }
     return failures ? 2 : 0;
-  }
+  };
+  const int workers = workerCount(options.jobs, maxWorkers, points.size());
+  if (workers == 1) return oneAfterAnother(makeRunner());
 
   // Workers take the points in order; this thread writes each one's results
   // as soon as it and every point before it are done.
@@ -111,19 +114,27 @@ int runAnalyses(std::string_view modelName, const std::vector<OutputColumn>& col
   std::condition_variable done;
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
-  std::vector<std::thread> threads;
-  for (int w = 0; w < workers; ++w) {
-    threads.emplace_back([&, w] {
-      for (std::size_t k; !stop && (k = next++) < points.size();) {
-        Outcome o = simulatePoint(points[k], options, seriesHeader, runners[w]);
-        {
-          const std::lock_guard<std::mutex> lock(mutex);
-          outcomes[k] = std::move(o);
-        }
-        done.notify_one();
+  const auto work = [&](const OperatingPointRunner& run) {
+    for (std::size_t k; !stop && (k = next++) < points.size();) {
+      Outcome o = simulatePoint(points[k], options, seriesHeader, run);
+      {
+        const std::lock_guard<std::mutex> lock(mutex);
+        outcomes[k] = std::move(o);
       }
-    });
+      done.notify_one();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (const OperatingPointRunner& run : runners) {
+    // A thread that cannot be started (resources exhausted) leaves the
+    // points to those that could.
+    try {
+      threads.emplace_back(work, std::cref(run));
+    } catch (const std::system_error&) {
+      break;
+    }
   }
+  if (threads.empty()) return oneAfterAnother(runners[0]);
   bool written = true;
   for (std::size_t k = 0; k < points.size() && written; ++k) {
     std::unique_lock<std::mutex> lock(mutex);
