@@ -157,8 +157,9 @@ void Emitter::switchModesFunction() {
                                          [](const ir::Tensioner& t) { return !hydraulic(t); });
   out_ << "  void switchModes(const std::vector<int>& fired, double "
        << (anyMechanical || anyContact() ? "t" : "")
-       << ", State& " << (m_.tensioners.empty() ? "" : "y") << ") {\n"
-       << "    for (const int g : fired) {\n"
+       << ", State& " << (m_.tensioners.empty() ? "" : "y") << ") {\n";
+  if (anyContact()) out_ << "    halt_.clear();  // says whether this switch ends the simulation\n";
+  out_ << "    for (const int g : fired) {\n"
        << "      if (g < kSpanCount) {\n"
        << "        modes_[g] = rt::otherSpanMode(modes_[g]);\n"
        << "        continue;\n"

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "beltc/runtime/format.hpp"
+#include "beltc/runtime/output.hpp"
 #include "compiler/property_reader.hpp"
 #include "compiler/suggest.hpp"
 #include "compiler/timeseries.hpp"
@@ -771,9 +772,15 @@ class Checker {
         }
         if (auto v = toSI(item, d, what, diagnostics_, &list->unit);
             v && checkBound(*v, Bound::Positive, item, what, diagnostics_)) {
-          if (std::find(result.begin(), result.end(), *v) != result.end()) {
+          // Equal to the 0.001 rpm of the result files' names (output.hpp).
+          if (std::any_of(result.begin(), result.end(), [&](double s) {
+                return rt::speedLabel(s) == rt::speedLabel(*v);
+              })) {
             diagnostics_.report(Code::DuplicateProperty, item.location,
-                                "speed " + writtenAs(item) + " is listed twice");
+                                "speed " + writtenAs(item) + " is listed twice" +
+                                    (std::find(result.begin(), result.end(), *v) == result.end()
+                                         ? " (to the 0.001 rpm of the result files' names)"
+                                         : ""));
             continue;
           }
           result.push_back(*v);
@@ -805,8 +812,16 @@ class Checker {
                                 std::to_string(kMaxOperatingPoints) + " are allowed");
         return result;
       }
-      for (long i = 0; i < static_cast<long>(count); ++i)
+      for (long i = 0; i < static_cast<long>(count); ++i) {
         result.push_back(*from + static_cast<double>(i) * *step);
+        if (i > 0 && rt::speedLabel(result[result.size() - 2]) == rt::speedLabel(result.back())) {
+          diagnostics_.report(Code::OutOfRange, range->step->location,
+                              "the step is too small to tell the result files apart (their names "
+                              "give the speed to 0.001 rpm)");
+          result.clear();
+          return result;
+        }
+      }
     } else {
       r.wrongKind(p,
                   "a speed, a list `[630, 800] rpm` or a range `630 rpm .. 1700 rpm step 100 rpm`");

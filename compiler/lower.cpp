@@ -295,12 +295,13 @@ class Lowering {
   // Whether the stops let the arm bring its pulley into a fixed pulley: the
   // arm swept between them in steps of at most 0.1 deg, both stops included.
   void contactWithinStops(const ir::Tensioner& t, const ir::Pulley& own, const ir::Pulley& other) {
-    const double range = t.stopMax - t.stopMin;
+    // The arm's position repeats after a turn.
+    const double range = std::min(t.stopMax - t.stopMin, 2 * kPi);
     const int steps = std::max(1, static_cast<int>(std::ceil(range / (0.1 * kPi / 180))));
     double first = 0, last = 0;
     bool touches = false;
     for (int k = 0; k <= steps; ++k) {
-      const double angle = k == steps ? t.stopMax : t.stopMin + range * k / steps;
+      const double angle = k == steps ? t.stopMin + range : t.stopMin + range * k / steps;
       const rt::ArmPosition arm = rt::armPosition(point(t.pivot), t.armLength, angle);
       if (std::hypot(other.center.x - arm.center.x, other.center.y - arm.center.y) >=
           own.radius + other.radius)

@@ -287,6 +287,7 @@ std::string InterpretedModel::guardName(int k) const {
 }
 
 void InterpretedModel::switchModes(const std::vector<int>& fired, double t, State& y) {
+  halt_.clear();  // says whether this switch ends the simulation
   const int spanCount = static_cast<int>(spans_.size());
   for (const int k : fired) {
     if (k < spanCount)

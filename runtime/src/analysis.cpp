@@ -9,8 +9,13 @@
 #include <iostream>
 #include <mutex>
 #include <optional>
+#include <stop_token>
 #include <system_error>
 #include <thread>
+
+#ifdef __linux__
+#include <sched.h>
+#endif
 
 namespace beltc::rt {
 
@@ -22,35 +27,49 @@ struct OperatingPoint {
 };
 
 struct Outcome {
-  bool written = true;  // false: the time series file could not be opened
+  std::string writeError;  // the time series file could not be opened: the run stops
   OperatingPointResult result;
 };
 
-// Opens the point's time series (when asked for) and simulates it. An
-// exception (out of memory, say) becomes a failed operating point.
+// Opens the point's time series (when asked for) and simulates it. Nothing
+// is printed here (the caller prints, in order); an exception (out of
+// memory, say) becomes a failed operating point.
 Outcome simulatePoint(const OperatingPoint& p, const RunOptions& options,
                       const std::vector<std::string>& seriesHeader,
-                      const OperatingPointRunner& run) {
+                      const OperatingPointRunner& run) noexcept {
   Outcome o;
-  CsvWriter series;
-  if (options.writeSeries &&
-      !series.openResults(options.outputDirectory,
-                          p.analysis->name + "-" + speedLabel(p.speed) + "rpm.csv", seriesHeader)) {
-    o.written = false;
-    return o;
-  }
   try {
+    CsvWriter series;
+    if (options.writeSeries &&
+        !series.openResults(options.outputDirectory,
+                            p.analysis->name + "-" + speedLabel(p.speed) + "rpm.csv",
+                            seriesHeader, &o.writeError))
+      return o;
     o.result = run(*p.analysis, p.speed, options.writeSeries ? &series : nullptr);
   } catch (const std::exception& e) {
+    o.result = {};
     o.result.ok = false;
     o.result.message = std::string("internal error: ") + e.what();
+  } catch (...) {
+    o.result = {};
+    o.result.ok = false;
+    o.result.message = "internal error";
   }
   return o;
 }
 
+// The processors this process may run on (its affinity mask, which
+// containers and `taskset` narrow), else what the library reports.
+long processorCount() {
+#ifdef __linux__
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+#endif
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
 int workerCount(int jobs, int maxWorkers, std::size_t points) {
-  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  const long wanted = jobs > 0 ? jobs : static_cast<long>(hardware);
+  const long wanted = jobs > 0 ? jobs : processorCount();
   return static_cast<int>(
       std::max(1L, std::min({wanted, static_cast<long>(maxWorkers), static_cast<long>(points)})));
 }
@@ -97,7 +116,10 @@ int runAnalyses(std::string_view modelName, const std::vector<OutputColumn>& col
   const auto oneAfterAnother = [&](const OperatingPointRunner& run) {
     for (const OperatingPoint& p : points) {
       const Outcome o = simulatePoint(p, options, seriesHeader, run);
-      if (!o.written) return 1;
+      if (!o.writeError.empty()) {
+        std::cerr << o.writeError;
+        return 1;
+      }
       record(p, o.result);
     }
     return failures ? 2 : 0;
@@ -106,17 +128,18 @@ int runAnalyses(std::string_view modelName, const std::vector<OutputColumn>& col
   if (workers == 1) return oneAfterAnother(makeRunner());
 
   // Workers take the points in order; this thread writes each one's results
-  // as soon as it and every point before it are done.
+  // as soon as it and every point before it are done. A point whose time
+  // series cannot be opened stops the others from taking new points.
   std::vector<OperatingPointRunner> runners;
   for (int w = 0; w < workers; ++w) runners.push_back(makeRunner());
   std::vector<std::optional<Outcome>> outcomes(points.size());
   std::mutex mutex;
   std::condition_variable done;
   std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  const auto work = [&](const OperatingPointRunner& run) {
-    for (std::size_t k; !stop && (k = next++) < points.size();) {
+  const auto work = [&](const std::stop_token& stop, const OperatingPointRunner& run) {
+    for (std::size_t k; !stop.stop_requested() && (k = next++) < points.size();) {
       Outcome o = simulatePoint(points[k], options, seriesHeader, run);
+      if (!o.writeError.empty()) next = points.size();
       {
         const std::lock_guard<std::mutex> lock(mutex);
         outcomes[k] = std::move(o);
@@ -124,7 +147,9 @@ int runAnalyses(std::string_view modelName, const std::vector<OutputColumn>& col
       done.notify_one();
     }
   };
-  std::vector<std::thread> threads;
+  // Joined (after a stop request) when this function is left, however.
+  std::vector<std::jthread> threads;
+  threads.reserve(runners.size());
   for (const OperatingPointRunner& run : runners) {
     // A thread that cannot be started (resources exhausted) leaves the
     // points to those that could.
@@ -135,18 +160,17 @@ int runAnalyses(std::string_view modelName, const std::vector<OutputColumn>& col
     }
   }
   if (threads.empty()) return oneAfterAnother(runners[0]);
-  bool written = true;
-  for (std::size_t k = 0; k < points.size() && written; ++k) {
+  for (std::size_t k = 0; k < points.size(); ++k) {
     std::unique_lock<std::mutex> lock(mutex);
     done.wait(lock, [&] { return outcomes[k].has_value(); });
     const Outcome o = std::move(*outcomes[k]);
     lock.unlock();
-    written = o.written;
-    if (written) record(points[k], o.result);
+    if (!o.writeError.empty()) {
+      std::cerr << o.writeError;
+      return 1;
+    }
+    record(points[k], o.result);
   }
-  stop = true;
-  for (std::thread& t : threads) t.join();
-  if (!written) return 1;
   return failures ? 2 : 0;
 }
 

@@ -35,12 +35,16 @@ bool CsvWriter::open(const std::string& path) {
 }
 
 bool CsvWriter::openResults(const std::string& directory, const std::string& file,
-                            const std::vector<std::string>& names) {
-  std::error_code error;
-  std::filesystem::create_directories(directory, error);
+                            const std::vector<std::string>& names, std::string* error) {
+  std::error_code ignored;
+  std::filesystem::create_directories(directory, ignored);
   const std::string path = (std::filesystem::path(directory) / file).string();
   if (!open(path)) {
-    std::cerr << "error: cannot write " << path << "\n";
+    const std::string message = "error: cannot write " + path + "\n";
+    if (error)
+      *error = message;
+    else
+      std::cerr << message;
     return false;
   }
   header(names);

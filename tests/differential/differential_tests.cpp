@@ -170,5 +170,29 @@ TEST(Parallel, OperatingPointsOnSeveralThreadsWriteTheSameFiles) {
   fs::remove_all(work);
 }
 
+// A time series that cannot be written (here a directory is in the way)
+// stops the run at its operating point, whatever the number of threads: the
+// error once, the summary rows before it kept, exit status 1.
+TEST(Parallel, AFileThatCannotBeWrittenStopsTheRunAtItsPoint) {
+  const fs::path work = fs::temp_directory_path() / "beltc-parallel-unwritable";
+  const std::string drive = testing::sourcePath("examples/reference.belt");
+  for (const std::string jobs : {"1", "3"}) {
+    fs::remove_all(work);
+    fs::create_directories(work / "Sweep-950rpm.csv");
+    const ProcessResult r = runProcess(
+        {beltcPath(), "sim", drive, "--out", work.string(), "--quiet", "--jobs", jobs}, true);
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    const std::string error = "error: cannot write " + (work / "Sweep-950rpm.csv").string() + "\n";
+    EXPECT_EQ(r.output.substr(r.output.size() - std::min(r.output.size(), error.size())), error)
+        << r.output;
+    EXPECT_EQ(r.output.find("cannot write"), r.output.rfind("cannot write")) << r.output;
+    const auto rows = testing::readCsv((work / "summary.csv").string());
+    ASSERT_EQ(rows.size(), 3u) << "--jobs " << jobs;  // the header, Idle and Sweep at 700 rpm
+    EXPECT_EQ(rows[1][0], "Idle");
+    EXPECT_EQ(rows[2][1], "700");
+  }
+  fs::remove_all(work);
+}
+
 }  // namespace
 }  // namespace beltc

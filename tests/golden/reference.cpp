@@ -307,6 +307,7 @@ class Drive {
     return "guard " + std::to_string(g);
   }
   void switchModes(const std::vector<int>& fired, double t, State& y) {
+    halt_.clear();  // says whether this switch ends the simulation
     for (const int g : fired) {
       if (g < kSpanCount) {
         modes_[g] = rt::otherSpanMode(modes_[g]);

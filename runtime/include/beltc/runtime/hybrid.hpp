@@ -8,7 +8,7 @@
 //   void switchModes(const std::vector<int>& firedGuards, double t, State& y);
 //   std::string guardName(int k) const;
 // A model without these members is simulated without events. A model may also have
-//   std::string haltReason() const;  // non-empty: the last switch ended the simulation
+//   std::string haltReason() const;  // non-empty: the last switch ends the simulation
 // for events past which the model does not hold (an arm's pulley touching another pulley):
 // after a switch that sets it, the simulation stops there with ok = false and the reason
 // as its message.

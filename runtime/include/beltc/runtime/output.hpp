@@ -31,9 +31,9 @@ class CsvWriter {
   // Opens (truncates) the file; false if it cannot be created.
   bool open(const std::string& path);
   // Opens DIRECTORY/FILE (creating the directory) and writes the header; if
-  // that fails, says so on stderr and returns false.
+  // that fails, returns false and says so on stderr, or in *error if given.
   bool openResults(const std::string& directory, const std::string& file,
-                   const std::vector<std::string>& header);
+                   const std::vector<std::string>& header, std::string* error = nullptr);
   bool isOpen() const { return file_ != nullptr; }
   void header(const std::vector<std::string>& names);
   void row(const double* values, std::size_t count);

@@ -12,7 +12,8 @@ namespace beltc::rt {
 
 enum class OptionsResult { Run, Help, Error };
 
-// Parses `--out DIR`, `--analysis NAME`, `--no-series`, `--quiet`, `--help`.
+// Parses `--out DIR`, `--analysis NAME`, `--no-series`, `--quiet`, `--jobs N`,
+// `--help`.
 OptionsResult parseRunOptions(int argc, const char* const* argv, RunOptions& options,
                               std::string& message);
 std::string usage(const std::string& program, const std::string& driveName);
