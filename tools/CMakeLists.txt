@@ -4,10 +4,18 @@ get_target_property(BELTC_SUNDIALS_INCLUDE SUNDIALS::cvode_shared INTERFACE_INCL
 set(BELTC_RUNTIME_INCLUDE ${PROJECT_SOURCE_DIR}/runtime/include)
 set(BELTC_RUNTIME_LIBRARY $<TARGET_FILE:beltc_runtime>)
 set(BELTC_LINK_LIBRARIES
-  "$<TARGET_FILE:SUNDIALS::cvode_shared>;$<TARGET_FILE:SUNDIALS::nvecserial_shared>;$<TARGET_FILE:SUNDIALS::sunlinsoldense_shared>;$<TARGET_FILE:SUNDIALS::sunmatrixdense_shared>;-pthread")
+  "$<TARGET_FILE:SUNDIALS::cvode_shared>;$<TARGET_FILE:SUNDIALS::nvecserial_shared>;$<TARGET_FILE:SUNDIALS::sunlinsoldense_shared>;$<TARGET_FILE:SUNDIALS::sunmatrixdense_shared>")
+# The runtime's threads: a library where the C library lacks them (empty on
+# glibc >= 2.34). Never -pthread: it defines _REENTRANT, and GCC then refuses
+# the precompiled header (which -Winvalid-pch below would report).
+if(CMAKE_THREAD_LIBS_INIT)
+  string(APPEND BELTC_LINK_LIBRARIES ";${CMAKE_THREAD_LIBS_INIT}")
+endif()
 # The flags of every generated program, and its precompiled runtime header,
 # built with exactly these flags (GCC uses a .gch only when they match).
-set(BELTC_PROGRAM_FLAGS -std=c++20 -O2 -DNDEBUG -Wall -Wextra -I${BELTC_RUNTIME_INCLUDE})
+# -Winvalid-pch: a precompiled header GCC cannot use is a warning (an error in
+# the tests, which add -Werror), not a silently slower build.
+set(BELTC_PROGRAM_FLAGS -std=c++20 -O2 -DNDEBUG -Wall -Wextra -Winvalid-pch -I${BELTC_RUNTIME_INCLUDE})
 foreach(dir ${BELTC_EIGEN_INCLUDE} ${BELTC_SUNDIALS_INCLUDE})
   if(NOT dir STREQUAL "/usr/include" AND NOT dir STREQUAL "/usr/local/include")
     list(APPEND BELTC_PROGRAM_FLAGS -isystem${dir})
