@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     command->add_flag("--quiet", options.quiet, "no progress lines");
     command
         ->add_option("-j,--jobs", options.jobs,
-                     "operating points simulated at once (default: one per hardware thread)")
+                     "operating points simulated at once (default: one per processor)")
         ->check(CLI::PositiveNumber);
   }
   options.outputDirectory.clear();

@@ -58,7 +58,8 @@ std::string usage(const std::string& program, const std::string& driveName) {
          "  --no-series      write the summary only\n"
          "  --quiet          no progress lines\n"
          "  --jobs N         operating points simulated at once (default: one per\n"
-         "                   hardware thread); the files are the same for any N\n";
+         "                   processor this process may use); the files are the same\n"
+         "                   for any N\n";
 }
 
 int runProgram(const std::string& driveName, const std::vector<AnalysisSpec>& analyses,
