@@ -5,6 +5,7 @@ add_library(beltc_runtime STATIC
   src/excitation.cpp
   src/linear.cpp
   src/output.cpp
+  src/parallel.cpp
   src/program.cpp
   src/rig.cpp
 )

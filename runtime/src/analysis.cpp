@@ -1,21 +1,11 @@
 #include "beltc/runtime/analysis.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <condition_variable>
 #include <cstdio>
 #include <exception>
-#include <functional>
 #include <iostream>
-#include <mutex>
-#include <optional>
-#include <stop_token>
-#include <system_error>
-#include <thread>
 
-#ifdef __linux__
-#include <sched.h>
-#endif
+#include "beltc/runtime/parallel.hpp"
 
 namespace beltc::rt {
 
@@ -58,22 +48,6 @@ Outcome simulatePoint(const OperatingPoint& p, const RunOptions& options,
   return o;
 }
 
-// The processors this process may run on (its affinity mask, which
-// containers and `taskset` narrow), else what the library reports.
-long processorCount() {
-#ifdef __linux__
-  cpu_set_t set;
-  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
-#endif
-  return std::max(1u, std::thread::hardware_concurrency());
-}
-
-int workerCount(int jobs, int maxWorkers, std::size_t points) {
-  const long wanted = jobs > 0 ? jobs : processorCount();
-  return static_cast<int>(
-      std::max(1L, std::min({wanted, static_cast<long>(maxWorkers), static_cast<long>(points)})));
-}
-
 }  // namespace
 
 int runAnalyses(std::string_view modelName, const std::vector<OutputColumn>& columns,
@@ -112,65 +86,28 @@ int runAnalyses(std::string_view modelName, const std::vector<OutputColumn>& col
     }
   };
 
-  // One point after another on this thread.
-  const auto oneAfterAnother = [&](const OperatingPointRunner& run) {
-    for (const OperatingPoint& p : points) {
-      const Outcome o = simulatePoint(p, options, seriesHeader, run);
-      if (!o.writeError.empty()) {
-        std::cerr << o.writeError;
-        return 1;
-      }
-      record(p, o.result);
-    }
-    return failures ? 2 : 0;
-  };
-  const int workers = workerCount(options.jobs, maxWorkers, points.size());
-  if (workers == 1) return oneAfterAnother(makeRunner());
-
-  // Workers take the points in order; this thread writes each one's results
-  // as soon as it and every point before it are done. A point whose time
-  // series cannot be opened stops the others from taking new points.
+  // Each point on a worker with a model of its own; the results written here,
+  // in order. A time series that cannot be opened stops the run there.
+  const int workers = workerCount(options.jobs, points.size(), maxWorkers);
   std::vector<OperatingPointRunner> runners;
   for (int w = 0; w < workers; ++w) runners.push_back(makeRunner());
-  std::vector<std::optional<Outcome>> outcomes(points.size());
-  std::mutex mutex;
-  std::condition_variable done;
-  std::atomic<std::size_t> next{0};
-  const auto work = [&](const std::stop_token& stop, const OperatingPointRunner& run) {
-    for (std::size_t k; !stop.stop_requested() && (k = next++) < points.size();) {
-      Outcome o = simulatePoint(points[k], options, seriesHeader, run);
-      if (!o.writeError.empty()) next = points.size();
-      {
-        const std::lock_guard<std::mutex> lock(mutex);
-        outcomes[k] = std::move(o);
-      }
-      done.notify_one();
-    }
-  };
-  // Joined (after a stop request) when this function is left, however.
-  std::vector<std::jthread> threads;
-  threads.reserve(runners.size());
-  for (const OperatingPointRunner& run : runners) {
-    // A thread that cannot be started (resources exhausted) leaves the
-    // points to those that could.
-    try {
-      threads.emplace_back(work, std::cref(run));
-    } catch (const std::system_error&) {
-      break;
-    }
-  }
-  if (threads.empty()) return oneAfterAnother(runners[0]);
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    std::unique_lock<std::mutex> lock(mutex);
-    done.wait(lock, [&] { return outcomes[k].has_value(); });
-    const Outcome o = std::move(*outcomes[k]);
-    lock.unlock();
-    if (!o.writeError.empty()) {
-      std::cerr << o.writeError;
-      return 1;
-    }
-    record(points[k], o.result);
-  }
+  std::vector<Outcome> outcomes(points.size());
+  const bool written = runInOrder(
+      points.size(), workers,
+      [&](std::size_t k, int worker) {
+        outcomes[k] = simulatePoint(points[k], options, seriesHeader,
+                                    runners[static_cast<std::size_t>(worker)]);
+        return outcomes[k].writeError.empty();
+      },
+      [&](std::size_t k) {
+        if (!outcomes[k].writeError.empty()) {
+          std::cerr << outcomes[k].writeError;
+          return false;
+        }
+        record(points[k], outcomes[k].result);
+        return true;
+      });
+  if (!written) return 1;
   return failures ? 2 : 0;
 }
 

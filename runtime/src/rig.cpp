@@ -1,10 +1,15 @@
 #include "beltc/runtime/rig.hpp"
 
 #include <cmath>
+#include <exception>
 #include <iostream>
+#include <limits>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "beltc/runtime/format.hpp"
+#include "beltc/runtime/parallel.hpp"
 
 namespace beltc::rt {
 
@@ -158,45 +163,77 @@ int runRigs(const std::vector<RigSpec>& rigs, const RunOptions& options) {
           {"rig", "tensioner", "amplitude [mm]", "frequency [Hz]", "status", "force.min [N]",
            "force.max [N]", "loop_work [J]", "strut_force.max [N]"}))
     return 1;
-  int failures = 0;
+  struct Condition {
+    const RigSpec* rig;
+    double amplitude, frequency;
+    std::string label;       // "2mm-10Hz"
+    std::string writeError;  // the loop file could not be opened: the run stops
+    RigResult result;
+  };
+  std::vector<Condition> conditions;
   for (const RigSpec& rig : rigs) {
     if (!options.onlyAnalysis.empty() && rig.name != options.onlyAnalysis) continue;
-    const std::string& t = rig.tensioner.name;
-    std::vector<std::string> header = {"time [s]", t + ".displacement [mm]", t + ".force [N]",
-                                       t + ".angle [deg]"};
-    if (rig.tensioner.hydraulic)
-      header.insert(header.end(), {t + ".strut_force [N]", t + ".hydraulic_force [N]"});
-    for (const double amplitude : rig.amplitudes) {
-      for (const double frequency : rig.frequencies) {
-        const std::string condition =
-            decimalLabel(amplitude * 1e3) + "mm-" + decimalLabel(frequency) + "Hz";
-        CsvWriter series;
-        if (options.writeSeries && !series.openResults(options.outputDirectory,
-                                                       rig.name + "-" + condition + ".csv", header))
-          return 1;
-        const RigResult r =
-            runCondition(rig, amplitude, frequency, options.writeSeries ? &series : nullptr);
-        std::vector<std::string> cells = {rig.name, t, decimalLabel(amplitude * 1e3),
-                                          decimalLabel(frequency),
-                                          r.ok ? std::string("ok") : "failed: " + r.message};
-        if (r.ok) {
-          cells.insert(cells.end(),
-                       {roundTrip(r.forceMin), roundTrip(r.forceMax), roundTrip(r.loopWork),
-                        rig.tensioner.hydraulic ? roundTrip(r.strutForceMax) : std::string()});
-        } else {
-          cells.insert(cells.end(), 4, std::string());
-          ++failures;
-          std::cerr << "error: rig " << rig.name << " at " << condition << ": " << r.message
-                    << "\n";
-        }
-        summary.rawRow(cells);
-        if (!options.quiet && r.ok)
-          std::cout << "rig " << rig.name << " at " << decimalLabel(amplitude * 1e3) << " mm, "
-                    << decimalLabel(frequency) << " Hz: force " << decimalLabel(r.forceMin)
-                    << " to " << decimalLabel(r.forceMax) << " N\n";
-      }
-    }
+    for (const double amplitude : rig.amplitudes)
+      for (const double frequency : rig.frequencies)
+        conditions.push_back({&rig, amplitude, frequency,
+                              decimalLabel(amplitude * 1e3) + "mm-" + decimalLabel(frequency) + "Hz",
+                              {}, {}});
   }
+  // Each condition is a run of its own (runCondition builds its model):
+  // they run on several threads, their rows and messages are written in order.
+  const auto run = [&](std::size_t k, int) {
+    Condition& c = conditions[k];
+    const RigSpec& rig = *c.rig;
+    try {
+      const std::string& t = rig.tensioner.name;
+      std::vector<std::string> header = {"time [s]", t + ".displacement [mm]", t + ".force [N]",
+                                         t + ".angle [deg]"};
+      if (rig.tensioner.hydraulic)
+        header.insert(header.end(), {t + ".strut_force [N]", t + ".hydraulic_force [N]"});
+      CsvWriter series;
+      if (options.writeSeries &&
+          !series.openResults(options.outputDirectory, rig.name + "-" + c.label + ".csv", header,
+                              &c.writeError))
+        return false;
+      c.result = runCondition(rig, c.amplitude, c.frequency, options.writeSeries ? &series : nullptr);
+    } catch (const std::exception& e) {
+      c.result = {};
+      c.result.ok = false;
+      c.result.message = std::string("internal error: ") + e.what();
+    }
+    return true;
+  };
+  int failures = 0;
+  const auto commit = [&](std::size_t k) {
+    const Condition& c = conditions[k];
+    if (!c.writeError.empty()) {
+      std::cerr << c.writeError;
+      return false;
+    }
+    const RigSpec& rig = *c.rig;
+    const RigResult& r = c.result;
+    std::vector<std::string> cells = {rig.name, rig.tensioner.name, decimalLabel(c.amplitude * 1e3),
+                                      decimalLabel(c.frequency),
+                                      r.ok ? std::string("ok") : "failed: " + r.message};
+    if (r.ok) {
+      cells.insert(cells.end(),
+                   {roundTrip(r.forceMin), roundTrip(r.forceMax), roundTrip(r.loopWork),
+                    rig.tensioner.hydraulic ? roundTrip(r.strutForceMax) : std::string()});
+    } else {
+      cells.insert(cells.end(), 4, std::string());
+      ++failures;
+      std::cerr << "error: rig " << rig.name << " at " << c.label << ": " << r.message << "\n";
+    }
+    summary.rawRow(cells);
+    if (!options.quiet && r.ok)
+      std::cout << "rig " << rig.name << " at " << decimalLabel(c.amplitude * 1e3) << " mm, "
+                << decimalLabel(c.frequency) << " Hz: force " << decimalLabel(r.forceMin) << " to "
+                << decimalLabel(r.forceMax) << " N\n";
+    return true;
+  };
+  const int workers =
+      workerCount(options.jobs, conditions.size(), std::numeric_limits<int>::max());
+  if (!runInOrder(conditions.size(), workers, run, commit)) return 1;
   return failures ? 2 : 0;
 }
 

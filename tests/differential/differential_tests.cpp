@@ -113,13 +113,15 @@ std::map<std::string, std::string> filesIn(const fs::path& directory) {
 // equilibrium: simulated on several threads (--jobs) they give the same files
 // byte for byte, and the same messages in the same order, as one after
 // another. The reference drive has six operating points; the drive with an
-// arm beyond its stop fails at both of its points (messages on stderr).
+// arm beyond its stop fails at both of its points (messages on stderr); the
+// hydraulic rig runs its test conditions on the threads in the same way.
 TEST(Parallel, OperatingPointsOnSeveralThreadsWriteTheSameFiles) {
   const fs::path work = fs::temp_directory_path() / "beltc-parallel";
   fs::remove_all(work);
   fs::create_directories(work);
   setenv("BELTC_CACHE_DIR", (work / "cache").c_str(), 1);
-  for (const char* file : {"examples/reference.belt", "tests/differential/drives/arm-beyond-stop.belt"}) {
+  for (const char* file : {"examples/reference.belt", "tests/differential/drives/arm-beyond-stop.belt",
+                           "examples/rig-hydraulic.belt"}) {
     const std::string drive = testing::sourcePath(file);
     const std::string program = (work / "program").string();
     const ProcessResult build = runProcess({beltcPath(), "build", drive, "-o", program}, true);
@@ -162,6 +164,9 @@ TEST(Parallel, OperatingPointsOnSeveralThreadsWriteTheSameFiles) {
       const std::size_t first = messages.find("at 700 rpm");
       EXPECT_NE(first, std::string::npos) << messages;
       EXPECT_NE(messages.find("at 900 rpm", first), std::string::npos) << messages;
+    } else if (std::string(file).find("rig-hydraulic") != std::string::npos) {
+      EXPECT_EQ(referenceStatus[true], 0);
+      EXPECT_GE(files, 3u);  // rigs.csv and a loop per condition
     } else {
       EXPECT_EQ(referenceStatus[true], 0);
       EXPECT_EQ(files, 7u);  // the summary and six time series

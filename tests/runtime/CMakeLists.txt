@@ -1,6 +1,6 @@
 # runtime tests
 beltc_add_gtest(integrator_tests
-  SOURCES integrator_tests.cpp hybrid_tests.cpp program_tests.cpp
+  SOURCES integrator_tests.cpp hybrid_tests.cpp program_tests.cpp parallel_tests.cpp
   LIBS beltc_runtime)
 
 # The allocation tests count heap allocations: operator new is replaced in the test, and on
