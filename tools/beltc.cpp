@@ -1,7 +1,22 @@
 // beltc: check, inspect, emit, build, run and simulate belt drives.
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <string>
 
 #include "tools/commands.hpp"
+
+namespace {
+// --jobs N: a whole number >= 1, said so plainly when it is not.
+const CLI::Validator positiveWholeNumber(
+    [](std::string& text) {
+      int value = 0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+      if (error != std::errc() || end != text.data() + text.size() || value < 1)
+        return "needs a positive whole number, not `" + text + "`";
+      return std::string();
+    },
+    "N");
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"beltc: belt-drive models compiled to C++ simulation programs"};
@@ -30,10 +45,16 @@ int main(int argc, char** argv) {
     command
         ->add_option("-j,--jobs", options.jobs,
                      "operating points simulated at once (default: one per processor)")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveWholeNumber);
   }
   options.outputDirectory.clear();
-  CLI11_PARSE(app, argc, argv);
+  // Errors on the command line exit with status 1, as the README says (CLI11's
+  // own codes would be 105-109); --help with 0.
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
   if (options.outputDirectory.empty())
     options.outputDirectory = beltc::defaultOutputDirectory(file);
 
