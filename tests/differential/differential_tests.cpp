@@ -199,5 +199,29 @@ TEST(Parallel, AFileThatCannotBeWrittenStopsTheRunAtItsPoint) {
   fs::remove_all(work);
 }
 
+// The README: exit status 1 for errors on the command line, of beltc and of a
+// generated program alike, with a message that says what is wrong.
+TEST(CommandLine, ErrorsExitWithStatusOne) {
+  const std::string drive = testing::sourcePath("examples/two-pulley.belt");
+  const fs::path out = fs::temp_directory_path() / "beltc-command-line";
+  const std::vector<std::vector<std::string>> bad = {
+      {beltcPath(), "sim", drive, "--jobs", "0", "--out", out.string()},
+      {beltcPath(), "sim", drive, "--jobs", "two", "--out", out.string()},
+      {beltcPath(), "run", drive, "--bogus"},
+      {beltcPath(), "frob", drive},
+      {beltcPath()},
+  };
+  for (const auto& command : bad) {
+    const ProcessResult r = runProcess(command, true);
+    EXPECT_EQ(r.exitCode, 1) << command.back() << ": " << r.output;
+    EXPECT_FALSE(r.output.empty());
+  }
+  const ProcessResult jobs = runProcess(bad[0], true);
+  EXPECT_NE(jobs.output.find("--jobs: needs a positive whole number, not `0`"), std::string::npos)
+      << jobs.output;
+  EXPECT_EQ(runProcess({beltcPath(), "--help"}, true).exitCode, 0);
+  fs::remove_all(out);
+}
+
 }  // namespace
 }  // namespace beltc
