@@ -3,6 +3,7 @@
 // the generated programs give the same numbers).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -270,6 +271,35 @@ TEST(Physics, DampingDissipatesWhatTheEnergyLoses) {
   std::cout << "energy " << b.initial << " J, dissipated " << b.dissipated
             << " J, largest imbalance " << b.worst << " of the initial energy, " << b.result.events
             << " events\n";
+}
+
+// The summary's means are taken over the whole recording window, here one
+// engine cycle of 150 ms, though the output interval (0.07 ms) does not divide
+// it: over whole cycles the crank's speed deviation averages out, so its mean
+// speed is the operating point's 800 rpm. (Up to the last full interval the
+// mean was off by about 0.01 rpm; the trapezoidal rule on 0.07 ms samples of
+// the order-2 excitation errs by (omega dt)^2 / 12 ~ 1e-5 of its 26 rpm
+// amplitude on the last, shorter interval alone: below 1e-4 rpm.)
+TEST(Physics, MeansCoverWholeEngineCycles) {
+  std::string text = testing::readExample("two-pulley.belt");
+  text.replace(text.find("settle = 20 cycles"), 18, "settle = 2 cycles");
+  text.replace(text.find("record = 4 cycles"), 17, "record = 1 cycles");
+  text.replace(text.find("output every 0.1 ms"), 19, "output every 0.07 ms");
+  const ir::Model ir = compiledModel(text);
+  InterpretedModel model(ir);
+  rt::RunOptions options;
+  options.outputDirectory = testing::buildPath("tests/physics/whole-cycles");
+  options.quiet = true;
+  options.writeSeries = false;
+  ASSERT_EQ(rt::runAnalyses(model, runtimeAnalyses(ir), options), 0);
+  const auto rows = testing::readCsv(options.outputDirectory + "/summary.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  const auto at = std::find(rows[0].begin(), rows[0].end(), "Crank.speed.mean [rpm]");
+  ASSERT_NE(at, rows[0].end());
+  const double mean = std::stod(rows[1][static_cast<std::size_t>(at - rows[0].begin())]);
+  std::cout.precision(12);
+  std::cout << "mean crank speed over one cycle " << mean << " rpm\n";
+  EXPECT_NEAR(mean, 800, 1e-4);
 }
 
 }  // namespace

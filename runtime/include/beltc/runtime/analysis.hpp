@@ -131,6 +131,18 @@ OperatingPointResult runOperatingPoint(M& model, const AnalysisSpec& analysis, d
     }
     if (series) series->row(row.data(), row.size());
   };
+  // The statistics cover the recording window to its very end (a whole
+  // number of engine cycles when `record` is in cycles) also where the output
+  // interval does not divide it: the end state is added to them, not to the
+  // time series.
+  const auto closeWindow = [&](const auto& integrator) {
+    if (!result.simulation.ok || grid.count < 1) return;
+    const double lastSample = grid.first + static_cast<double>(grid.count - 1) * grid.interval;
+    if (!(end - lastSample > 1e-9 * grid.interval)) return;
+    model.outputs(end, integrator.currentState(), row.data() + 1);
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      result.statistics[i].add(end, row[i + 1] * columns[i].scale);
+  };
   Tolerances tolerances;
   tolerances.rtol = analysis.relativeTolerance;
   tolerances.atol = analysis.absoluteTolerance;
@@ -144,18 +156,21 @@ OperatingPointResult runOperatingPoint(M& model, const AnalysisSpec& analysis, d
       if constexpr (available.dormandPrince) {
         DormandPrince54<M> integrator(model, tolerances);
         result.simulation = simulate(integrator, model, 0.0, y, end, grid, observe);
+        closeWindow(integrator);
       }
       break;
     case IntegratorKind::BulirschStoer:
       if constexpr (available.bulirschStoer) {
         BulirschStoer<M> integrator(model, tolerances);
         result.simulation = simulate(integrator, model, 0.0, y, end, grid, observe);
+        closeWindow(integrator);
       }
       break;
     case IntegratorKind::Cvode:
       if constexpr (available.cvode) {
         Cvode<M> integrator(model, tolerances);
         result.simulation = simulate(integrator, model, 0.0, y, end, grid, observe);
+        closeWindow(integrator);
       }
       break;
   }
