@@ -491,9 +491,12 @@ class Checker {
     } else if (model_.rigOnly && !r.has("direction")) {
       r.missing("direction", "direction = 0 deg");
     }
-    rig.amplitudes = positiveList(r, "amplitude", dim::length(), "amplitude = [0.5, 1, 2] mm");
-    rig.frequencies =
-        positiveList(r, "frequency", dim::none() / dim::time(), "frequency = [2, 10] Hz");
+    rig.amplitudes = positiveList(
+        r, "amplitude", dim::length(), "amplitude = [0.5, 1, 2] mm",
+        [](double metres) { return 1e3 * metres; }, "mm");
+    rig.frequencies = positiveList(
+        r, "frequency", dim::none() / dim::time(), "frequency = [2, 10] Hz",
+        [](double hertz) { return hertz; }, "Hz");
     if (const auto settle = r.quantity("settle", dim::cycles(), Bound::NonNegative))
       rig.settlePeriods = *settle;
     if (const auto record = r.quantity("record", dim::cycles(), Bound::Positive))
@@ -531,8 +534,11 @@ class Checker {
   }
 
   // A quantity or a list of them, each positive.
+  // `label` names a value in the result files (to 0.001 of `unit`): two
+  // values with the same label are one listed twice.
   std::vector<double> positiveList(PropertyReader& r, std::string_view key, const Dimension& d,
-                                   std::string_view example) {
+                                   std::string_view example, double (*inUnit)(double),
+                                   std::string_view unit) {
     std::vector<double> values;
     const ast::Property* p = r.find(key);
     if (!p) {
@@ -546,10 +552,22 @@ class Checker {
         values.push_back(*v);
     } else if (const auto* list =
                    p->value ? std::get_if<ast::ListValue>(&p->value->kind) : nullptr) {
-      for (const ast::Quantity& item : list->items)
-        if (auto v = toSI(item, d, what, diagnostics_, &list->unit);
-            v && checkBound(*v, Bound::Positive, item, what, diagnostics_))
-          values.push_back(*v);
+      for (const ast::Quantity& item : list->items) {
+        const auto v = toSI(item, d, what, diagnostics_, &list->unit);
+        if (!v || !checkBound(*v, Bound::Positive, item, what, diagnostics_)) continue;
+        const std::string label = rt::decimalLabel(inUnit(*v));
+        if (std::any_of(values.begin(), values.end(),
+                        [&](double u) { return rt::decimalLabel(inUnit(u)) == label; })) {
+          diagnostics_.report(Code::DuplicateProperty, item.location,
+                              std::string(key) + " " + writtenAs(item) + " is listed twice" +
+                                  (std::find(values.begin(), values.end(), *v) == values.end()
+                                       ? " (to the 0.001 " + std::string(unit) +
+                                             " of the result files' names)"
+                                       : ""));
+          continue;
+        }
+        values.push_back(*v);
+      }
     } else {
       r.wrongKind(*p, describe(d) + " or a list of them");
     }

@@ -364,6 +364,15 @@ class Lowering {
       return;
     }
     t.strutLength = strut.length;
+    // dx/d(angle) = a sin(angle between strut and arm): without that lever
+    // the strut cannot turn the arm (and the sign test below would read noise).
+    if (std::abs(strut.lengthPerAngle) < 1e-3 * t.strutAttachment) {
+      diagnostics_.report(Code::InfeasibleArm, t.location,
+                          "the strut of tensioner `" + t.name +
+                              "` lies along its arm at the nominal angle: it has no lever to turn "
+                              "the arm; move the anchor off the arm's line");
+      return;
+    }
     // A strut pushing apart turns the arm with F dx/d(angle).
     if (t.strutPreload * strut.lengthPerAngle * t.intoBelt < 0)
       diagnostics_.report(Code::SpringPullsOut, t.springLocation,

@@ -63,7 +63,9 @@ CsvTable parseCsv(const SourceFile& source, int file) {
   CsvTable table;
   bool haveHeader = false;
   for (int line = 1; line <= source.lineCount(); ++line) {
-    const std::string_view text = source.lineText(line);
+    std::string_view text = source.lineText(line);
+    // A byte-order mark (spreadsheets write one) is not part of the first cell.
+    if (line == 1 && text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
     const std::string content = trim(text);
     if (content.empty() || content[0] == '#') continue;
     std::vector<Cell> cells = splitLine(text, file, line);

@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include "test_paths.hpp"
 #include "test_support.hpp"
@@ -145,6 +148,27 @@ namespace {
 // 0.03 sin p - 0.005 cos 2p (zero mean) over the nominal crank angle p. The
 // trapezoidal rule errs by a relative (k h)^2 / 12 on the k-th harmonic:
 // 0.03 * 0.0014 + 0.005 * 0.0057 = 7.2e-5 rad for h = 2 pi / 48.
+// A CSV file saved by a spreadsheet may begin with a UTF-8 byte-order mark:
+// it is not part of the first column's name, and the series reads the same.
+TEST(Checker, ByteOrderMarkInACsvFileIsIgnored) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "beltc-bom";
+  fs::create_directories(dir);
+  const std::string drives = testing::sourcePath("tests/differential/drives");
+  const std::string drive = testing::readFile(drives + "/speed-series.belt");
+  std::ofstream(dir / "speed-series.csv") << "\xEF\xBB\xBF" << testing::readFile(drives + "/speed-series.csv");
+  SourceManager sources, plainSources;
+  Diagnostics diagnostics(sources), plainDiagnostics(plainSources);
+  const auto withMark = compileDriveText("series.belt", drive, sources, diagnostics, dir.string());
+  const auto plain = compileDriveText("series.belt", drive, plainSources, plainDiagnostics, drives);
+  std::ostringstream messages;
+  diagnostics.print(messages);
+  ASSERT_TRUE(withMark) << messages.str();
+  ASSERT_TRUE(plain);
+  EXPECT_EQ(withMark->excitations[0].series.deviation, plain->excitations[0].series.deviation);
+  fs::remove_all(dir);
+}
+
 TEST(Checker, SpeedSeriesIsIntegratedToTheAngleDeviation) {
   SourceManager sources;
   Diagnostics diagnostics(sources);
