@@ -50,6 +50,7 @@ constexpr std::array kCatalogue = {
     CodeInfo{"E605", Error, "infeasible tensioner geometry"},
     CodeInfo{"W606", Warning, "spring pulls the pulley out of the belt"},
     CodeInfo{"W607", Warning, "arm pulley can touch another pulley within the stops"},
+    CodeInfo{"W608", Warning, "rig drives the arm past its stops"},
     CodeInfo{"E700", Error, "malformed CSV"},
     CodeInfo{"E701", Error, "CSV column missing"},
     CodeInfo{"E702", Error, "time series shorter than a cycle"},

@@ -62,6 +62,7 @@ enum class Code {
   InfeasibleArm,       // E605
   SpringPullsOut,      // W606
   ContactWithinStops,  // W607
+  RigPastStops,        // W608
   // time series
   CsvMalformed,         // E700
   CsvColumnMissing,     // E701

@@ -295,13 +295,9 @@ class Lowering {
   // Whether the stops let the arm bring its pulley into a fixed pulley: the
   // arm swept between them in steps of at most 0.1 deg, both stops included.
   void contactWithinStops(const ir::Tensioner& t, const ir::Pulley& own, const ir::Pulley& other) {
-    // The arm's position repeats after a turn.
-    const double range = std::min(t.stopMax - t.stopMin, 2 * kPi);
-    const int steps = std::max(1, static_cast<int>(std::ceil(range / (0.1 * kPi / 180))));
     double first = 0, last = 0;
     bool touches = false;
-    for (int k = 0; k <= steps; ++k) {
-      const double angle = k == steps ? t.stopMin + range : t.stopMin + range * k / steps;
+    for (const double angle : anglesWithinStops(t)) {
       const rt::ArmPosition arm = rt::armPosition(point(t.pivot), t.armLength, angle);
       if (std::hypot(other.center.x - arm.center.x, other.center.y - arm.center.y) >=
           own.radius + other.radius)
@@ -317,6 +313,42 @@ class Lowering {
                             degreesText(first) + " to " + degreesText(last) +
                             "); a run that gets there ends with the contact");
     diagnostics_.note(other.location, "`" + other.name + "` is declared here");
+  }
+
+  // The arm angles between a tensioner's stops, in steps of at most 0.1 deg,
+  // both stops included (one turn at most: the position repeats).
+  static std::vector<double> anglesWithinStops(const ir::Tensioner& t) {
+    const double range = std::min(t.stopMax - t.stopMin, 2 * kPi);
+    const int steps = std::max(1, static_cast<int>(std::ceil(range / (0.1 * kPi / 180))));
+    std::vector<double> angles;
+    for (int k = 0; k <= steps; ++k) angles.push_back(t.stopMin + range * k / steps);
+    return angles;
+  }
+
+  // Whether two arms' stops let their pulleys meet: both swept between their
+  // stops.
+  void armsMeetWithinStops(const ir::Tensioner& t, const ir::Pulley& own, const ir::Tensioner& u,
+                           const ir::Pulley& other) {
+    const std::vector<double> mine = anglesWithinStops(t), theirs = anglesWithinStops(u);
+    std::vector<rt::Point> centres;
+    for (const double b : theirs)
+      centres.push_back(rt::armPosition(point(u.pivot), u.armLength, b).center);
+    for (const double a : mine) {
+      const rt::Point c = rt::armPosition(point(t.pivot), t.armLength, a).center;
+      for (std::size_t k = 0; k < centres.size(); ++k) {
+        if (std::hypot(centres[k].x - c.x, centres[k].y - c.y) >= own.radius + other.radius)
+          continue;
+        diagnostics_.report(Code::ContactWithinStops, t.stopsLocation,
+                            "within their stops, the arms of tensioners `" + t.name + "` and `" +
+                                u.name + "` can bring pulleys `" + own.name + "` and `" +
+                                other.name + "` into each other (for one, with `" + t.name +
+                                "` at " + degreesText(a) + " and `" + u.name + "` at " +
+                                degreesText(theirs[k]) +
+                                "); a run that gets there ends with the contact");
+        diagnostics_.note(u.stopsLocation, "the stops of `" + u.name + "`");
+        return;
+      }
+    }
   }
 
   // The pulleys each arm's pulley could touch (ir::Tensioner::contacts).
@@ -338,7 +370,10 @@ class Lowering {
         } else if (static_cast<std::size_t>(other.tensioner) > j) {
           const ir::Tensioner& u = m_.tensioners[static_cast<std::size_t>(other.tensioner)];
           const double d = std::hypot(u.pivot.x - t.pivot.x, u.pivot.y - t.pivot.y);
-          if (d < t.armLength + u.armLength + reach) t.contacts.push_back(static_cast<int>(i));
+          if (d < t.armLength + u.armLength + reach) {
+            t.contacts.push_back(static_cast<int>(i));
+            if (t.hasStops && u.hasStops) armsMeetWithinStops(t, own, u, other);
+          }
         }
       }
     }
@@ -405,7 +440,28 @@ class Lowering {
                               "` cannot reach that far");
       return false;
     }
+    if (t.hasStops) rigWithinStops(rig, t);
     return true;
+  }
+
+  // A rig that pushes the arm onto its stops measures the stops, not the
+  // tensioner: the arm's angle at +-A (rigMotion at a quarter and three
+  // quarters of a period) against the stops.
+  void rigWithinStops(const ir::Rig& rig, const ir::Tensioner& t) {
+    const rt::TensionerParameters parameters = runtimeTensioner(t);
+    for (const double a : rig.amplitudes) {
+      for (const double phase : {0.5 * kPi, 1.5 * kPi}) {
+        const double angle = rt::rigMotion(parameters, rig.direction, a, 1.0, phase).angle;
+        if (angle >= t.stopMin && angle <= t.stopMax) continue;
+        diagnostics_.report(Code::RigPastStops, rig.location,
+                            "at " + millimetres(a) + " rig `" + rig.name + "` drives the arm of "
+                                "tensioner `" + t.name + "` past its " +
+                                (angle < t.stopMin ? "lower" : "upper") + " stop (to " +
+                                degreesText(angle) + "): the forces it records include the stop's");
+        diagnostics_.note(t.stopsLocation, "the stops");
+        return;
+      }
+    }
   }
 
   // In a drive the axis defaults to the direction the pulley moves when it is
