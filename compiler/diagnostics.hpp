@@ -63,6 +63,7 @@ enum class Code {
   SpringPullsOut,      // W606
   ContactWithinStops,  // W607
   RigPastStops,        // W608
+  SpanThroughPulleyWithinStops,  // W609
   // time series
   CsvMalformed,         // E700
   CsvColumnMissing,     // E701

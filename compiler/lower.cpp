@@ -351,10 +351,50 @@ class Lowering {
     }
   }
 
+  // Whether the stops let the arm move one of its pulley's spans through a
+  // third pulley (the belt would then touch a pulley it is not routed over):
+  // the span's straight part at each arm angle between the stops, the other
+  // pulleys at their nominal centres.
+  void spansWithinStops(const ir::Tensioner& t) {
+    for (const ir::Span& s : m_.spans) {
+      if (s.from != t.pulley && s.to != t.pulley) continue;
+      const ir::Pulley& a = m_.pulleys[static_cast<std::size_t>(s.from)];
+      const ir::Pulley& b = m_.pulleys[static_cast<std::size_t>(s.to)];
+      const double rhoA = sense(a, m_.loopSense) * a.radius;
+      const double rhoB = sense(b, m_.loopSense) * b.radius;
+      int through = -1;
+      double first = 0, last = 0;
+      for (const double angle : anglesWithinStops(t)) {
+        const rt::Point arm = rt::armPosition(point(t.pivot), t.armLength, angle).center;
+        const rt::Point ca = s.from == t.pulley ? arm : point(a.center);
+        const rt::Point cb = s.to == t.pulley ? arm : point(b.center);
+        const rt::Tangent<double> tangent = rt::commonTangent(cb.x - ca.x, cb.y - ca.y, rhoA, rhoB);
+        if (!tangent.exists) continue;  // the pulleys overlap: W607's case
+        double distance = 0;
+        const int j = pulleyOnSpan({rt::tangentPoint(ca, rhoA, tangent.direction),
+                                    rt::tangentPoint(cb, rhoB, tangent.direction)},
+                                   s.from, s.to, distance);
+        if (j < 0 || (through >= 0 && j != through)) continue;
+        if (through < 0) first = angle;
+        through = j;
+        last = angle;
+      }
+      if (through < 0) continue;
+      const ir::Pulley& other = m_.pulleys[static_cast<std::size_t>(through)];
+      diagnostics_.report(Code::SpanThroughPulleyWithinStops, t.stopsLocation,
+                          "within its stops, the arm of tensioner `" + t.name + "` moves the span `" +
+                              s.name + "` through pulley `" + other.name + "` (arm angles " +
+                              degreesText(first) + " to " + degreesText(last) +
+                              "); the belt would touch a pulley it is not routed over");
+      diagnostics_.note(other.location, "`" + other.name + "` is declared here");
+    }
+  }
+
   // The pulleys each arm's pulley could touch (ir::Tensioner::contacts).
   void findContacts() {
     for (std::size_t j = 0; j < m_.tensioners.size(); ++j) {
       ir::Tensioner& t = m_.tensioners[j];
+      if (t.hasStops) spansWithinStops(t);
       const ir::Pulley& own = m_.pulleys[static_cast<std::size_t>(t.pulley)];
       for (std::size_t i = 0; i < m_.pulleys.size(); ++i) {
         const ir::Pulley& other = m_.pulleys[i];
