@@ -292,27 +292,43 @@ class Lowering {
     findContacts();
   }
 
+  // The arm angles, between the stops, at which something happens.
+  struct AngleRange {
+    bool empty = true;
+    double first = 0, last = 0;
+    void add(double angle) {
+      if (empty) first = angle;
+      empty = false;
+      last = angle;
+    }
+  };
+
+  // A warning at the tensioner's stops about what happens within them, for
+  // arm angles `range`, with a note at the pulley concerned.
+  void warnWithinStops(Code code, const ir::Tensioner& t, const std::string& what,
+                       const AngleRange& range, const std::string& consequence,
+                       const ir::Pulley& other) {
+    diagnostics_.report(code, t.stopsLocation,
+                        "within its stops, the arm of tensioner `" + t.name + "` " + what +
+                            " (arm angles " + degreesText(range.first) + " to " +
+                            degreesText(range.last) + "); " + consequence);
+    diagnostics_.note(other.location, "`" + other.name + "` is declared here");
+  }
+
   // Whether the stops let the arm bring its pulley into a fixed pulley: the
   // arm swept between them in steps of at most 0.1 deg, both stops included.
   void contactWithinStops(const ir::Tensioner& t, const ir::Pulley& own, const ir::Pulley& other) {
-    double first = 0, last = 0;
-    bool touches = false;
+    AngleRange touching;
     for (const double angle : anglesWithinStops(t)) {
       const rt::ArmPosition arm = rt::armPosition(point(t.pivot), t.armLength, angle);
-      if (std::hypot(other.center.x - arm.center.x, other.center.y - arm.center.y) >=
+      if (std::hypot(other.center.x - arm.center.x, other.center.y - arm.center.y) <
           own.radius + other.radius)
-        continue;
-      if (!touches) first = angle;
-      touches = true;
-      last = angle;
+        touching.add(angle);
     }
-    if (!touches) return;
-    diagnostics_.report(Code::ContactWithinStops, t.stopsLocation,
-                        "within its stops, the arm of tensioner `" + t.name + "` can bring pulley `" +
-                            own.name + "` into pulley `" + other.name + "` (arm angles " +
-                            degreesText(first) + " to " + degreesText(last) +
-                            "); a run that gets there ends with the contact");
-    diagnostics_.note(other.location, "`" + other.name + "` is declared here");
+    if (!touching.empty)
+      warnWithinStops(Code::ContactWithinStops, t,
+                      "can bring pulley `" + own.name + "` into pulley `" + other.name + "`",
+                      touching, "a run that gets there ends with the contact", other);
   }
 
   // The arm angles between a tensioner's stops, in steps of at most 0.1 deg,
@@ -363,7 +379,7 @@ class Lowering {
       const double rhoA = sense(a, m_.loopSense) * a.radius;
       const double rhoB = sense(b, m_.loopSense) * b.radius;
       int through = -1;
-      double first = 0, last = 0;
+      AngleRange crossing;
       for (const double angle : anglesWithinStops(t)) {
         const rt::Point arm = rt::armPosition(point(t.pivot), t.armLength, angle).center;
         const rt::Point ca = s.from == t.pulley ? arm : point(a.center);
@@ -375,18 +391,15 @@ class Lowering {
                                     rt::tangentPoint(cb, rhoB, tangent.direction)},
                                    s.from, s.to, distance);
         if (j < 0 || (through >= 0 && j != through)) continue;
-        if (through < 0) first = angle;
         through = j;
-        last = angle;
+        crossing.add(angle);
       }
-      if (through < 0) continue;
-      const ir::Pulley& other = m_.pulleys[static_cast<std::size_t>(through)];
-      diagnostics_.report(Code::SpanThroughPulleyWithinStops, t.stopsLocation,
-                          "within its stops, the arm of tensioner `" + t.name + "` moves the span `" +
-                              s.name + "` through pulley `" + other.name + "` (arm angles " +
-                              degreesText(first) + " to " + degreesText(last) +
-                              "); the belt would touch a pulley it is not routed over");
-      diagnostics_.note(other.location, "`" + other.name + "` is declared here");
+      if (through >= 0)
+        warnWithinStops(Code::SpanThroughPulleyWithinStops, t,
+                        "moves the span `" + s.name + "` through pulley `" +
+                            m_.pulleys[static_cast<std::size_t>(through)].name + "`",
+                        crossing, "the belt would touch a pulley it is not routed over",
+                        m_.pulleys[static_cast<std::size_t>(through)]);
     }
   }
 
