@@ -493,10 +493,10 @@ class Checker {
     }
     rig.amplitudes = positiveList(
         r, "amplitude", dim::length(), "amplitude = [0.5, 1, 2] mm",
-        [](double metres) { return 1e3 * metres; }, "mm");
+        [](double metres) { return rt::decimalLabel(1e3 * metres); }, "mm");
     rig.frequencies = positiveList(
         r, "frequency", dim::none() / dim::time(), "frequency = [2, 10] Hz",
-        [](double hertz) { return hertz; }, "Hz");
+        [](double hertz) { return rt::decimalLabel(hertz); }, "Hz");
     if (const auto settle = r.quantity("settle", dim::cycles(), Bound::NonNegative))
       rig.settlePeriods = *settle;
     if (const auto record = r.quantity("record", dim::cycles(), Bound::Positive))
@@ -533,11 +533,26 @@ class Checker {
     if (const auto atol = r.quantity("atol", dim::none(), Bound::Positive)) absolute = *atol;
   }
 
+  // Whether `v` names the same result file as one of `earlier` (`label`
+  // gives the name's text, to 0.001 of `unit`); if so, says so at `item`.
+  bool listedTwice(const std::vector<double>& earlier, double v, std::string (*label)(double),
+                   const ast::Quantity& item, std::string_view what, std::string_view unit) {
+    const std::string name = label(v);
+    if (std::none_of(earlier.begin(), earlier.end(), [&](double u) { return label(u) == name; }))
+      return false;
+    const bool exactly = std::find(earlier.begin(), earlier.end(), v) != earlier.end();
+    diagnostics_.report(Code::DuplicateProperty, item.location,
+                        std::string(what) + " " + writtenAs(item) + " is listed twice" +
+                            (exactly ? "" : " (to the 0.001 " + std::string(unit) +
+                                                " of the result files' names)"));
+    return true;
+  }
+
   // A quantity or a list of them, each positive.
   // `label` names a value in the result files (to 0.001 of `unit`): two
   // values with the same label are one listed twice.
   std::vector<double> positiveList(PropertyReader& r, std::string_view key, const Dimension& d,
-                                   std::string_view example, double (*inUnit)(double),
+                                   std::string_view example, std::string (*label)(double),
                                    std::string_view unit) {
     std::vector<double> values;
     const ast::Property* p = r.find(key);
@@ -555,18 +570,7 @@ class Checker {
       for (const ast::Quantity& item : list->items) {
         const auto v = toSI(item, d, what, diagnostics_, &list->unit);
         if (!v || !checkBound(*v, Bound::Positive, item, what, diagnostics_)) continue;
-        const std::string label = rt::decimalLabel(inUnit(*v));
-        if (std::any_of(values.begin(), values.end(),
-                        [&](double u) { return rt::decimalLabel(inUnit(u)) == label; })) {
-          diagnostics_.report(Code::DuplicateProperty, item.location,
-                              std::string(key) + " " + writtenAs(item) + " is listed twice" +
-                                  (std::find(values.begin(), values.end(), *v) == values.end()
-                                       ? " (to the 0.001 " + std::string(unit) +
-                                             " of the result files' names)"
-                                       : ""));
-          continue;
-        }
-        values.push_back(*v);
+        if (!listedTwice(values, *v, label, item, key, unit)) values.push_back(*v);
       }
     } else {
       r.wrongKind(*p, describe(d) + " or a list of them");
@@ -790,18 +794,7 @@ class Checker {
         }
         if (auto v = toSI(item, d, what, diagnostics_, &list->unit);
             v && checkBound(*v, Bound::Positive, item, what, diagnostics_)) {
-          // Equal to the 0.001 rpm of the result files' names (output.hpp).
-          if (std::any_of(result.begin(), result.end(), [&](double s) {
-                return rt::speedLabel(s) == rt::speedLabel(*v);
-              })) {
-            diagnostics_.report(Code::DuplicateProperty, item.location,
-                                "speed " + writtenAs(item) + " is listed twice" +
-                                    (std::find(result.begin(), result.end(), *v) == result.end()
-                                         ? " (to the 0.001 rpm of the result files' names)"
-                                         : ""));
-            continue;
-          }
-          result.push_back(*v);
+          if (!listedTwice(result, *v, rt::speedLabel, item, "speed", "rpm")) result.push_back(*v);
         }
       }
     } else if (const auto* range = std::get_if<ast::RangeValue>(&p.value->kind)) {
