@@ -271,17 +271,18 @@ std::string InterpretedModel::guardName(int k) const {
     const int local = k - t.firstGuard;
     const int contacts = static_cast<int>(t.contacts.size());
     if (local < 0 || local >= rt::armGuardCount(t.hydraulic, t.hasStops, contacts)) continue;
-    const int frictionGuards = t.hydraulic ? 1 : 2;
-    const int stopGuards = t.hasStops ? 2 : 0;
-    if (local >= frictionGuards + stopGuards)
-      return rt::contactGuardName(
-          pulleys_[static_cast<std::size_t>(t.pulley)].name,
-          pulleys_[static_cast<std::size_t>(t.contacts[static_cast<std::size_t>(
-                       local - frictionGuards - stopGuards)])]
-              .name);
-    if (local >= frictionGuards) return rt::stopGuardName(t.name, t.stop, local - frictionGuards);
-    return t.hydraulic ? rt::valveGuardName(t.name, t.valve)
-                       : rt::frictionGuardName(t.name, t.arm, local);
+    const rt::ArmGuard g = rt::armGuard(t.hydraulic, t.hasStops, local);
+    switch (g.kind) {
+      case rt::ArmGuardKind::Contact:
+        return rt::contactGuardName(
+            pulleys_[static_cast<std::size_t>(t.pulley)].name,
+            pulleys_[static_cast<std::size_t>(t.contacts[static_cast<std::size_t>(g.index)])].name);
+      case rt::ArmGuardKind::Stop:
+        return rt::stopGuardName(t.name, t.stop, g.index);
+      case rt::ArmGuardKind::FrictionOrValve:
+        return t.hydraulic ? rt::valveGuardName(t.name, t.valve)
+                           : rt::frictionGuardName(t.name, t.arm, g.index);
+    }
   }
   return "guard " + std::to_string(k);
 }
@@ -294,24 +295,23 @@ void InterpretedModel::switchModes(const std::vector<int>& fired, double t, Stat
       modes_[static_cast<std::size_t>(k)] = rt::otherSpanMode(modes_[static_cast<std::size_t>(k)]);
   }
   for (Tensioner& tn : tensioners_) {
-    const int frictionGuards = tn.hydraulic ? 1 : 2;
-    const int stopGuards = tn.hasStops ? 2 : 0;
     const int contacts = static_cast<int>(tn.contacts.size());
     for (const int k : fired) {
       const int local = k - tn.firstGuard;
       if (local < 0 || local >= rt::armGuardCount(tn.hydraulic, tn.hasStops, contacts)) continue;
-      if (local >= frictionGuards + stopGuards) {
-        const int other = tn.contacts[static_cast<std::size_t>(local - frictionGuards - stopGuards)];
+      const rt::ArmGuard g = rt::armGuard(tn.hydraulic, tn.hasStops, local);
+      if (g.kind == rt::ArmGuardKind::Contact) {
+        const int other = tn.contacts[static_cast<std::size_t>(g.index)];
         halt_ = rt::contactMessage(tn.name, pulleys_[static_cast<std::size_t>(tn.pulley)].name,
                                    pulleys_[static_cast<std::size_t>(other)].name,
                                    tn.nominalAngle + y[tn.coordinate], t);
-      } else if (local >= frictionGuards) {
-        tn.stop = rt::switchStop(tn.stop, local - frictionGuards);
+      } else if (g.kind == rt::ArmGuardKind::Stop) {
+        tn.stop = rt::switchStop(tn.stop, g.index);
       } else if (tn.hydraulic) {
         tn.valve = rt::switchValve(tn.valve);
         if (tn.valve == rt::ValveMode::Open) y[tn.internalState] = 0.0;
       } else if (tn.arm == rt::ArmMode::Stuck) {
-        tn.arm = local == 0 ? rt::ArmMode::SlidingIn : rt::ArmMode::SlidingOut;
+        tn.arm = g.index == 0 ? rt::ArmMode::SlidingIn : rt::ArmMode::SlidingOut;
       } else {
         // Sliding came to rest: from here the arm sticks or slides back.
         y[coordinates_ + tn.coordinate] = 0.0;

@@ -350,6 +350,20 @@ constexpr int armGuardCount(bool hydraulic, bool hasStops, int contacts) {
   return (hydraulic ? 1 : 2) + (hasStops ? 2 : 0) + contacts;
 }
 
+// Which of an arm's guards the one at `local` (0 .. armGuardCount - 1) is,
+// and its index among those of its kind.
+enum class ArmGuardKind { FrictionOrValve, Stop, Contact };
+struct ArmGuard {
+  ArmGuardKind kind;
+  int index;
+};
+constexpr ArmGuard armGuard(bool hydraulic, bool hasStops, int local) {
+  const int friction = hydraulic ? 1 : 2, stops = hasStops ? 2 : 0;
+  if (local < friction) return {ArmGuardKind::FrictionOrValve, local};
+  if (local < friction + stops) return {ArmGuardKind::Stop, local - friction};
+  return {ArmGuardKind::Contact, local - friction - stops};
+}
+
 // The model has no contact between pulleys: an arm's pulley that touches
 // another pulley ends the simulation (hybrid.hpp, haltReason). The guard is
 // the clearance in squared form, |c - c_o|^2 - (r + r_o)^2: no square root,
