@@ -1,7 +1,8 @@
 // beltc: check, inspect, emit, build, run and simulate belt drives.
 #include <CLI/CLI.hpp>
-#include <charconv>
 #include <string>
+
+#include "beltc/runtime/program.hpp"
 
 #include "tools/commands.hpp"
 
@@ -9,11 +10,9 @@ namespace {
 // --jobs N: a whole number >= 1, said so plainly when it is not.
 const CLI::Validator positiveWholeNumber(
     [](std::string& text) {
-      int value = 0;
-      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-      if (error != std::errc() || end != text.data() + text.size() || value < 1)
-        return "needs a positive whole number, not `" + text + "`";
-      return std::string();
+      int jobs = 0;
+      return beltc::rt::parseJobs(text, jobs) ? std::string()
+                                              : "needs a positive whole number, not `" + text + "`";
     },
     "N");
 }  // namespace

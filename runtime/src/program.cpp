@@ -31,19 +31,24 @@ OptionsResult parseRunOptions(int argc, const char* const* argv, RunOptions& opt
     } else if (arg == "--jobs" || arg == "-j") {
       std::string text;
       if (!value(text)) return OptionsResult::Error;
-      int jobs = 0;
-      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), jobs);
-      if (error != std::errc() || end != text.data() + text.size() || jobs < 1) {
+      if (!parseJobs(text, options.jobs)) {
         message = std::string(arg) + " needs a positive whole number, not `" + text + "`";
         return OptionsResult::Error;
       }
-      options.jobs = jobs;
     } else {
       message = "unknown option `" + std::string(arg) + "`";
       return OptionsResult::Error;
     }
   }
   return OptionsResult::Run;
+}
+
+bool parseJobs(std::string_view text, int& jobs) {
+  int value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || value < 1) return false;
+  jobs = value;
+  return true;
 }
 
 std::string usage(const std::string& program, const std::string& driveName) {

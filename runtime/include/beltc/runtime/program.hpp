@@ -4,6 +4,7 @@
 #include <functional>
 #include <iostream>
 #include <string>
+#include <string_view>
 
 #include "beltc/runtime/analysis.hpp"
 #include "beltc/runtime/rig.hpp"
@@ -17,6 +18,8 @@ enum class OptionsResult { Run, Help, Error };
 OptionsResult parseRunOptions(int argc, const char* const* argv, RunOptions& options,
                               std::string& message);
 std::string usage(const std::string& program, const std::string& driveName);
+// `--jobs N`: true if `text` is a whole number >= 1 (then in `jobs`).
+bool parseJobs(std::string_view text, int& jobs);
 
 // Checks `--analysis NAME` against the analyses and rigs, runs them, and says
 // where the results are.
