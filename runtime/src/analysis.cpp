@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <exception>
 #include <iostream>
 
 #include "beltc/runtime/parallel.hpp"
@@ -36,14 +35,10 @@ Outcome simulatePoint(const OperatingPoint& p, const RunOptions& options,
                             seriesHeader, &o.writeError))
       return o;
     o.result = run(*p.analysis, p.speed, options.writeSeries ? &series : nullptr);
-  } catch (const std::exception& e) {
-    o.result = {};
-    o.result.ok = false;
-    o.result.message = std::string("internal error: ") + e.what();
   } catch (...) {
     o.result = {};
     o.result.ok = false;
-    o.result.message = "internal error";
+    o.result.message = internalError();
   }
   return o;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <exception>
 #include <mutex>
 #include <stop_token>
 #include <system_error>
@@ -88,6 +89,16 @@ bool runInOrder(std::size_t count, int workers, const std::function<bool(std::si
     if (state == 2) return true;  // the task asked to stop: later ones are not committed
   }
   return true;
+}
+
+std::string internalError() {
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    return std::string("internal error: ") + e.what();
+  } catch (...) {
+    return "internal error";
+  }
 }
 
 }  // namespace beltc::rt

@@ -1,7 +1,6 @@
 #include "beltc/runtime/rig.hpp"
 
 #include <cmath>
-#include <exception>
 #include <iostream>
 #include <limits>
 #include <numbers>
@@ -196,10 +195,10 @@ int runRigs(const std::vector<RigSpec>& rigs, const RunOptions& options) {
                               &c.writeError))
         return false;
       c.result = runCondition(rig, c.amplitude, c.frequency, options.writeSeries ? &series : nullptr);
-    } catch (const std::exception& e) {
+    } catch (...) {
       c.result = {};
       c.result.ok = false;
-      c.result.message = std::string("internal error: ") + e.what();
+      c.result.message = internalError();
     }
     return true;
   };

@@ -31,7 +31,7 @@ struct RunOptions {
   std::string onlyAnalysis;  // empty: all
   bool quiet = false;
   // Operating points simulated at once, each by its own copy of the model
-  // (they are independent runs); 0: one per hardware thread. The files and
+  // (they are independent runs); 0: one per processor the process may use. The files and
   // messages are the same, in the same order, whatever the number.
   int jobs = 0;
 };

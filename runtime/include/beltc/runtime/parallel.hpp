@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <string>
 
 namespace beltc::rt {
 
@@ -24,5 +25,9 @@ int workerCount(int jobs, std::size_t tasks, int maxWorkers);
 // Tasks must not throw.
 bool runInOrder(std::size_t count, int workers, const std::function<bool(std::size_t, int)>& task,
                 const std::function<bool(std::size_t)>& commit);
+
+// Inside a catch block: "internal error: " and what the exception says, for
+// a task that must report its failure instead of throwing.
+std::string internalError();
 
 }  // namespace beltc::rt
