@@ -89,10 +89,23 @@ std::string Emitter::center(int pulley) const {
   return arm(m_.tensioners[static_cast<std::size_t>(p.tensioner)]) + ".position.center";
 }
 
-bool Emitter::anyContact() const {
+bool Emitter::anyHaltingGuard() const {
   for (const ir::Tensioner& t : m_.tensioners)
-    if (!t.contacts.empty()) return true;
+    if (!t.contacts.empty() || !t.clearances.empty()) return true;
   return false;
+}
+
+// The span's start (eq. 1) from its leaving centre and signed radius, its
+// direction and length: the current ones where an end moves, the nominal
+// ones between fixed centres.
+std::string Emitter::clearanceArguments(const ir::Tensioner::Clearance& c) const {
+  const ir::Span& s = m_.spans[static_cast<std::size_t>(c.span)];
+  const std::string id = spanId(s), partials = "k.partials[" + spanIndex(s) + "]";
+  return center(s.from) + ", kSignedRadius_" + pulley(s.from).name + ", " +
+         (moves(s) ? partials + ".unit, " + partials + ".length"
+                   : "rt::Point{kDirectionX_" + id + ", kDirectionY_" + id + "}, " +
+                         spanParameters(s) + ".length") +
+         ", " + center(c.pulley) + ", kRadius_" + pulley(c.pulley).name;
 }
 
 int Emitter::guardCount() const {
@@ -181,9 +194,13 @@ void Emitter::pulleyConstants() {
     if (p.tensioner >= 0) out_ << ", on the arm of " << armOf(p).name;
     out_ << "\nconstexpr double kRadius_" << p.name << " = " << literal(p.radius) << ";  // m\n";
     // Where a span moves, eqs (1)-(3) need the signed radius and the fixed centre.
+    // So do the clearance guards, at the pulley a guarded span leaves.
     bool nextToAMovingSpan = false;
     for (const ir::Span& s : m_.spans)
       if (moves(s) && (&pulley(s.from) == &p || &pulley(s.to) == &p)) nextToAMovingSpan = true;
+    for (const ir::Tensioner& t : m_.tensioners)
+      for (const ir::Tensioner::Clearance& c : t.clearances)
+        if (&pulley(m_.spans[static_cast<std::size_t>(c.span)].from) == &p) nextToAMovingSpan = true;
     if (nextToAMovingSpan)
       out_ << "constexpr double kSignedRadius_" << p.name << " = "
            << literal(p.rotationSense * p.radius) << ";  // m, sense of rotation times radius\n";
@@ -329,7 +346,7 @@ void Emitter::members(std::size_t harmonics, bool series) {
          << "  std::array<rt::StopMode, kArmCount> stopModes_{};    // arms with end stops\n"
          << "  std::array<rt::ValveMode, kArmCount> valveModes_{};  // hydraulic struts\n";
   out_ << "  bool static_ = false;\n";
-  if (anyContact())
+  if (anyHaltingGuard())
     out_ << "  std::string halt_;  // set by a contact guard: the simulation ends there\n";
   if (harmonics)
     out_ << "  std::array<rt::HarmonicCoefficients, " << harmonics << "> harmonics_{};\n";

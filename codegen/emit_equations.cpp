@@ -84,14 +84,23 @@ void Emitter::events() {
   if (!m_.tensioners.empty())
     out_ << "; arms stick and break loose,\n  // reach and leave their stops, check valves open "
             "and close";
-  if (anyContact()) out_ << ";\n  // a pulley on an arm touching another pulley ends the simulation";
+  bool contacts = false, clearances = false;
+  for (const ir::Tensioner& t : m_.tensioners) {
+    contacts = contacts || !t.contacts.empty();
+    clearances = clearances || !t.clearances.empty();
+  }
+  const std::string halting =
+      std::string(contacts ? "a pulley on an arm touching another pulley" : "") +
+      (contacts && clearances ? ",\n  // or " : "") +
+      (clearances ? "the belt touching a pulley it is not routed over" : "");
+  if (!halting.empty()) out_ << ";\n  // " << halting << " ends the simulation";
   out_ << ".\n  int guardCount() const { return " << guardCount() << "; }\n";
   guardsFunction();
   guardNameFunction();
   switchModesFunction();
   resetModesFunction();
-  if (anyContact())
-    out_ << "  // Set when a pulley on an arm touches another pulley (hybrid.hpp).\n"
+  if (!halting.empty())
+    out_ << "  // Set when " << halting << " ends the simulation (hybrid.hpp).\n"
          << "  std::string haltReason() const { return halt_; }\n\n";
 }
 
@@ -119,6 +128,8 @@ void Emitter::guardsFunction() {
     for (const int o : t.contacts)
       out_ << "    g[" << g++ << "] = rt::contactGuard(" << a << ".position.center, " << center(o)
            << ", kRadius_" << pulley(t.pulley).name << " + kRadius_" << pulley(o).name << ");\n";
+    for (const ir::Tensioner::Clearance& c : t.clearances)
+      out_ << "    g[" << g++ << "] = rt::clearanceGuard(" << clearanceArguments(c) << ");\n";
   }
   out_ << "  }\n";
 }
@@ -146,6 +157,10 @@ void Emitter::guardNameFunction() {
       for (const int o : t.contacts)
         out_ << "      case " << g++ << ": return rt::contactGuardName("
              << quoted(pulley(t.pulley).name) << ", " << quoted(pulley(o).name) << ");\n";
+      for (const ir::Tensioner::Clearance& c : t.clearances)
+        out_ << "      case " << g++ << ": return rt::clearanceGuardName("
+             << quoted(m_.spans[static_cast<std::size_t>(c.span)].name) << ", "
+             << quoted(pulley(c.pulley).name) << ");\n";
     }
     out_ << "    }\n";
   }
@@ -156,9 +171,9 @@ void Emitter::switchModesFunction() {
   const bool anyMechanical = std::any_of(m_.tensioners.begin(), m_.tensioners.end(),
                                          [](const ir::Tensioner& t) { return !hydraulic(t); });
   out_ << "  void switchModes(const std::vector<int>& fired, double "
-       << (anyMechanical || anyContact() ? "t" : "")
+       << (anyMechanical || anyHaltingGuard() ? "t" : "")
        << ", State& " << (m_.tensioners.empty() ? "" : "y") << ") {\n";
-  if (anyContact()) out_ << "    halt_.clear();  // says whether this switch ends the simulation\n";
+  if (anyHaltingGuard()) out_ << "    halt_.clear();  // says whether this switch ends the simulation\n";
   out_ << "    for (const int g : fired) {\n"
        << "      if (g < kSpanCount) {\n"
        << "        modes_[g] = rt::otherSpanMode(modes_[g]);\n"
@@ -204,6 +219,15 @@ void Emitter::switchModesFunction() {
              << ", kNominalAngle_" << t.name << " + y[" << stateIndex(t.coordinate, false)
              << "], t);\n"
              << "          break;\n";
+      for (const ir::Tensioner::Clearance& c : t.clearances) {
+        const std::string& span = m_.spans[static_cast<std::size_t>(c.span)].name;
+        out_ << "        case " << g++ << ":  // " << span << " touches " << pulley(c.pulley).name
+             << ": the simulation ends\n"
+             << "          halt_ = rt::clearanceMessage(" << quoted(t.name) << ", " << quoted(span)
+             << ", " << quoted(pulley(c.pulley).name) << ", kNominalAngle_" << t.name << " + y["
+             << stateIndex(t.coordinate, false) << "], t);\n"
+             << "          break;\n";
+      }
     }
     out_ << "      }\n";
   }
@@ -226,7 +250,7 @@ void Emitter::switchModesFunction() {
 
 void Emitter::resetModesFunction() {
   out_ << "  void resetModes(double t, const State& y) {\n";
-  if (anyContact()) out_ << "    halt_.clear();\n";
+  if (anyHaltingGuard()) out_ << "    halt_.clear();\n";
   for (const ir::Tensioner& t : m_.tensioners)
     if (t.hasStops)
       out_ << "    stopModes_[" << armIndex(t) << "] = rt::stopModeOf(kStops_" << t.name

@@ -54,12 +54,16 @@ class Emitter {
   int firstGuard(const ir::Tensioner& t) const;
   static int guardCount(const ir::Tensioner& t) {
     return rt::armGuardCount(t.kind == ir::Tensioner::Kind::Hydraulic, t.hasStops,
-                             static_cast<int>(t.contacts.size()));
+                             static_cast<int>(t.contacts.size()),
+                             static_cast<int>(t.clearances.size()));
   }
   // The centre of a pulley as the kinematics have it (fixed or on an arm).
   std::string center(int pulley) const;
   int guardCount() const;
-  bool anyContact() const;
+  // Whether any guard ends the simulation (contacts and clearances).
+  bool anyHaltingGuard() const;
+  // The arguments of rt::clearanceGuard for a span and a pulley.
+  std::string clearanceArguments(const ir::Tensioner::Clearance& c) const;
 
   // --- structure (emit.cpp)
   void header();

@@ -103,6 +103,17 @@ struct Tensioner {
   // two arms can meet, listed by the first of the two tensioners): touching
   // one of them ends the simulation (a contact guard each).
   std::vector<int> contacts;
+  // A span and a pulley it is not routed over that the arm can bring
+  // together: a span with an end on the arm's pulley and a pulley it can pass
+  // through, or a span the arm's pulley can be pressed through (lower.cpp,
+  // findClearances). The belt touching the pulley ends the simulation (a
+  // clearance guard each).
+  struct Clearance {
+    int span = -1;
+    int pulley = -1;
+    bool operator==(const Clearance&) const = default;
+  };
+  std::vector<Clearance> clearances;
 };
 
 // A free span of the belt, from the pulley the belt leaves to the pulley it

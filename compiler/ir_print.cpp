@@ -110,6 +110,13 @@ std::string print(const Model& m) {
       out << ", can touch";
       for (const int i : t.contacts) out << " " << m.pulleys[static_cast<std::size_t>(i)].name;
     }
+    if (!t.clearances.empty()) {
+      out << ", can bring together";
+      for (std::size_t k = 0; k < t.clearances.size(); ++k)
+        out << (k == 0 ? " " : ", ")
+            << m.spans[static_cast<std::size_t>(t.clearances[k].span)].name << " and "
+            << m.pulleys[static_cast<std::size_t>(t.clearances[k].pulley)].name;
+    }
     if (t.hasStops)
       out << ", stops " << roundTrip(t.stopMin) << " .. " << roundTrip(t.stopMax) << " rad ("
           << roundTrip(t.stopStiffness) << " N*m/rad, " << roundTrip(t.stopDamping)
@@ -171,7 +178,8 @@ std::string print(const Model& m) {
   for (const Tensioner& t : m.tensioners)
     out << "; " << t.name << ": "
         << (t.kind == Tensioner::Kind::Hydraulic ? "check valve" : "stick-slip")
-        << (t.hasStops ? ", end stops" : "");
+        << (t.hasStops ? ", end stops" : "")
+        << (t.contacts.empty() && t.clearances.empty() ? "" : ", contacts that end the run");
   out << "\n";
   return out.str();
 }

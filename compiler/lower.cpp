@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -290,6 +291,7 @@ class Lowering {
       checkSpring(t);
     }
     findContacts();
+    findClearances();
   }
 
   // The arm angles, between the stops, at which something happens.
@@ -374,22 +376,14 @@ class Lowering {
   void spansWithinStops(const ir::Tensioner& t) {
     for (const ir::Span& s : m_.spans) {
       if (s.from != t.pulley && s.to != t.pulley) continue;
-      const ir::Pulley& a = m_.pulleys[static_cast<std::size_t>(s.from)];
-      const ir::Pulley& b = m_.pulleys[static_cast<std::size_t>(s.to)];
-      const double rhoA = sense(a, m_.loopSense) * a.radius;
-      const double rhoB = sense(b, m_.loopSense) * b.radius;
       int through = -1;
       AngleRange crossing;
       for (const double angle : anglesWithinStops(t)) {
         const rt::Point arm = rt::armPosition(point(t.pivot), t.armLength, angle).center;
-        const rt::Point ca = s.from == t.pulley ? arm : point(a.center);
-        const rt::Point cb = s.to == t.pulley ? arm : point(b.center);
-        const rt::Tangent<double> tangent = rt::commonTangent(cb.x - ca.x, cb.y - ca.y, rhoA, rhoB);
-        if (!tangent.exists) continue;  // the pulleys overlap: W607's case
+        std::pair<rt::Point, rt::Point> segment;
+        if (!spanSegment(s, t.pulley, arm, segment)) continue;  // the pulleys overlap: W607's case
         double distance = 0;
-        const int j = pulleyOnSpan({rt::tangentPoint(ca, rhoA, tangent.direction),
-                                    rt::tangentPoint(cb, rhoB, tangent.direction)},
-                                   s.from, s.to, distance);
+        const int j = pulleyOnSpan(segment, s.from, s.to, distance);
         if (j < 0 || (through >= 0 && j != through)) continue;
         through = j;
         crossing.add(angle);
@@ -398,8 +392,113 @@ class Lowering {
         warnWithinStops(Code::SpanThroughPulleyWithinStops, t,
                         "moves the span `" + s.name + "` through pulley `" +
                             m_.pulleys[static_cast<std::size_t>(through)].name + "`",
-                        crossing, "the belt would touch a pulley it is not routed over",
+                        crossing,
+                        "the belt would touch a pulley it is not routed over; a run that gets "
+                        "there ends with the contact",
                         m_.pulleys[static_cast<std::size_t>(through)]);
+    }
+  }
+
+  // The straight part of span s with pulley `moved` (on an arm) at `center`
+  // and the others at their nominal centres; false without a common tangent.
+  bool spanSegment(const ir::Span& s, int moved, rt::Point center,
+                   std::pair<rt::Point, rt::Point>& segment) const {
+    const ir::Pulley& a = m_.pulleys[static_cast<std::size_t>(s.from)];
+    const ir::Pulley& b = m_.pulleys[static_cast<std::size_t>(s.to)];
+    const double rhoA = sense(a, m_.loopSense) * a.radius;
+    const double rhoB = sense(b, m_.loopSense) * b.radius;
+    const rt::Point ca = s.from == moved ? center : point(a.center);
+    const rt::Point cb = s.to == moved ? center : point(b.center);
+    const rt::Tangent<double> tangent = rt::commonTangent(cb.x - ca.x, cb.y - ca.y, rhoA, rhoB);
+    if (!tangent.exists) return false;
+    segment = {rt::tangentPoint(ca, rhoA, tangent.direction),
+               rt::tangentPoint(cb, rhoB, tangent.direction)};
+    return true;
+  }
+
+  // The arm angles an arm can reach from its nominal angle, in steps of
+  // kSweepStep, before its pulley touches a fixed pulley (which ends a run):
+  // at most half a turn each way. The stops are not a limit here: the arm
+  // presses into them.
+  static constexpr double kSweepStep = 0.1 * kPi / 180;
+  std::vector<double> reachableAngles(const ir::Tensioner& t) const {
+    const ir::Pulley& own = m_.pulleys[static_cast<std::size_t>(t.pulley)];
+    const auto touches = [&](double angle) {
+      const rt::Point c = rt::armPosition(point(t.pivot), t.armLength, angle).center;
+      for (const ir::Pulley& other : m_.pulleys)
+        if (other.tensioner < 0 &&
+            std::hypot(other.center.x - c.x, other.center.y - c.y) < own.radius + other.radius)
+          return true;
+      return false;
+    };
+    std::vector<double> angles{t.nominalAngle};
+    const int steps = static_cast<int>(std::lround(kPi / kSweepStep));
+    for (const int way : {-1, 1})
+      for (int k = 1; k <= steps; ++k) {
+        const double angle = t.nominalAngle + way * k * kSweepStep;
+        if (touches(angle)) break;
+        angles.push_back(angle);
+      }
+    return angles;
+  }
+
+  // The least clearance (distance less the pulley's radius) of each span and
+  // pulley, indexed span * pulleys + pulley, over the angles arm t can reach,
+  // the others at their nominal centres: the spans with an end on the arm's
+  // pulley against the fixed pulleys, the other spans against the arm's
+  // pulley; infinity for the pairs not swept.
+  std::vector<double> sweptClearances(const ir::Tensioner& t) const {
+    const std::size_t pulleys = m_.pulleys.size();
+    std::vector<double> nearest(m_.spans.size() * pulleys, std::numeric_limits<double>::infinity());
+    for (const double angle : reachableAngles(t)) {
+      const rt::Point c = rt::armPosition(point(t.pivot), t.armLength, angle).center;
+      for (std::size_t k = 0; k < m_.spans.size(); ++k) {
+        const ir::Span& s = m_.spans[k];
+        const bool moving = s.from == t.pulley || s.to == t.pulley;
+        std::pair<rt::Point, rt::Point> segment;
+        if (!spanSegment(s, t.pulley, c, segment)) continue;
+        for (std::size_t i = 0; i < pulleys; ++i) {
+          const ir::Pulley& o = m_.pulleys[i];
+          if (static_cast<int>(i) == s.from || static_cast<int>(i) == s.to) continue;
+          if (moving ? o.tensioner >= 0 : static_cast<int>(i) != t.pulley) continue;
+          const double d =
+              rt::distanceToSegment(moving ? point(o.center) : c, segment.first, segment.second);
+          nearest[k * pulleys + i] = std::min(nearest[k * pulleys + i], d - o.radius);
+        }
+      }
+    }
+    return nearest;
+  }
+
+  // The spans and pulleys off their route that each arm can bring together
+  // (ir::Tensioner::clearances): those that come within the pulley's radius
+  // in the sweep, or within the margin: between two samples no point of a
+  // span moves more than about (L + r) times the step. Where two arms are
+  // involved, the pair is guarded without a sweep (by the first tensioner).
+  void findClearances() {
+    const auto armOf = [&](int pulley) {
+      return m_.pulleys[static_cast<std::size_t>(pulley)].tensioner;
+    };
+    for (std::size_t j = 0; j < m_.tensioners.size(); ++j) {
+      ir::Tensioner& t = m_.tensioners[j];
+      const double margin =
+          2 * (t.armLength + m_.pulleys[static_cast<std::size_t>(t.pulley)].radius) * kSweepStep;
+      const std::vector<double> nearest = sweptClearances(t);
+      for (std::size_t k = 0; k < m_.spans.size(); ++k) {
+        const ir::Span& s = m_.spans[k];
+        for (std::size_t i = 0; i < m_.pulleys.size(); ++i) {
+          if (static_cast<int>(i) == s.from || static_cast<int>(i) == s.to) continue;
+          int first = static_cast<int>(m_.tensioners.size()), involved = 0;  // arms in the pair
+          for (const int a : {armOf(s.from), armOf(s.to), m_.pulleys[i].tensioner}) {
+            if (a < 0) continue;
+            ++involved;
+            first = std::min(first, a);
+          }
+          if (first != static_cast<int>(j)) continue;
+          if (involved > 1 || nearest[k * m_.pulleys.size() + i] < margin)
+            t.clearances.push_back({static_cast<int>(k), static_cast<int>(i)});
+        }
+      }
     }
   }
 

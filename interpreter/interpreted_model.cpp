@@ -82,7 +82,8 @@ InterpretedModel::InterpretedModel(const ir::Model& model)
     a.pulley = t.pulley;
     a.firstGuard = guardCount_;
     a.contacts = t.contacts;
-    guardCount_ += rt::armGuardCount(a.hydraulic, a.hasStops, static_cast<int>(a.contacts.size()));
+    a.clearances = t.clearances;
+    guardCount_ += a.guardCount();
     tensioners_.push_back(std::move(a));
   }
   const int e = ir_.pulleys[static_cast<std::size_t>(crank_)].excitation;
@@ -260,6 +261,15 @@ void InterpretedModel::guards(double t, const State& y, double* g) const {
       *h++ = rt::contactGuard(e.center[static_cast<std::size_t>(tn.pulley)],
                               e.center[static_cast<std::size_t>(o)],
                               own.radius + pulleys_[static_cast<std::size_t>(o)].radius);
+    for (const ir::Tensioner::Clearance& c : tn.clearances) {
+      const std::size_t k = static_cast<std::size_t>(c.span);
+      const std::size_t from = static_cast<std::size_t>(spans_[k].from);
+      const std::size_t other = static_cast<std::size_t>(c.pulley);
+      *h++ = rt::clearanceGuard(
+          e.center[from], pulleys_[from].signedRadius, unit(e, k),
+          spans_[k].moves ? e.partials[k].length : spans_[k].parameters.length, e.center[other],
+          pulleys_[other].radius);
+    }
   }
 }
 
@@ -269,10 +279,14 @@ std::string InterpretedModel::guardName(int k) const {
                              modes_[static_cast<std::size_t>(k)]);
   for (const Tensioner& t : tensioners_) {
     const int local = k - t.firstGuard;
-    const int contacts = static_cast<int>(t.contacts.size());
-    if (local < 0 || local >= rt::armGuardCount(t.hydraulic, t.hasStops, contacts)) continue;
-    const rt::ArmGuard g = rt::armGuard(t.hydraulic, t.hasStops, local);
+    if (local < 0 || local >= t.guardCount()) continue;
+    const rt::ArmGuard g = t.guard(local);
     switch (g.kind) {
+      case rt::ArmGuardKind::Clearance: {
+        const ir::Tensioner::Clearance& c = t.clearances[static_cast<std::size_t>(g.index)];
+        return rt::clearanceGuardName(spans_[static_cast<std::size_t>(c.span)].name,
+                                      pulleys_[static_cast<std::size_t>(c.pulley)].name);
+      }
       case rt::ArmGuardKind::Contact:
         return rt::contactGuardName(
             pulleys_[static_cast<std::size_t>(t.pulley)].name,
@@ -295,12 +309,16 @@ void InterpretedModel::switchModes(const std::vector<int>& fired, double t, Stat
       modes_[static_cast<std::size_t>(k)] = rt::otherSpanMode(modes_[static_cast<std::size_t>(k)]);
   }
   for (Tensioner& tn : tensioners_) {
-    const int contacts = static_cast<int>(tn.contacts.size());
     for (const int k : fired) {
       const int local = k - tn.firstGuard;
-      if (local < 0 || local >= rt::armGuardCount(tn.hydraulic, tn.hasStops, contacts)) continue;
-      const rt::ArmGuard g = rt::armGuard(tn.hydraulic, tn.hasStops, local);
-      if (g.kind == rt::ArmGuardKind::Contact) {
+      if (local < 0 || local >= tn.guardCount()) continue;
+      const rt::ArmGuard g = tn.guard(local);
+      if (g.kind == rt::ArmGuardKind::Clearance) {
+        const ir::Tensioner::Clearance& c = tn.clearances[static_cast<std::size_t>(g.index)];
+        halt_ = rt::clearanceMessage(tn.name, spans_[static_cast<std::size_t>(c.span)].name,
+                                     pulleys_[static_cast<std::size_t>(c.pulley)].name,
+                                     tn.nominalAngle + y[tn.coordinate], t);
+      } else if (g.kind == rt::ArmGuardKind::Contact) {
         const int other = tn.contacts[static_cast<std::size_t>(g.index)];
         halt_ = rt::contactMessage(tn.name, pulleys_[static_cast<std::size_t>(tn.pulley)].name,
                                    pulleys_[static_cast<std::size_t>(other)].name,

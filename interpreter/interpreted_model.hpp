@@ -81,8 +81,16 @@ class InterpretedModel {
   };
   struct Tensioner : rt::TensionerParameters {
     int coordinate, internalState, pulley;
-    int firstGuard;  // friction (2) or valve (1), then stops (2), then contacts
+    int firstGuard;  // friction (2) or valve (1), stops (2), contacts, clearances
     std::vector<int> contacts;  // pulleys its pulley can touch
+    std::vector<ir::Tensioner::Clearance> clearances;  // spans and pulleys it can bring together
+    int guardCount() const {
+      return rt::armGuardCount(hydraulic, hasStops, static_cast<int>(contacts.size()),
+                               static_cast<int>(clearances.size()));
+    }
+    rt::ArmGuard guard(int local) const {
+      return rt::armGuard(hydraulic, hasStops, static_cast<int>(contacts.size()), local);
+    }
     rt::ArmMode arm = rt::ArmMode::Stuck;
     rt::StopMode stop = rt::StopMode::Free;
     rt::ValveMode valve = rt::ValveMode::Open;

@@ -341,7 +341,7 @@ class Drive {
     valveModes_[kArm_Tensioner] = rt::valveModeOf(arm_Tensioner.hydraulicForce, arm_Tensioner.strut.lengthPerAngle * arm_Tensioner.rate);
   }
 
-  // Set when a pulley on an arm touches another pulley (hybrid.hpp).
+  // Set when a pulley on an arm touching another pulley ends the simulation (hybrid.hpp).
   std::string haltReason() const { return halt_; }
 
   // Outputs, in the order of outputColumns() (SI units).

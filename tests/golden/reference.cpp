@@ -351,7 +351,7 @@ class Drive {
     armModes_[kArm_Tensioner] = rt::modeOfRate(kFriction_Tensioner, kIntoBelt_Tensioner, arm_Tensioner.rate, arm_Tensioner.other);
   }
 
-  // Set when a pulley on an arm touches another pulley (hybrid.hpp).
+  // Set when a pulley on an arm touching another pulley ends the simulation (hybrid.hpp).
   std::string haltReason() const { return halt_; }
 
   // Outputs, in the order of outputColumns() (SI units).

@@ -172,6 +172,47 @@ TEST(Tensioner, PulleyTouchingAnotherEndsTheRunWhereTheyTouch) {
   }
 }
 
+// An arm that presses its pulley through the belt's opposite span ends the
+// operating point where the pulley's disc touches the span: the right span is
+// the line x = 50 mm, so at the reported time the idler's centre, placed by
+// the arm angle from the state, is at x = 50 - 20 = 30 mm (the drive:
+// tests/differential/drives/span-contact.belt). Without the load step the
+// arm stays clear and the run goes to its end.
+TEST(Tensioner, PulleyPressedThroughASpanEndsTheRunWhereItTouches) {
+  const std::string text = testing::readFile(
+      testing::sourcePath("tests/differential/drives/span-contact.belt"));
+  for (const bool step : {true, false}) {
+    std::string drive = text;
+    if (!step) drive.replace(drive.find("25 ms: 12 N*m"), 13, "25 ms: .5 N*m");
+    const auto ir = compileOrFail(drive);
+    ASSERT_TRUE(ir);
+    const ir::Tensioner& t = ir->tensioners[0];
+    ASSERT_TRUE(t.contacts.size() == 1 && t.clearances.size() == 2);  // (Alt; two spans)
+    InterpretedModel model(*ir);
+    model.setOperatingPoint(800 * 2 * kPi / 60);
+    InterpretedModel::State y(model.stateSize());
+    std::string why;
+    ASSERT_TRUE(rt::staticEquilibrium(model, y, why)) << why;
+    rt::DormandPrince54<InterpretedModel> integrator(model, rt::Tolerances{1e-9, 1e-12});
+    const rt::SimulationResult r = rt::simulate(integrator, model, 0.0, y, 0.2,
+                                                rt::OutputGrid{0, 1e-3, 201},
+                                                [](double, const InterpretedModel::State&) {});
+    if (!step) {
+      EXPECT_TRUE(r.ok) << r.message;
+      continue;
+    }
+    ASSERT_FALSE(r.ok);
+    EXPECT_NE(r.message.find("span Alt->Crank touches pulley Idler, moved by the arm of tensioner T"),
+              std::string::npos)
+        << r.message;
+    EXPECT_GT(r.timeReached, 0.04);
+    EXPECT_LT(r.timeReached, 0.05);
+    integrator.denseOutput(r.timeReached, y);
+    const double angle = t.nominalAngle + y[t.coordinate];
+    EXPECT_NEAR(t.pivot.x + t.armLength * std::cos(angle), 0.030, 1e-9);
+  }
+}
+
 // (b) A friction arm under a slowly rising and falling belt load: the arm
 // sticks at each reversal until the belt's moment on it has changed by the
 // friction's full band M_load + M_unload, and while it slides the moments

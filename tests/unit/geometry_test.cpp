@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -229,6 +230,85 @@ TEST(Geometry, ContactsAreThePulleysTheArmCanReach) {
   EXPECT_EQ(t.contacts, reached);
   ASSERT_EQ(reached.size(), 1u);
   EXPECT_EQ(m.pulleys[static_cast<std::size_t>(reached[0])].name, "WaterPump");
+}
+
+// The spans and pulleys an arm can bring together (clearance guards),
+// against a sweep of the arm in steps of 0.01 deg from its nominal angle each
+// way until its pulley touches a fixed one: every pair that touches in the
+// sweep is guarded, and every guarded pair comes within 1 mm. The drive whose
+// idler reaches the opposite span lists that span; the reference drive's
+// tensioner can bring none together.
+TEST(Geometry, ClearancesAreTheSpansAndPulleysTheArmCanBringTogether) {
+  const auto swept = [](const ir::Model& m, const ir::Tensioner& t) {
+    const ir::Pulley& own = m.pulleys[static_cast<std::size_t>(t.pulley)];
+    std::vector<double> nearest(m.spans.size() * m.pulleys.size(),
+                                std::numeric_limits<double>::infinity());
+    for (const int way : {-1, 1}) {
+      for (int k = 0; k <= 18000; ++k) {
+        const double a = t.nominalAngle + way * k * 0.01 * kDegree;
+        const rt::Point c{t.pivot.x + t.armLength * std::cos(a),
+                          t.pivot.y + t.armLength * std::sin(a)};
+        bool touches = false;
+        for (const ir::Pulley& o : m.pulleys)
+          if (&o != &own && std::hypot(o.center.x - c.x, o.center.y - c.y) < o.radius + own.radius)
+            touches = true;
+        if (touches) break;
+        const auto centre = [&](int i) {
+          const ir::Pulley& p = m.pulleys[static_cast<std::size_t>(i)];
+          return i == t.pulley ? c : rt::Point{p.center.x, p.center.y};
+        };
+        for (std::size_t s = 0; s < m.spans.size(); ++s) {
+          const ir::Span& span = m.spans[s];
+          const ir::Pulley& pa = m.pulleys[static_cast<std::size_t>(span.from)];
+          const ir::Pulley& pb = m.pulleys[static_cast<std::size_t>(span.to)];
+          const rt::Point ca = centre(span.from), cb = centre(span.to);
+          const double ra = pa.rotationSense * pa.radius, rb = pb.rotationSense * pb.radius;
+          const auto tangent = rt::commonTangent(cb.x - ca.x, cb.y - ca.y, ra, rb);
+          if (!tangent.exists) continue;
+          const rt::Point ta = rt::tangentPoint(ca, ra, tangent.direction);
+          const rt::Point tb = rt::tangentPoint(cb, rb, tangent.direction);
+          for (std::size_t i = 0; i < m.pulleys.size(); ++i) {
+            if (static_cast<int>(i) == span.from || static_cast<int>(i) == span.to) continue;
+            double& d = nearest[s * m.pulleys.size() + i];
+            d = std::min(d, rt::distanceToSegment(centre(static_cast<int>(i)), ta, tb) -
+                                m.pulleys[i].radius);
+          }
+        }
+      }
+    }
+    return nearest;
+  };
+  const auto spanContact = compile(
+      testing::readFile(testing::sourcePath("tests/differential/drives/span-contact.belt")));
+  const auto reference = compile(testing::readExample("reference.belt"));
+  for (const auto* c : {&spanContact, &reference}) {
+    ASSERT_TRUE((*c)->model) << (*c)->messages();
+    const ir::Model& m = *(*c)->model;
+    const ir::Tensioner& t = m.tensioners[0];
+    const std::vector<double> nearest = swept(m, t);
+    for (std::size_t s = 0; s < m.spans.size(); ++s)
+      for (std::size_t i = 0; i < m.pulleys.size(); ++i) {
+        const double d = nearest[s * m.pulleys.size() + i];
+        const bool moves = m.spans[s].from == t.pulley || m.spans[s].to == t.pulley ||
+                           static_cast<int>(i) == t.pulley;
+        const bool listed =
+            std::find(t.clearances.begin(), t.clearances.end(),
+                      ir::Tensioner::Clearance{static_cast<int>(s), static_cast<int>(i)}) !=
+            t.clearances.end();
+        if (moves && d < 0) {
+          EXPECT_TRUE(listed) << m.spans[s].name << " " << m.pulleys[i].name;
+        }
+        if (listed) {
+          EXPECT_LT(d, 1e-3) << m.spans[s].name << " " << m.pulleys[i].name;
+        }
+      }
+  }
+  const ir::Model& m = *spanContact->model;
+  ASSERT_EQ(m.tensioners[0].clearances.size(), 2u);
+  const ir::Tensioner::Clearance opposite = m.tensioners[0].clearances[1];
+  EXPECT_EQ(m.spans[static_cast<std::size_t>(opposite.span)].name, "Alt->Crank");
+  EXPECT_EQ(m.pulleys[static_cast<std::size_t>(opposite.pulley)].name, "Idler");
+  EXPECT_TRUE(reference->model->tensioners[0].clearances.empty());
 }
 
 TEST(Geometry, SegmentsCross) {

@@ -258,6 +258,35 @@ TEST(Tensioner, InfeasibleArmPositionsAreNamed) {
   EXPECT_NE(through.find("move pulley Idler through pulley Alt"), std::string::npos) << through;
 }
 
+// The clearance guard is the squared distance from the pulley's centre to the
+// span's straight part, less its radius squared: the segment from the
+// tangent point (eq. 1) along the span, checked against the tangent point and
+// the segment distance of geometry.hpp at points before, beside and beyond it.
+TEST(Tensioner, ClearanceGuardIsTheSquaredDistanceToTheSpan) {
+  int checked = 0;
+  for (const double rho : {-0.05, 0.03}) {
+    for (const double g : {-2.5, -0.3, 0.0, 1.2, 3.0}) {
+      const Point c{0.01, -0.02}, e{std::cos(g), std::sin(g)};
+      const double l = 0.2, r = 0.025;
+      const Point a = tangentPoint(c, rho, g), b{a.x + l * e.x, a.y + l * e.y};
+      for (const double along : {-0.1, 0.0, 0.07, 0.2, 0.35})
+        for (const double across : {-0.04, 0.0, 0.01, 0.03}) {
+          const Point p{a.x + along * e.x - across * e.y, a.y + along * e.y + across * e.x};
+          const double d = distanceToSegment(p, a, b);
+          EXPECT_NEAR(clearanceGuard(c, rho, e, l, p, r), d * d - r * r, 1e-15);
+          ++checked;
+        }
+    }
+  }
+  EXPECT_EQ(checked, 200);
+  EXPECT_EQ(clearanceGuardName("Alt->Crank", "Idler"), "span Alt->Crank touching Idler");
+  const std::string why = clearanceMessage("T", "Alt->Crank", "Idler", -0.95, 0.0447);
+  EXPECT_EQ(why,
+            "at t = 0.0447 s span Alt->Crank touches pulley Idler, moved by the arm of tensioner "
+            "T (the arm at -54 deg): the belt model has no contact with a pulley it is not routed "
+            "over; end stops would keep the arm clear");
+}
+
 // The rig's prescribed arm motion: the pulley centre at s along the axis,
 // and the angle's rate and acceleration consistent with it.
 TEST(Tensioner, RigMotionFollowsTheAxis) {

@@ -345,23 +345,25 @@ constexpr double frictionArmAcceleration(ArmMode mode, double inertia, double ot
 // --------------------------------------------------------------- contact
 
 // An arm's guards, in this order: friction (2, mechanical) or check valve
-// (1, hydraulic), end stops (2), contacts (one per pulley it can touch).
-constexpr int armGuardCount(bool hydraulic, bool hasStops, int contacts) {
-  return (hydraulic ? 1 : 2) + (hasStops ? 2 : 0) + contacts;
+// (1, hydraulic), end stops (2), contacts (one per pulley it can touch),
+// clearances (one per span and pulley it can bring together).
+constexpr int armGuardCount(bool hydraulic, bool hasStops, int contacts, int clearances) {
+  return (hydraulic ? 1 : 2) + (hasStops ? 2 : 0) + contacts + clearances;
 }
 
 // Which of an arm's guards the one at `local` (0 .. armGuardCount - 1) is,
 // and its index among those of its kind.
-enum class ArmGuardKind { FrictionOrValve, Stop, Contact };
+enum class ArmGuardKind { FrictionOrValve, Stop, Contact, Clearance };
 struct ArmGuard {
   ArmGuardKind kind;
   int index;
 };
-constexpr ArmGuard armGuard(bool hydraulic, bool hasStops, int local) {
+constexpr ArmGuard armGuard(bool hydraulic, bool hasStops, int contacts, int local) {
   const int friction = hydraulic ? 1 : 2, stops = hasStops ? 2 : 0;
   if (local < friction) return {ArmGuardKind::FrictionOrValve, local};
   if (local < friction + stops) return {ArmGuardKind::Stop, local - friction};
-  return {ArmGuardKind::Contact, local - friction - stops};
+  if (local < friction + stops + contacts) return {ArmGuardKind::Contact, local - friction - stops};
+  return {ArmGuardKind::Clearance, local - friction - stops - contacts};
 }
 
 // The model has no contact between pulleys: an arm's pulley that touches
@@ -377,17 +379,57 @@ inline std::string contactGuardName(std::string_view pulley, std::string_view ot
   return std::string(pulley) + " touching " + std::string(other);
 }
 
+// The belt model has no contact between the belt and a pulley it is not
+// routed over either: a span that an arm moves through such a pulley, or an
+// arm's pulley pressed through a span, ends the simulation too. The guard is
+// the squared clearance d^2 - r_o^2 of the pulley's disc from the span's
+// straight part, d the distance from the pulley's centre c_o to the segment
+// that starts at the tangent point a = c_a + rho_a (e_y, -e_x) (eq. 1, with
+// e = (cos g, sin g)) and runs along e for the span's length l.
+constexpr double clearanceGuard(Point leavingCenter, double rhoLeaving, Point unit, double length,
+                                Point center, double radius) {
+  const double px = center.x - (leavingCenter.x + rhoLeaving * unit.y);
+  const double py = center.y - (leavingCenter.y - rhoLeaving * unit.x);
+  const double along = px * unit.x + py * unit.y;  // the nearest point's distance from a
+  const double s = along < 0 ? 0 : (along > length ? length : along);
+  const double dx = px - s * unit.x, dy = py - s * unit.y;
+  return dx * dx + dy * dy - radius * radius;
+}
+
+inline std::string clearanceGuardName(std::string_view span, std::string_view pulley) {
+  return "span " + std::string(span) + " touching " + std::string(pulley);
+}
+
+namespace detail {
+// "at t = T s WHAT (the arm at N deg): the belt model has no contact WITH; end
+// stops would keep the arm clear", t in s and the arm's angle in rad.
+inline std::string haltMessage(double t, const std::string& what, double angle,
+                               std::string_view with) {
+  char time[32];
+  const auto written = std::to_chars(time, time + sizeof time, t, std::chars_format::general, 6);
+  return "at t = " + std::string(time, written.ptr) + " s " + what + " (the arm at " +
+         std::to_string(static_cast<long>(std::lround(angle * 180 / 3.14159265358979323846))) +
+         " deg): the belt model has no contact " + std::string(with) +
+         "; end stops would keep the arm clear";
+}
+}  // namespace detail
+
 // Why the simulation ends at time t with the arm at `angle` (rad).
 inline std::string contactMessage(std::string_view tensioner, std::string_view pulley,
                                   std::string_view other, double angle, double t) {
-  char time[32];
-  const auto written = std::to_chars(time, time + sizeof time, t, std::chars_format::general, 6);
-  return "at t = " + std::string(time, written.ptr) + " s pulley " + std::string(pulley) +
-         " on the arm of tensioner " + std::string(tensioner) + " touches pulley " +
-         std::string(other) + " (the arm at " +
-         std::to_string(static_cast<long>(std::lround(angle * 180 / 3.14159265358979323846))) +
-         " deg): the belt model has no contact between pulleys; end stops would keep the arm "
-         "clear";
+  return detail::haltMessage(t,
+                             "pulley " + std::string(pulley) + " on the arm of tensioner " +
+                                 std::string(tensioner) + " touches pulley " + std::string(other),
+                             angle, "between pulleys");
+}
+
+inline std::string clearanceMessage(std::string_view tensioner, std::string_view span,
+                                    std::string_view pulley, double angle, double t) {
+  return detail::haltMessage(t,
+                             "span " + std::string(span) + " touches pulley " +
+                                 std::string(pulley) + ", moved by the arm of tensioner " +
+                                 std::string(tensioner),
+                             angle, "with a pulley it is not routed over");
 }
 
 // ---------------------------------------------------------- feasibility
