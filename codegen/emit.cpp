@@ -83,10 +83,8 @@ int Emitter::firstGuard(const ir::Tensioner& t) const {
   return g;
 }
 
-std::string Emitter::center(int pulley) const {
-  const ir::Pulley& p = m_.pulleys[static_cast<std::size_t>(pulley)];
-  if (p.tensioner < 0) return "kCenter_" + p.name;
-  return arm(m_.tensioners[static_cast<std::size_t>(p.tensioner)]) + ".position.center";
+std::string Emitter::center(const ir::Pulley& p) const {
+  return p.tensioner < 0 ? "kCenter_" + p.name : arm(armOf(p)) + ".position.center";
 }
 
 bool Emitter::anyHaltingGuard() const {

@@ -385,9 +385,6 @@ void Emitter::infeasibility() {
   if (!m_.tensioners.empty()) {
     out_ << "    const Kinematics k = kinematics(t, y);\n";
     armAliases();
-    const auto center = [&](const ir::Pulley& p) {
-      return p.tensioner >= 0 ? arm(armOf(p)) + ".position.center" : "kCenter_" + p.name;
-    };
     for (const ir::Tensioner& t : m_.tensioners) {
       const ir::Pulley& own = pulley(t.pulley);
       out_ << "    {\n      const std::array<rt::PulleyDisc, " << m_.pulleys.size() - 1
@@ -492,9 +489,6 @@ void Emitter::spanKinematics(const ir::Span& s) {
     out_ << "    k.stretch[" << id << "] = k.u[" << b << "] - k.u[" << f << "];\n"
          << "    k.stretchRate[" << id << "] = k.du[" << b << "] - k.du[" << f << "];\n";
   } else {
-    const auto center = [&](const ir::Pulley& p) {
-      return p.tensioner >= 0 ? arm(armOf(p)) + ".position.center" : "kCenter_" + p.name;
-    };
     const std::string partials = "k.partials[" + id + "]";
     out_ << "    " << partials << " = rt::spanStretchPartials(\n"
          << "        " << center(from) << ", " << center(to) << ", kSignedRadius_" << from.name

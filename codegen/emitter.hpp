@@ -58,7 +58,8 @@ class Emitter {
                              static_cast<int>(t.clearances.size()));
   }
   // The centre of a pulley as the kinematics have it (fixed or on an arm).
-  std::string center(int pulley) const;
+  std::string center(const ir::Pulley& p) const;
+  std::string center(int p) const { return center(pulley(p)); }
   int guardCount() const;
   // Whether any guard ends the simulation (contacts and clearances).
   bool anyHaltingGuard() const;
