@@ -18,10 +18,14 @@ namespace beltc::codegen {
 std::string literal(double value);
 // A C++ string literal.
 std::string quoted(const std::string& s);
+// Text for a `//` comment: control characters (a newline in a file name would
+// end the comment) as \xNN.
+std::string commentText(const std::string& s);
 
 class Emitter {
  public:
-  explicit Emitter(const ir::Model& model) : m_(model) {}
+  explicit Emitter(const ir::Model& model)
+      : m_(model), sourceFile_(commentText(model.sourceFile)) {}
   std::string run();
 
  private:
@@ -104,6 +108,7 @@ class Emitter {
   std::string centerVelocityTerm(const ir::Span& s, bool leaving) const;
 
   const ir::Model& m_;
+  const std::string sourceFile_;  // the drive file's name, for comments
   std::ostringstream out_;
 };
 

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
+#include <set>
 
 #include "beltc/runtime/format.hpp"
 #include "beltc/runtime/output.hpp"
 #include "compiler/property_reader.hpp"
+#include "compiler/results.hpp"
 #include "compiler/suggest.hpp"
 #include "compiler/timeseries.hpp"
 
@@ -95,6 +98,7 @@ class Checker {
     checkRoute();
     checkSeriesSpeeds();
     checkSpeedsInTables();
+    checkExcitationAtSpeeds();
     if (model_.analyses.empty() && model_.rigs.empty() && !diagnostics_.hasErrors()) {
       diagnostics_.report(Code::UnusedElement, drive_.nameLocation,
                           "drive `" + drive_.name + "` has no analysis; there is nothing to run");
@@ -123,6 +127,12 @@ class Checker {
                             "`" + d.name +
                                 "`: names may not begin or end with `_` or contain "
                                 "`__` (the generated code builds its identifiers with them)");
+      }
+      if (d.name.size() > kMaxNameLength) {
+        diagnostics_.report(Code::ReservedName, d.nameLocation,
+                            "a name has at most " + std::to_string(kMaxNameLength) +
+                                " characters; this one has " + std::to_string(d.name.size()) +
+                                " (result files are named after analyses and rigs)");
       }
       const auto [it, inserted] = names_.emplace(d.name, &d);
       if (!inserted) {
@@ -535,11 +545,10 @@ class Checker {
 
   // Whether `v` names the same result file as one of `earlier` (`label`
   // gives the name's text, to 0.001 of `unit`); if so, says so at `item`.
-  bool listedTwice(const std::vector<double>& earlier, double v, std::string (*label)(double),
-                   const ast::Quantity& item, std::string_view what, std::string_view unit) {
-    const std::string name = label(v);
-    if (std::none_of(earlier.begin(), earlier.end(), [&](double u) { return label(u) == name; }))
-      return false;
+  bool listedTwice(const std::vector<double>& earlier, std::set<std::string>& labels, double v,
+                   std::string (*label)(double), const ast::Quantity& item, std::string_view what,
+                   std::string_view unit) {
+    if (labels.insert(label(v)).second) return false;
     const bool exactly = std::find(earlier.begin(), earlier.end(), v) != earlier.end();
     diagnostics_.report(Code::DuplicateProperty, item.location,
                         std::string(what) + " " + writtenAs(item) + " is listed twice" +
@@ -567,10 +576,11 @@ class Checker {
         values.push_back(*v);
     } else if (const auto* list =
                    p->value ? std::get_if<ast::ListValue>(&p->value->kind) : nullptr) {
+      std::set<std::string> labels;
       for (const ast::Quantity& item : list->items) {
         const auto v = toSI(item, d, what, diagnostics_, &list->unit);
         if (!v || !checkBound(*v, Bound::Positive, item, what, diagnostics_)) continue;
-        if (!listedTwice(values, *v, label, item, key, unit)) values.push_back(*v);
+        if (!listedTwice(values, labels, *v, label, item, key, unit)) values.push_back(*v);
       }
     } else {
       r.wrongKind(*p, describe(d) + " or a list of them");
@@ -689,13 +699,7 @@ class Checker {
           "an engine order is a positive plain number, e.g. `order 2` or `order 1.5`");
     } else {
       h.order = q->number;
-      const double doubled = 2 * h.order;
-      if (std::abs(doubled - std::round(doubled)) > 1e-9) {
-        diagnostics_.report(Code::OutOfRange, b.argument.location,
-                            "engine orders are multiples of 0.5 (one engine cycle is two crank "
-                            "revolutions); `" +
-                                q->numberText + "` is not");
-      }
+      checkOrderRepeats(h.order, q->numberText, b.argument.location, e.strokes);
       for (const ir::Harmonic& other : e.harmonics) {
         if (other.order == h.order) {
           diagnostics_.report(
@@ -720,6 +724,22 @@ class Checker {
     e.harmonics.push_back(std::move(h));
   }
 
+  // An order must repeat over one engine cycle (strokes / 2 crank
+  // revolutions): a multiple of 0.5 for a four-stroke engine, whole for a
+  // two-stroke one; otherwise the recorded cycles would not hold whole periods.
+  void checkOrderRepeats(double order, const std::string& text, const Location& where,
+                         int strokes) {
+    const double perCycle = order * strokes / 2;  // periods per engine cycle
+    if (std::abs(perCycle - std::round(perCycle)) <= 1e-9) return;
+    diagnostics_.report(Code::OutOfRange, where,
+                        strokes == 4 ? "engine orders of a four-stroke engine are multiples of 0.5 "
+                                       "(one engine cycle is two crank revolutions); `" +
+                                           text + "` is not"
+                                     : "engine orders of a two-stroke engine are whole numbers "
+                                       "(one engine cycle is one crank revolution); `" +
+                                           text + "` is not");
+  }
+
   // A degree of cyclic irregularity delta = (w_max - w_min) / w_mean, with a
   // single order k: the angle amplitude is delta / (2 k) (physics.md §8).
   void checkIrregularity(PropertyReader& r, const ast::Property& p, ir::Excitation& e) {
@@ -729,6 +749,11 @@ class Checker {
                         "a degree of cyclic irregularity implies a single engine order with phase "
                         "0; give `order N { amplitude = ...  phase = ... }` blocks if the Fourier "
                         "coefficients are known");
+    if (order) {
+      const ast::Property* o = r.find("order");
+      checkOrderRepeats(*order, rt::roundTrip(*order),
+                        o->value ? o->value->location : o->keyLocation, e.strokes);
+    }
     if (!order || !delta) return;
     ir::Harmonic h;
     h.order = *order;
@@ -786,6 +811,7 @@ class Checker {
           v && checkBound(*v, Bound::Positive, *q, what, diagnostics_))
         result.push_back(*v);
     } else if (const auto* list = std::get_if<ast::ListValue>(&p.value->kind)) {
+      std::set<std::string> labels;
       for (const ast::Quantity& item : list->items) {
         if (!item.unit.empty() && !list->unit.empty()) {
           diagnostics_.report(Code::DimensionMismatch, item.unit.location,
@@ -794,7 +820,8 @@ class Checker {
         }
         if (auto v = toSI(item, d, what, diagnostics_, &list->unit);
             v && checkBound(*v, Bound::Positive, item, what, diagnostics_)) {
-          if (!listedTwice(result, *v, rt::speedLabel, item, "speed", "rpm")) result.push_back(*v);
+          if (!listedTwice(result, labels, *v, rt::speedLabel, item, "speed", "rpm"))
+            result.push_back(*v);
         }
       }
     } else if (const auto* range = std::get_if<ast::RangeValue>(&p.value->kind)) {
@@ -818,8 +845,7 @@ class Checker {
       const double count = std::floor((*to - *from) / *step * (1 + 1e-12)) + 1;
       if (count > kMaxOperatingPoints) {
         diagnostics_.report(Code::LimitExceeded, p.value->location,
-                            "this range gives " + std::to_string(static_cast<long long>(count)) +
-                                " operating points; at most " +
+                            "this range gives " + operatingPoints(count) + "; at most " +
                                 std::to_string(kMaxOperatingPoints) + " are allowed");
         return result;
       }
@@ -838,10 +864,18 @@ class Checker {
                   "a speed, a list `[630, 800] rpm` or a range `630 rpm .. 1700 rpm step 100 rpm`");
     }
     if (result.size() > static_cast<std::size_t>(kMaxOperatingPoints)) {
-      diagnostics_.report(Code::LimitExceeded, p.value->location, "too many operating points");
+      diagnostics_.report(Code::LimitExceeded, p.value->location,
+                          "this list gives " + operatingPoints(static_cast<double>(result.size())) +
+                              "; at most " + std::to_string(kMaxOperatingPoints) + " are allowed");
       result.clear();
     }
     return result;
+  }
+
+  // "12000 operating points"; a count too large to be exact in three digits.
+  static std::string operatingPoints(double count) {
+    return (count < 1e15 ? std::to_string(static_cast<long long>(count)) : rt::formatShort(count)) +
+           " operating points";
   }
 
   // Long runs and huge outputs are errors, not hours of computing.
@@ -1032,14 +1066,16 @@ class Checker {
 
   // An analysis speed beyond the range of an amplitude or phase table uses the
   // value at the table's end: say so.
+  // A crank speed in rad/s as whole rpm, for messages.
+  static std::string rpm(double w) {
+    return std::to_string(static_cast<long>(std::lround(w * 30 / kPi)));
+  }
+
   void checkSpeedsInTables() {
     if (model_.crank < 0) return;
     const int e = model_.pulleys[static_cast<std::size_t>(model_.crank)].excitation;
     if (e < 0) return;
     const ir::Excitation& ex = model_.excitations[static_cast<std::size_t>(e)];
-    const auto rpm = [](double w) {
-      return std::to_string(static_cast<long>(std::lround(w * 30 / kPi)));
-    };
     for (std::size_t i = 0; i < model_.analyses.size(); ++i) {
       for (const ir::Harmonic& h : ex.harmonics) {
         for (const auto* v : {&h.amplitude, &h.phase}) {
@@ -1058,6 +1094,91 @@ class Checker {
         }
       }
     }
+  }
+
+  // At each analysis speed: the crank keeps turning forwards under its
+  // excitation (E407), the recording holds more than one output sample
+  // (E405), and the samples resolve the highest engine order (W406): the
+  // summary's minima, maxima and means come from them.
+  void checkExcitationAtSpeeds() {
+    if (model_.crank < 0) return;
+    const int e = model_.pulleys[static_cast<std::size_t>(model_.crank)].excitation;
+    const ir::Excitation* ex = e >= 0 ? &model_.excitations[static_cast<std::size_t>(e)] : nullptr;
+    const double cycleAngle = ex && ex->strokes == 2 ? 2 * kPi : 4 * kPi;
+    for (std::size_t i = 0; i < model_.analyses.size(); ++i) {
+      const ir::Analysis& a = model_.analyses[i];
+      bool reversed = false, single = false;
+      double fewest = std::numeric_limits<double>::infinity(), fewestSpeed = 0, fewestOrder = 0;
+      for (const double speed : a.speeds) {
+        const double lowest = ex ? lowestCrankSpeed(*ex, speed, cycleAngle) : speed;
+        if (!reversed && lowest <= 0) {
+          reversed = true;
+          diagnostics_.report(Code::CrankTurnsBack, analysisSpeedLocations_[i],
+                              "at " + rpm(speed) + " rpm the excitation `" + ex->name +
+                                  "` makes the crank turn backwards (its speed falls to " +
+                                  rpm(lowest) + " rpm); its amplitudes are too large");
+          diagnostics_.note(ex->location, "the excitation");
+        }
+        const double record =
+            a.record.inCycles ? a.record.value * cycleAngle / speed : a.record.value;
+        if (!single && a.outputInterval > record) {
+          single = true;
+          diagnostics_.report(Code::OutputLongerThanRecord, a.location,
+                              "analysis `" + a.name + "` records " + rt::formatShort(record) +
+                                  " s at " + rpm(speed) + " rpm but outputs every " +
+                                  rt::formatShort(a.outputInterval) +
+                                  " s: its summary would come from one sample");
+        }
+        for (const ir::Harmonic& h : ex ? ex->harmonics : std::vector<ir::Harmonic>{}) {
+          const double samples = 2 * kPi / (h.order * speed) / a.outputInterval;
+          if (samples < fewest) {
+            fewest = samples;
+            fewestSpeed = speed;
+            fewestOrder = h.order;
+          }
+        }
+      }
+      if (!single && fewest < kSamplesPerPeriod)
+        diagnostics_.report(Code::OutputTooCoarse, a.location,
+                            "analysis `" + a.name + "` outputs every " +
+                                rt::formatShort(a.outputInterval) + " s, " + rt::formatShort(fewest) +
+                                " samples per period of order " + rt::roundTrip(fewestOrder) +
+                                " at " + rpm(fewestSpeed) + " rpm" +
+                                "; the summary's minima, maxima and means come from the samples "
+                                "(at least " + std::to_string(kSamplesPerPeriod) +
+                                " per period keep a peak within 5 % of the amplitude)");
+    }
+  }
+
+  // 10 samples per period: a sampled sine's extreme is within 1 - cos(pi/10)
+  // = 4.9 % of its amplitude.
+  static constexpr int kSamplesPerPeriod = 10;
+
+  // The lowest crank speed over an engine cycle at mean speed `speed` (rad/s):
+  // the orders' rate sampled 64 times per period of the highest order, or a
+  // time series' slope at its knots and between them.
+  static double lowestCrankSpeed(const ir::Excitation& ex, double speed, double cycleAngle) {
+    double lowest = speed;
+    if (ex.kind == ir::Excitation::Kind::Orders) {
+      const std::vector<rt::HarmonicCoefficients> harmonics = runtimeHarmonics(ex, speed);
+      int highest = 1;
+      for (const rt::HarmonicCoefficients& h : harmonics) highest = std::max(highest, h.halfOrders);
+      const int samples = 32 * highest * static_cast<int>(std::lround(cycleAngle / kPi));
+      for (int k = 0; k < samples; ++k)
+        lowest = std::min(lowest, speed + rt::orderExcitation(harmonics, speed,
+                                                              cycleAngle / speed * k / samples)
+                                              .rate);
+      return lowest;
+    }
+    const std::vector<double>& knots = ex.series.crankAngle;
+    if (knots.size() < 2) return lowest;
+    const rt::PeriodicSpline spline(knots, ex.series.deviation, cycleAngle);
+    for (std::size_t k = 0; k < knots.size(); ++k) {
+      const double next = k + 1 < knots.size() ? knots[k + 1] : knots.front() + cycleAngle;
+      for (const double x : {knots[k], 0.5 * (knots[k] + next)})
+        lowest = std::min(lowest, speed * (1 + spline.evaluate(x).slope));
+    }
+    return lowest;
   }
 
   struct RigRef {

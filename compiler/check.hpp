@@ -3,6 +3,7 @@
 // in lowering (lower.hpp). All independent errors of a file are reported.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -26,6 +27,11 @@ std::optional<ir::Model> checkDrive(const ast::Drive& drive, SourceManager& sour
 // beltc or the generated program run for hours or fill the disk.
 inline constexpr long kMaxOperatingPoints = 10'000;
 inline constexpr double kMaxCyclesPerOperatingPoint = 100'000;
+// Names go into result file names (an analysis's "NAME-800rpm.csv", a rig's
+// with its conditions), which a file system keeps under 255 bytes.
+inline constexpr std::size_t kMaxNameLength = 100;
+// Measured data belongs in a CSV time series; a drive file this large is not one.
+inline constexpr std::size_t kMaxDriveFileBytes = 4 << 20;
 inline constexpr double kMaxOutputSamples = 10'000'000;
 
 }  // namespace beltc

@@ -26,8 +26,8 @@ constexpr std::array kCatalogue = {
     CodeInfo{"E208", Error, "conflicting properties"},
     CodeInfo{"W209", Warning, "unused element"},
     CodeInfo{"E210", Error, "declared twice where one is allowed"},
-    CodeInfo{"E211", Error, "analysis too long"},
-    CodeInfo{"E212", Error, "reserved name"},
+    CodeInfo{"E211", Error, "limit exceeded"},
+    CodeInfo{"E212", Error, "reserved or overlong name"},
     CodeInfo{"E300", Error, "unknown unit"},
     CodeInfo{"E301", Error, "dimension mismatch"},
     CodeInfo{"E400", Error, "value out of range"},
@@ -35,6 +35,9 @@ constexpr std::array kCatalogue = {
     CodeInfo{"E402", Error, "table empty"},
     CodeInfo{"W403", Warning, "speed outside the table"},
     CodeInfo{"W404", Warning, "cyclic irregularity given alone"},
+    CodeInfo{"E405", Error, "output interval longer than the recording"},
+    CodeInfo{"W406", Warning, "output too coarse for the excitation"},
+    CodeInfo{"E407", Error, "crank would turn backwards"},
     CodeInfo{"E500", Error, "no route"},
     CodeInfo{"E501", Error, "route too short"},
     CodeInfo{"E502", Error, "pulley twice in the route"},
@@ -58,6 +61,7 @@ constexpr std::array kCatalogue = {
     CodeInfo{"E703", Error, "time series not increasing"},
     CodeInfo{"E704", Error, "time series speed mismatch"},
     CodeInfo{"W705", Warning, "time series does not close"},
+    CodeInfo{"W706", Warning, "time series mean speed differs from its duration's"},
 };
 }  // namespace
 

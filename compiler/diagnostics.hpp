@@ -45,6 +45,9 @@ enum class Code {
   TableEmpty,         // E402
   SpeedOutsideTable,  // W403
   IrregularityOnly,   // W404
+  OutputLongerThanRecord,  // E405
+  OutputTooCoarse,         // W406
+  CrankTurnsBack,          // E407
   // route
   RouteMissing,           // E500
   RouteTooShort,          // E501
@@ -71,6 +74,7 @@ enum class Code {
   SeriesNotIncreasing,  // E703
   SeriesSpeedMismatch,  // E704
   SeriesNotClosed,      // W705
+  SeriesMeanSpeed,      // W706
 };
 
 struct CodeInfo {

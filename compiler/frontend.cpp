@@ -48,6 +48,13 @@ namespace {
 std::optional<ir::Model> compileSource(int file, SourceManager& sources, Diagnostics& diagnostics,
                                        const std::string& baseDirectory) {
   const SourceFile& source = sources.file(file);
+  if (source.text.size() > kMaxDriveFileBytes) {
+    diagnostics.report(Code::LimitExceeded, {file, 1, 1, 1},
+                       "the drive file has " + std::to_string(source.text.size() >> 20) +
+                           " MB; a drive file has at most " + std::to_string(kMaxDriveFileBytes >> 20) +
+                           " MB (measured data belongs in a CSV time series)");
+    return std::nullopt;
+  }
   if (const std::size_t bad = invalidUtf8(source.text); bad != std::string::npos) {
     diagnostics.report(Code::StrayCharacter, locationOfOffset(source, file, bad),
                        "the file is not valid UTF-8 text");

@@ -2,6 +2,8 @@
 
 #include <numbers>
 
+#include "beltc/runtime/tables.hpp"
+
 namespace beltc {
 
 std::vector<rt::OutputColumn> outputColumns(const ir::Model& model) {
@@ -59,6 +61,18 @@ std::vector<rt::AnalysisSpec> runtimeAnalyses(const ir::Model& model) {
 
 rt::SpanReference runtimeSpanReference(const ir::Span& s) {
   return {s.length, s.direction, {s.unit.x, s.unit.y}};
+}
+
+std::vector<rt::HarmonicCoefficients> runtimeHarmonics(const ir::Excitation& e, double crankSpeed) {
+  const auto at = [&](const ir::SpeedDependent& v) {
+    return v.isTable ? rt::interpolateClamped(v.table.keys, v.table.values, crankSpeed)
+                     : v.constant;
+  };
+  std::vector<rt::HarmonicCoefficients> harmonics;
+  if (e.kind == ir::Excitation::Kind::Orders)
+    for (const ir::Harmonic& h : e.harmonics)
+      harmonics.push_back(rt::harmonic(h.order, at(h.amplitude), at(h.phase)));
+  return harmonics;
 }
 
 rt::TensionerParameters runtimeTensioner(const ir::Tensioner& t) {

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "beltc/runtime/excitation.hpp"
 #include "beltc/runtime/model.hpp"
 #include "beltc/runtime/rig.hpp"
 #include "compiler/ir.hpp"
@@ -19,6 +20,10 @@ namespace beltc {
 std::vector<rt::OutputColumn> outputColumns(const ir::Model& model);
 
 std::vector<rt::AnalysisSpec> runtimeAnalyses(const ir::Model& model);
+
+// An excitation's orders at a crank speed (rad/s), their amplitudes and
+// phases interpolated in their tables (none for a time series).
+std::vector<rt::HarmonicCoefficients> runtimeHarmonics(const ir::Excitation& e, double crankSpeed);
 
 // A span's nominal geometry in the runtime's terms.
 rt::SpanReference runtimeSpanReference(const ir::Span& s);

@@ -23,10 +23,6 @@ rt::LoadKind loadKind(ir::LoadTorque::Kind k) {
   return rt::LoadKind::None;
 }
 
-double speedDependent(const ir::SpeedDependent& v, double crankSpeed) {
-  return v.isTable ? rt::interpolateClamped(v.table.keys, v.table.values, crankSpeed) : v.constant;
-}
-
 rt::Point point(const ir::Vec2& v) {
   return {v.x, v.y};
 }
@@ -108,11 +104,7 @@ void InterpretedModel::setOperatingPoint(double crankSpeed) {
   beltSpeed_ = pulleys_[static_cast<std::size_t>(crank_)].radius * crankSpeed;
   for (Pulley& p : pulleys_) p.nominalSpeed = beltSpeed_ / p.radius;
   harmonics_.clear();
-  if (excitation_ && excitation_->kind == ir::Excitation::Kind::Orders) {
-    for (const ir::Harmonic& h : excitation_->harmonics)
-      harmonics_.push_back(rt::harmonic(h.order, speedDependent(h.amplitude, crankSpeed),
-                                        speedDependent(h.phase, crankSpeed)));
-  }
+  if (excitation_) harmonics_ = runtimeHarmonics(*excitation_, crankSpeed);
 }
 
 rt::CrankMotion InterpretedModel::crankMotion(double t) const {

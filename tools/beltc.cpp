@@ -1,6 +1,9 @@
 // beltc: check, inspect, emit, build, run and simulate belt drives.
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <iostream>
 #include <string>
+#include <string_view>
 
 #include "beltc/runtime/program.hpp"
 
@@ -49,6 +52,14 @@ int main(int argc, char** argv) {
   options.outputDirectory.clear();
   // Errors on the command line exit with status 1, as the README says (CLI11's
   // own codes would be 105-109); --help with 0.
+  const auto& commands = app.get_subcommands([](CLI::App*) { return true; });
+  if (argc > 1 && argv[1][0] != '-' &&
+      std::none_of(commands.begin(), commands.end(),
+                   [&](const CLI::App* c) { return c->get_name() == std::string_view(argv[1]); })) {
+    std::cerr << "error: unknown command `" << argv[1]
+              << "`; the commands are check, ir, emit, build, run and sim (beltc --help)\n";
+    return 1;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -57,11 +68,21 @@ int main(int argc, char** argv) {
   if (options.outputDirectory.empty())
     options.outputDirectory = beltc::defaultOutputDirectory(file);
 
-  if (*check) return beltc::checkCommand(file);
-  if (*ir) return beltc::irCommand(file);
-  if (*emit) return beltc::emitCommand(file, output);
-  if (*build) return beltc::buildCommand(file, output);
-  if (*run) return beltc::runCommand(file, options);
-  if (*sim) return beltc::simCommand(file, options);
+  // Every failure is a message and exit status 1, even running out of memory
+  // on a huge drive file.
+  try {
+    if (*check) return beltc::checkCommand(file);
+    if (*ir) return beltc::irCommand(file);
+    if (*emit) return beltc::emitCommand(file, output);
+    if (*build) return beltc::buildCommand(file, output);
+    if (*run) return beltc::runCommand(file, options);
+    if (*sim) return beltc::simCommand(file, options);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory reading " << file << " (is the file that large?)\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << " (this is a bug in beltc, please report it)\n";
+    return 1;
+  }
   return 0;
 }

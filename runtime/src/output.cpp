@@ -1,9 +1,11 @@
 #include "beltc/runtime/output.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <numbers>
+#include <system_error>
 
 #include "beltc/runtime/format.hpp"
 
@@ -40,7 +42,9 @@ bool CsvWriter::openResults(const std::string& directory, const std::string& fil
   std::filesystem::create_directories(directory, ignored);
   const std::string path = (std::filesystem::path(directory) / file).string();
   if (!open(path)) {
-    const std::string message = "error: cannot write " + path + "\n";
+    const int why = errno;  // from fopen
+    const std::string message =
+        "error: cannot write " + path + ": " + std::generic_category().message(why) + "\n";
     if (error)
       *error = message;
     else

@@ -187,7 +187,8 @@ TEST(Parallel, AFileThatCannotBeWrittenStopsTheRunAtItsPoint) {
     const ProcessResult r = runProcess(
         {beltcPath(), "sim", drive, "--out", work.string(), "--quiet", "--jobs", jobs}, true);
     EXPECT_EQ(r.exitCode, 1) << r.output;
-    const std::string error = "error: cannot write " + (work / "Sweep-950rpm.csv").string() + "\n";
+    const std::string error =
+        "error: cannot write " + (work / "Sweep-950rpm.csv").string() + ": Is a directory\n";
     EXPECT_EQ(r.output.substr(r.output.size() - std::min(r.output.size(), error.size())), error)
         << r.output;
     EXPECT_EQ(r.output.find("cannot write"), r.output.rfind("cannot write")) << r.output;
@@ -221,6 +222,26 @@ TEST(CommandLine, ErrorsExitWithStatusOne) {
       << jobs.output;
   EXPECT_EQ(runProcess({beltcPath(), "--help"}, true).exitCode, 0);
   fs::remove_all(out);
+}
+
+// A drive file's name goes into the generated code's comments: one with a
+// newline and a backslash in it still builds (without warnings) and runs.
+TEST(CommandLine, AnyDriveFileNameBuilds) {
+  const fs::path dir = fs::temp_directory_path() / "beltc-file-name";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path drive = dir / "new\nline \\ \"quoted\".belt";
+  fs::copy_file(testing::sourcePath("examples/two-pulley.belt"), drive);
+  setenv("BELTC_EXTRA_CXXFLAGS", "-Werror", 1);
+  setenv("BELTC_CACHE_DIR", (dir / "cache").c_str(), 1);
+  const ProcessResult build = runProcess(
+      {beltcPath(), "build", drive.string(), "-o", (dir / "program").string()}, true);
+  ASSERT_EQ(build.exitCode, 0) << build.output;
+  const ProcessResult run =
+      runProcess({(dir / "program").string(), "--no-series", "--out", (dir / "out").string()}, true);
+  EXPECT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_TRUE(fs::exists(dir / "out" / "summary.csv"));
+  fs::remove_all(dir);
 }
 
 }  // namespace

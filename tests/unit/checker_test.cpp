@@ -137,6 +137,18 @@ TEST(Checker, ExplicitRouteClosureIsAccepted) {
   EXPECT_EQ(c->model->route.size(), 2u);
 }
 
+// A drive file over 4 MB (a huge table typed in) is refused with one
+// diagnostic before it is parsed, not with minutes of parsing or an
+// exhausted memory.
+TEST(Checker, AnOversizedDriveFileIsRefused) {
+  std::string text = testing::twoPulley();
+  text.append(5 << 20, ' ');
+  const auto c = compile(text);
+  EXPECT_FALSE(c->model);
+  EXPECT_TRUE(c->hasCode(Code::LimitExceeded)) << c->messages();
+  EXPECT_EQ(c->diagnostics.all().size(), 1u) << c->messages();
+}
+
 }  // namespace
 }  // namespace beltc
 

@@ -13,4 +13,12 @@ inline std::string roundTrip(double value) {
   return std::string(buffer, result.ptr);
 }
 
+// Three significant digits, for sizes in messages ("within 3e-09 s").
+inline std::string formatShort(double value) {
+  char buffer[32];
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 3);
+  return std::string(buffer, result.ptr);
+}
+
 }  // namespace beltc::rt

@@ -43,14 +43,6 @@ inline std::string formatNumber(double value) {
   return roundTrip(value);
 }
 
-// Three significant digits, for sizes in messages ("within 3e-09 s").
-inline std::string formatShort(double value) {
-  char buffer[32];
-  const auto result =
-      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 3);
-  return std::string(buffer, result.ptr);
-}
-
 // Empty when the tolerances are usable, otherwise what is wrong with them.
 inline std::string checkTolerances(const Tolerances& tol) {
   if (!(tol.rtol >= 0.0) || !(tol.atol >= 0.0) || !std::isfinite(tol.rtol) ||
