@@ -224,10 +224,22 @@ class SeriesReader {
 
   int findColumn(const CsvTable& table, const ColumnRequest& request, int file) {
     std::string available;
+    int found = -1;
     for (std::size_t i = 0; i < table.header.size(); ++i) {
-      if (table.header[i].text == request.column) return static_cast<int>(i);
+      if (table.header[i].text == request.column) {
+        if (found >= 0) {
+          diagnostics_.report(Code::CsvMalformed, table.header[i].location,
+                              "the time-series file has two columns \"" + request.column +
+                                  "\"; which one is meant?");
+          diagnostics_.note(table.header[static_cast<std::size_t>(found)].location,
+                            "the first of them");
+          return -1;
+        }
+        found = static_cast<int>(i);
+      }
       available += (i ? ", \"" : "\"") + table.header[i].text + "\"";
     }
+    if (found >= 0) return found;
     diagnostics_.report(Code::CsvColumnMissing, request.location,
                         "the time-series file has no column \"" + request.column + "\"");
     diagnostics_.note(Location{file, table.header.front().location.line, 1, 1},
@@ -320,7 +332,7 @@ class SeriesReader {
       }
       if (series.abscissa == ir::TimeSeries::Abscissa::Time &&
           std::abs(mean / series.measuredSpeed - 1) > 0.01) {
-        diagnostics_.report(Code::SeriesNotClosed, series.location,
+        diagnostics_.report(Code::SeriesMeanSpeed, series.location,
                             "the series' mean speed (" + rpm(mean) +
                                 " rpm) differs from the speed "
                                 "its duration implies for one engine cycle (" +
@@ -344,8 +356,8 @@ class SeriesReader {
       lastRow.length = 1;
       diagnostics_.report(Code::SeriesNotClosed, lastRow,
                           "the last row of the time series differs from the first by " +
-                              std::to_string(gap) +
-                              " rad; the cycle is treated as periodic and the "
+                              degrees(gap) +
+                              " deg of crank angle; the cycle is treated as periodic and the "
                               "last row as the first of the next cycle");
     }
     series.crankAngle.assign(theta.begin(), theta.end() - 1);
@@ -353,8 +365,12 @@ class SeriesReader {
     return series;
   }
 
+  // Six significant digits: a span of 719.99 deg is not "720 deg".
   static std::string degrees(double rad) {
-    return std::to_string(static_cast<long>(std::lround(rad * 180 / std::numbers::pi)));
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, rad * 180 / std::numbers::pi,
+                                   std::chars_format::general, 6);
+    return std::string(buffer, end.ptr);
   }
   static std::string rpm(double w) {
     return std::to_string(static_cast<long>(std::lround(w * 30 / std::numbers::pi)));
