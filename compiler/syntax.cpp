@@ -98,15 +98,16 @@ class DiagnosticListener : public antlr4::BaseErrorListener {
   DiagnosticListener(int file, Diagnostics& diagnostics) : file_(file), diagnostics_(diagnostics) {}
 
   void syntaxError(antlr4::Recognizer* recognizer, antlr4::Token* offending, size_t line,
-                   size_t column, const std::string& antlrMessage, std::exception_ptr) override {
+                   size_t column, const std::string& antlrMessage, std::exception_ptr e) override {
     Location loc;
     loc.file = file_;
     loc.line = static_cast<int>(line);
     loc.column = static_cast<int>(column) + 1;
     if (!seen_.insert({loc.line, loc.column}).second) return;  // one complaint per position
     auto* parser = dynamic_cast<antlr4::Parser*>(recognizer);
+    parser_ = parser;
     if (!offending || !parser) {
-      diagnostics_.report(Code::SyntaxError, loc, antlrMessage);
+      reportSyntaxError(loc, antlrMessage);
       return;
     }
     loc = tokenLocation(file_, offending);
@@ -127,17 +128,125 @@ class DiagnosticListener : public antlr4::BaseErrorListener {
       default:
         break;
     }
+    if (reportNoViableChoice(parser, offending, e)) return;
+    const antlr4::misc::IntervalSet expectedTokens = parser->getExpectedTokens();
+    if (isRouteEnd(parser, expectedTokens, offending)) return;
+    if (auto* block = dynamic_cast<BeltParser::BlockContext*>(parser->getContext());
+        block && block->kind && expectedTokens.contains(static_cast<ssize_t>(BeltLexer::T__0))) {
+      reportSyntaxError(loc,
+                          "unexpected " + describeToken(offending) + "; is `=` missing after `" +
+                              block->kind->getText() + "`? (`" + block->kind->getText() +
+                              " = value`; a block reads `order 2 { ... }`)");
+      return;
+    }
     std::string message = "unexpected " + describeToken(offending);
-    const std::string expected =
-        describeExpected(parser->getExpectedTokens(), parser->getVocabulary());
+    const std::string expected = describeExpected(expectedTokens, parser->getVocabulary());
     if (!expected.empty()) message += "; expected " + expected;
-    diagnostics_.report(Code::SyntaxError, loc, message);
+    reportSyntaxError(loc, message);
   }
+
+ private:
+  // One syntax error per line and per declaration: after the first, the
+  // parser's recovery would mostly report its own confusion. (Other
+  // declarations still get theirs: independent errors in one run.)
+  void reportSyntaxError(Location loc, std::string message) {
+    const bool newLine = linesWithSyntaxError_.insert(loc.line).second;
+    const antlr4::Token* declaration = enclosingDeclaration();
+    const bool newDeclaration =
+        !declaration || declarationsWithSyntaxError_.insert(declaration->getTokenIndex()).second;
+    if (newLine && newDeclaration) diagnostics_.report(Code::SyntaxError, loc, std::move(message));
+  }
+
+  // The first token of the declaration being parsed, if any.
+  const antlr4::Token* enclosingDeclaration() const {
+    for (antlr4::tree::ParseTree* c = parser_ ? parser_->getContext() : nullptr; c; c = c->parent)
+      if (auto* d = dynamic_cast<BeltParser::DeclarationContext*>(c)) return d->getStart();
+    return nullptr;
+  }
+
+  // Where the parser could not choose between alternatives it only notices
+  // a token or two after the mistake, and the tokens it expected are those of
+  // the choice, not of the place: said at the mistake instead. A name where a
+  // property would start and not followed by `=` (`radius: 80 mm`, or
+  // `radius = 80 mm mm` with `mm` left over), or a token that cannot follow
+  // the one before it (`80 mm^` and then a new line).
+  bool reportNoViableChoice(antlr4::Parser* parser, antlr4::Token* offending,
+                            std::exception_ptr e) {
+    const antlr4::Token* start = nullptr;
+    try {
+      if (e) std::rethrow_exception(e);
+    } catch (const antlr4::NoViableAltException& noViable) {
+      start = noViable.getStartToken();
+    } catch (...) {
+    }
+    if (!start || start == offending || offending->getTokenIndex() == 0) return false;
+    antlr4::TokenStream* tokens = parser->getTokenStream();
+    const antlr4::Token* before = tokens->get(offending->getTokenIndex() - 1);
+    if (start->getType() != BeltLexer::IDENT) {
+      reportSyntaxError(tokenLocation(file_, offending),
+                        "unexpected " + describeToken(offending) + " after `" + before->getText() +
+                            "`" +
+                            (before->getText() == "^" ? "; the exponent follows it (`kg*m^2`)"
+                                                      : std::string()));
+      return true;
+    }
+    const std::string name = "`" + start->getText() + "`";
+    BeltParser::DeclarationContext* declaration = nullptr;
+    for (antlr4::tree::ParseTree* c = parser->getContext(); c && !declaration; c = c->parent)
+      declaration = dynamic_cast<BeltParser::DeclarationContext*>(c);
+    if (declaration && declaration->kind && declaration->name && before == start &&
+        offending->getType() == BeltLexer::IDENT &&  // then a token (EOF at least) follows
+        tokens->get(offending->getTokenIndex() + 1)->getType() == BeltLexer::T__0) {
+      const std::string outer = declaration->kind->getText() + " " + declaration->name->getText();
+      reportSyntaxError(tokenLocation(file_, start),
+                        "`" + start->getText() + " " + offending->getText() +
+                            " {` inside `" + outer + "`: is the `}` that closes `" + outer +
+                            "` missing?");
+      return true;
+    }
+    if (before == start && offending->getLine() == start->getLine() &&
+        offending->getType() != BeltLexer::IDENT) {
+      reportSyntaxError(tokenLocation(file_, offending),
+                          "unexpected " + describeToken(offending) + " after " + name +
+                              "; a property reads `" + start->getText() + " = value`");
+      return true;
+    }
+    const antlr4::Token* previous =
+        start->getTokenIndex() > 0 ? tokens->get(start->getTokenIndex() - 1) : nullptr;
+    const bool trailing = previous && previous->getLine() == start->getLine() &&
+                          previous->getType() != BeltLexer::T__0;  // not after `{`
+    reportSyntaxError(tokenLocation(file_, start),
+                        "unexpected name " + name + ": a property reads `name = value`" +
+                            (trailing ? " (is " + name + " left over from the value before it?)"
+                                      : std::string()));
+    return true;
+  }
+
+  // `route Crank` and then the next declaration: the route is too short, not
+  // missing an arrow in the middle of the next line.
+  bool isRouteEnd(antlr4::Parser* parser, const antlr4::misc::IntervalSet& expected,
+                  antlr4::Token* offending) {
+    if (!dynamic_cast<BeltParser::RouteContext*>(parser->getContext()) ||
+        expected.size() != 1 || !expected.contains(static_cast<ssize_t>(BeltLexer::ARROW)))
+      return false;
+    const antlr4::Token* last = parser->getTokenStream()->get(offending->getTokenIndex() - 1);
+    if (last->getLine() == offending->getLine()) return false;
+    diagnostics_.report(Code::RouteTooShort, tokenLocation(file_, last),
+                        "the route ends at `" + last->getText() +
+                            "`: it lists at least two pulleys, joined by `->` "
+                            "(`route Crank -> Alt`)");
+    return true;
+  }
+
+ public:
 
  private:
   int file_;
   Diagnostics& diagnostics_;
   std::set<std::pair<int, int>> seen_;
+  std::set<int> linesWithSyntaxError_;
+  std::set<std::size_t> declarationsWithSyntaxError_;  // by their first token
+  antlr4::Parser* parser_ = nullptr;                   // the one reporting
 };
 
 class AstBuilder {
@@ -332,6 +441,7 @@ std::optional<ast::Drive> parseDrive(const SourceManager& sources, int fileIndex
   lexer.removeErrorListeners();
   lexer.addErrorListener(&listener);
   antlr4::CommonTokenStream tokens(&lexer);
+  tokens.fill();  // all of it, so that an error message may look at the tokens after the error
   BeltParser parser(&tokens);
   parser.removeErrorListeners();
   parser.addErrorListener(&listener);
