@@ -4,7 +4,9 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <span>
 
+#include "beltc/runtime/excitation.hpp"
 #include "compiler/hash.hpp"
 #include "compiler/property_reader.hpp"
 
@@ -319,11 +321,22 @@ class SeriesReader {
     if (series.ordinate == ir::TimeSeries::Ordinate::Angle) {
       deviation = ys;
     } else {
-      // Relative speed deviation, integrated over the nominal crank angle
-      // (trapezoidal rule), then shifted to zero mean.
+      // The speed's periodic cubic spline (the one the angle's spline is
+      // fitted through otherwise), integrated exactly: Simpson's rule is exact
+      // on each cubic piece. The mean speed is its integral over the cycle,
+      // so that the relative deviation integrates to zero over it.
+      const rt::PeriodicSpline speed(std::span<const double>(theta).first(n),
+                                     std::span<const double>(ys).first(n),
+                                     cycleAngle_);
+      std::vector<double> integral(n);  // of the speed over each interval
       double mean = 0;
-      for (std::size_t i = 0; i < n; ++i)
-        mean += 0.5 * (ys[i] + ys[i + 1]) * (theta[i + 1] - theta[i]);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double h = theta[i + 1] - theta[i];
+        integral[i] = h / 6 *
+                      (speed.evaluate(theta[i]).value + 4 * speed.evaluate(theta[i] + h / 2).value +
+                       speed.evaluate(theta[i + 1]).value);
+        mean += integral[i];
+      }
       mean /= cycleAngle_;
       if (!(mean > 0)) {
         diagnostics_.report(Code::CsvMalformed, series.location,
@@ -338,10 +351,10 @@ class SeriesReader {
                                 "its duration implies for one engine cycle (" +
                                 rpm(series.measuredSpeed) + " rpm)");
       }
+      // d(deviation)/d(theta) = speed / mean - 1, then shifted to zero mean.
       deviation[0] = 0;
       for (std::size_t i = 0; i < n; ++i)
-        deviation[i + 1] =
-            deviation[i] + 0.5 * ((ys[i] + ys[i + 1]) / mean - 2) * (theta[i + 1] - theta[i]);
+        deviation[i + 1] = deviation[i] + integral[i] / mean - (theta[i + 1] - theta[i]);
       double average = 0;
       for (std::size_t i = 0; i < n; ++i)
         average += 0.5 * (deviation[i] + deviation[i + 1]) * (theta[i + 1] - theta[i]);

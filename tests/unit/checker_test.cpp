@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "beltc/runtime/excitation.hpp"
 #include "test_paths.hpp"
 #include "test_support.hpp"
 
@@ -193,12 +194,25 @@ TEST(Checker, SpeedSeriesIsIntegratedToTheAngleDeviation) {
   EXPECT_NEAR(s.measuredSpeed, 1500 * kPi / 30, 1e-9);
   ASSERT_EQ(s.crankAngle.size(), 48u);  // the closing row dropped
   EXPECT_DOUBLE_EQ(model->cycleAngle, 2 * kPi);
+  const rt::PeriodicSpline angle(s.crankAngle, s.deviation, 2 * kPi);
+  double worstAngle = 0, worstSpeed = 0;
   for (std::size_t i = 0; i < s.crankAngle.size(); ++i) {
     const double p = s.crankAngle[i];
     // The file gives the times to 1e-6 ms of a 40 ms cycle: 1e-7 rad.
     EXPECT_NEAR(p, 2 * kPi * static_cast<double>(i) / 48, 1e-7);
-    EXPECT_NEAR(s.deviation[i], 0.03 * std::sin(p) - 0.005 * std::cos(2 * p), 7.5e-5) << i;
+    worstAngle = std::max(worstAngle,
+                          std::abs(s.deviation[i] - (0.03 * std::sin(p) - 0.005 * std::cos(2 * p))));
+    // The crank speed the model takes from the angle's spline, against the
+    // measured one, relative to the mean.
+    worstSpeed = std::max(worstSpeed, std::abs(angle.evaluate(p).slope -
+                                               (0.03 * std::cos(p) + 0.01 * std::sin(2 * p))));
   }
+  // The speed's spline integrated exactly: fourth order in the spacing
+  // h = 2 pi / 48 (about h^4 / 180 times the fifth derivative, 6e-7; measured
+  // 4.6e-8 rad and 3.7e-7), where the trapezoid rule's second order left
+  // 7.5e-5 rad.
+  EXPECT_LT(worstAngle, 2e-7);
+  EXPECT_LT(worstSpeed, 2e-6);
 }
 
 }  // namespace
