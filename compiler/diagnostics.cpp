@@ -101,18 +101,34 @@ void Diagnostics::printLocation(std::ostream& out, const Location& loc, const ch
   out << "\n";
   const std::string_view line = file.lineText(loc.line);
   if (line.empty()) return;
-  out << "    " << line << "\n    ";
-  // Columns count code points; copy tabs so the caret lines up.
-  int column = 1;
-  for (std::size_t i = 0; i < line.size() && column < loc.column; ++i) {
-    const unsigned char c = static_cast<unsigned char>(line[i]);
-    if ((c & 0xC0) == 0x80) continue;  // UTF-8 continuation byte
-    out << (c == '\t' ? '\t' : ' ');
-    ++column;
+  // The line by code points (columns count them), control characters but tabs
+  // and bytes that are not UTF-8 shown as `?`, and a long line cut to a window
+  // around the caret.
+  std::vector<std::string_view> points;
+  for (std::size_t i = 0; i < line.size();) {
+    std::size_t n = 1;  // continuation bytes belong to a multi-byte lead only
+    if (static_cast<unsigned char>(line[i]) >= 0xC0)
+      while (i + n < line.size() && (static_cast<unsigned char>(line[i + n]) & 0xC0) == 0x80) ++n;
+    points.push_back(line.substr(i, n));
+    i += n;
   }
-  out << '^';
-  for (int i = 1; i < loc.length; ++i) out << '~';
-  out << "\n";
+  constexpr int kBefore = 60, kWidth = 160;
+  const int first = points.size() > kWidth ? std::max(1, loc.column - kBefore) : 1;
+  const int last = std::min(static_cast<int>(points.size()), first + kWidth - 1);
+  std::string echo = first > 1 ? "..." : "", caret(echo.size(), ' ');
+  for (int column = first; column <= last; ++column) {
+    const std::string_view p = points[static_cast<std::size_t>(column - 1)];
+    const unsigned char lead = static_cast<unsigned char>(p[0]);
+    const std::size_t expected = lead < 0x80 ? 1 : lead < 0xC2 ? 0 : lead < 0xE0 ? 2 : lead < 0xF0 ? 3
+                                 : lead < 0xF5 ? 4 : 0;
+    const bool control = p.size() == 1 && (lead < 0x20 || lead == 0x7f) && lead != '\t';
+    echo += control || p.size() != expected ? std::string_view("?") : p;  // or not UTF-8
+    if (column < loc.column) caret += p[0] == '\t' ? '\t' : ' ';
+  }
+  if (last < static_cast<int>(points.size())) echo += "...";
+  caret += '^';
+  for (int i = 1; i < loc.length && static_cast<int>(caret.size()) < kWidth + 3; ++i) caret += '~';
+  out << "    " << echo << "\n    " << caret << "\n";
 }
 
 std::string Diagnostics::format(const Diagnostic& d) const {

@@ -8,41 +8,6 @@
 #include "compiler/syntax.hpp"
 
 namespace beltc {
-namespace {
-
-// The first byte that is not part of valid UTF-8, or npos.
-std::size_t invalidUtf8(const std::string& text) {
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    int extra = c < 0x80           ? 0
-                : (c >> 5) == 0x6  ? 1
-                : (c >> 4) == 0xE  ? 2
-                : (c >> 3) == 0x1E ? 3
-                                   : -1;
-    if (extra < 0 || (c >= 0x80 && c < 0xC2) || c > 0xF4) return i;
-    for (int k = 1; k <= extra; ++k) {
-      if (i + static_cast<std::size_t>(k) >= text.size() ||
-          (static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]) & 0xC0) != 0x80)
-        return i;
-    }
-    i += static_cast<std::size_t>(extra) + 1;
-  }
-  return std::string::npos;
-}
-
-Location locationOfOffset(const SourceFile& file, int index, std::size_t offset) {
-  int line = 1;
-  while (line < file.lineCount() && file.lineStarts[static_cast<std::size_t>(line)] <= offset)
-    ++line;
-  const std::size_t start = file.lineStarts[static_cast<std::size_t>(line - 1)];
-  int column = 1;
-  for (std::size_t i = start; i < offset; ++i)
-    column += (static_cast<unsigned char>(file.text[i]) & 0xC0) != 0x80;
-  return {index, line, column, 1};
-}
-
-}  // namespace
 
 namespace {
 std::optional<ir::Model> compileSource(int file, SourceManager& sources, Diagnostics& diagnostics,
@@ -55,9 +20,8 @@ std::optional<ir::Model> compileSource(int file, SourceManager& sources, Diagnos
                            " MB (measured data belongs in a CSV time series)");
     return std::nullopt;
   }
-  if (const std::size_t bad = invalidUtf8(source.text); bad != std::string::npos) {
-    diagnostics.report(Code::StrayCharacter, locationOfOffset(source, file, bad),
-                       "the file is not valid UTF-8 text");
+  if (const Location bad = source.firstInvalidUtf8(file); bad.valid()) {
+    diagnostics.report(Code::StrayCharacter, bad, "the file is not valid UTF-8 text");
     return std::nullopt;
   }
   std::optional<ast::Drive> drive = parseDrive(sources, file, diagnostics);

@@ -173,7 +173,12 @@ std::optional<double> PropertyReader::quantityOneOf(std::string_view key,
       return std::nullopt;
     }
   }
-  // No unit or an unknown one: let toSI report it against the first choice.
+  if (q->unit.empty()) {
+    diagnostics_.report(Code::DimensionMismatch, q->location,
+                        what + " expects " + expected + "; `" + q->numberText + "` has no unit");
+    return std::nullopt;
+  }
+  // An unknown unit: toSI says which.
   (void)toSI(*q, dims.front(), what, diagnostics_);
   return std::nullopt;
 }

@@ -21,6 +21,40 @@ std::string_view SourceFile::lineText(int line) const {
   return std::string_view(text).substr(begin, end - begin);
 }
 
+namespace {
+// The first byte that is not part of valid UTF-8, or npos.
+std::size_t invalidUtf8(const std::string& text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    int extra = c < 0x80           ? 0
+                : (c >> 5) == 0x6  ? 1
+                : (c >> 4) == 0xE  ? 2
+                : (c >> 3) == 0x1E ? 3
+                                   : -1;
+    if (extra < 0 || (c >= 0x80 && c < 0xC2) || c > 0xF4) return i;
+    for (int k = 1; k <= extra; ++k) {
+      if (i + static_cast<std::size_t>(k) >= text.size() ||
+          (static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]) & 0xC0) != 0x80)
+        return i;
+    }
+    i += static_cast<std::size_t>(extra) + 1;
+  }
+  return std::string::npos;
+}
+}  // namespace
+
+Location SourceFile::firstInvalidUtf8(int index) const {
+  const std::size_t offset = invalidUtf8(text);
+  if (offset == std::string::npos) return {};
+  int line = 1;
+  while (line < lineCount() && lineStarts[static_cast<std::size_t>(line)] <= offset) ++line;
+  int column = 1;
+  for (std::size_t i = lineStarts[static_cast<std::size_t>(line - 1)]; i < offset; ++i)
+    column += (static_cast<unsigned char>(text[i]) & 0xC0) != 0x80;
+  return {index, line, column, 1};
+}
+
 int SourceManager::add(std::string path, std::string text) {
   files_.push_back(std::make_unique<SourceFile>(std::move(path), std::move(text)));
   return static_cast<int>(files_.size()) - 1;

@@ -30,6 +30,8 @@ struct SourceFile {
   SourceFile(std::string path, std::string text);
   // The text of a 1-based line, without its line break.
   std::string_view lineText(int line) const;
+  // Where the text stops being valid UTF-8 (file `index`); invalid if it never does.
+  Location firstInvalidUtf8(int index) const;
   int lineCount() const { return static_cast<int>(lineStarts.size()); }
 };
 

@@ -1,6 +1,7 @@
 #include "compiler/syntax.hpp"
 
 #include <charconv>
+#include <cstdio>
 #include <set>
 
 #include "BeltLexer.h"
@@ -92,6 +93,27 @@ std::string describeExpected(const antlr4::misc::IntervalSet& expected,
   return text;
 }
 
+// A character as it may be shown in a message: control characters as U+XXXX.
+std::string printable(const std::string& character) {
+  if (character.size() != 1 || static_cast<unsigned char>(character[0]) >= 0x20) return character;
+  char text[8];
+  std::snprintf(text, sizeof text, "U+%04X", static_cast<unsigned>(character[0]));
+  return text;
+}
+
+// How the language writes what typography or a units table would
+// (`°`, `N·m`, `→`, `kg·m²`).
+std::string asciiSpelling(const std::string& character) {
+  static const std::pair<const char*, const char*> kSpellings[] = {
+      {"\u00b0", "deg"}, {"\u00b7", "*"},  {"\u00d7", "*"},  {"\u22c5", "*"},
+      {"\u2192", "->"},  {"\u00b2", "^2"}, {"\u00b3", "^3"}, {"\u00b5", "u"},
+      {"\u03bc", "u"},   {"\u2212", "-"},  {"\u201c", "\""}, {"\u201d", "\""},
+      {"\u2013", "-"}};
+  for (const auto& [typed, written] : kSpellings)
+    if (character == typed) return std::string("; write `") + written + "`";
+  return {};
+}
+
 // Turns ANTLR's complaints into diagnostics with readable messages.
 class DiagnosticListener : public antlr4::BaseErrorListener {
  public:
@@ -123,7 +145,8 @@ class DiagnosticListener : public antlr4::BaseErrorListener {
         return;
       case BeltLexer::STRAY:
         diagnostics_.report(Code::StrayCharacter, loc,
-                            "unexpected character `" + offending->getText() + "`");
+                            "unexpected character `" + printable(offending->getText()) + "`" +
+                                asciiSpelling(offending->getText()));
         return;
       default:
         break;

@@ -141,6 +141,11 @@ class SeriesReader {
       return std::nullopt;
     }
     const SourceFile& source = sources_.file(file);
+    if (const Location bad = source.firstInvalidUtf8(file); bad.valid()) {
+      diagnostics_.report(Code::CsvMalformed, bad,
+                          "the time-series file is not UTF-8 text here (another encoding, or not text?); save it as UTF-8");
+      return std::nullopt;
+    }
     series.fileHash = hashHex(source.text);
     const CsvTable table = parseCsv(source, file);
     if (table.header.empty()) {

@@ -134,6 +134,28 @@ TEST(Parser, GarbageNeverCrashes) {
   EXPECT_TRUE(parse(text)->drive);
 }
 
+// The echoed source line: a control character shows as `?` (and is named in
+// the message), a long line as a window around the caret.
+TEST(Parser, EchoedLinesArePrintableAndShort) {
+  const auto control = parse("drive D {\n  belt B { EA = 1 kN \x01 }\n}\n");
+  ASSERT_EQ(control->diagnostics.all().size(), 1u);
+  EXPECT_EQ(control->diagnostics.format(control->diagnostics.all()[0]),
+            "test.belt:2:22: error: unexpected character `U+0001` [E103]\n"
+            "      belt B { EA = 1 kN ? }\n"
+            "                         ^\n");
+  std::string line = "drive D { belt B {";
+  for (int i = 0; i < 40; ++i) line += " DA = 15 N*s";
+  const auto long_ = parse(line + " ; } }\n");
+  ASSERT_EQ(long_->diagnostics.all().size(), 1u);
+  const std::string text = long_->diagnostics.format(long_->diagnostics.all()[0]);
+  const std::size_t echo = text.find('\n') + 1, caret = text.find('\n', echo) + 1;
+  const std::string echoed = text.substr(echo, caret - echo - 1);
+  EXPECT_EQ(echoed.substr(0, 7), "    ...") << text;
+  EXPECT_LE(echoed.size(), 4u + 3 + 160);
+  // The caret stands under the `;`.
+  EXPECT_EQ(echoed[text.find('^', caret) - caret], ';') << text;
+}
+
 TEST(Parser, NumbersOutOfRangeAreDiagnosed) {
   const auto p = parse("drive D { pulley P { radius = 1e999 mm } }");
   EXPECT_FALSE(p->drive);
