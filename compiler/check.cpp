@@ -1049,9 +1049,6 @@ class Checker {
     for (std::size_t i = 0; i < model_.analyses.size(); ++i) {
       for (const double speed : model_.analyses[i].speeds) {
         if (std::abs(speed / ex.series.measuredSpeed - 1) <= 0.01) continue;
-        const auto rpm = [](double w) {
-          return std::to_string(static_cast<long>(std::lround(w * 30 / kPi)));
-        };
         diagnostics_.report(
             Code::SeriesSpeedMismatch, analysisSpeedLocations_[i],
             "analysis `" + model_.analyses[i].name + "` runs at " + rpm(speed) +
@@ -1067,9 +1064,7 @@ class Checker {
   // An analysis speed beyond the range of an amplitude or phase table uses the
   // value at the table's end: say so.
   // A crank speed in rad/s as whole rpm, for messages.
-  static std::string rpm(double w) {
-    return std::to_string(static_cast<long>(std::lround(w * 30 / kPi)));
-  }
+  static std::string rpm(double w) { return rt::formatWhole(w * 30 / kPi); }
 
   void checkSpeedsInTables() {
     if (model_.crank < 0) return;

@@ -7,6 +7,7 @@
 #include <span>
 
 #include "beltc/runtime/excitation.hpp"
+#include "beltc/runtime/format.hpp"
 #include "compiler/hash.hpp"
 #include "compiler/property_reader.hpp"
 
@@ -390,9 +391,7 @@ class SeriesReader {
                                    std::chars_format::general, 6);
     return std::string(buffer, end.ptr);
   }
-  static std::string rpm(double w) {
-    return std::to_string(static_cast<long>(std::lround(w * 30 / std::numbers::pi)));
-  }
+  static std::string rpm(double w) { return rt::formatWhole(w * 30 / std::numbers::pi); }
 
   const ast::Block& block_;
   double cycleAngle_;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "beltc/runtime/excitation.hpp"
+#include "beltc/runtime/format.hpp"
 #include "beltc/runtime/loads.hpp"
 #include "beltc/runtime/span.hpp"
 #include "beltc/runtime/tables.hpp"
@@ -13,6 +14,17 @@ namespace beltc::rt {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+
+// Numbers in messages: whole where they fit, three digits where they do not
+// (a range of 1e300 operating points, a crank speed of -1e+300 rpm).
+TEST(Format, WholeNumbersInMessages) {
+  EXPECT_EQ(formatWhole(-1713.4), "-1713");
+  EXPECT_EQ(formatWhole(2.5), "3");
+  EXPECT_EQ(formatWhole(-2.5), "-3");
+  EXPECT_EQ(formatWhole(1e300), "1e+300");
+  EXPECT_EQ(formatWhole(-1e300), "-1e+300");
+  EXPECT_EQ(formatShort(0.00123456), "0.00123");
+}
 
 TEST(Tables, ClampedLinearInterpolation) {
   const std::vector<double> k = {1, 2, 4}, v = {10, 20, 0};

@@ -21,4 +21,12 @@ inline std::string formatShort(double value) {
   return std::string(buffer, result.ptr);
 }
 
+// Rounded to a whole number ("-1713"), or in three digits where that would
+// not fit ("1e+300"), for messages.
+inline std::string formatWhole(double value) {
+  if (!(value > -1e15 && value < 1e15)) return formatShort(value);
+  const long long whole = static_cast<long long>(value < 0 ? value - 0.5 : value + 0.5);
+  return std::to_string(whole);
+}
+
 }  // namespace beltc::rt
