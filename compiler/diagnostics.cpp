@@ -55,6 +55,7 @@ constexpr std::array kCatalogue = {
     CodeInfo{"W607", Warning, "arm pulley can touch another pulley within the stops"},
     CodeInfo{"W608", Warning, "rig drives the arm past its stops"},
     CodeInfo{"W609", Warning, "arm moves a span through a pulley within the stops"},
+    CodeInfo{"W610", Warning, "too stiff for an explicit integrator"},
     CodeInfo{"E700", Error, "malformed CSV"},
     CodeInfo{"E701", Error, "CSV column missing"},
     CodeInfo{"E702", Error, "time series shorter than a cycle"},

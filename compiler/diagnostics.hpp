@@ -67,6 +67,7 @@ enum class Code {
   ContactWithinStops,  // W607
   RigPastStops,        // W608
   SpanThroughPulleyWithinStops,  // W609
+  StiffForExplicitIntegrator,    // W610
   // time series
   CsvMalformed,         // E700
   CsvColumnMissing,     // E701

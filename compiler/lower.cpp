@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "beltc/runtime/format.hpp"
 #include "beltc/runtime/geometry.hpp"
 #include "beltc/runtime/tensioner.hpp"
 #include "compiler/results.hpp"
@@ -56,10 +57,56 @@ class Lowering {
                             ? m_.excitations[static_cast<std::size_t>(crank.excitation)].strokes
                             : 4;
     m_.cycleAngle = strokes == 4 ? 4 * kPi : 2 * kPi;
+    checkStiffness();
     return true;
   }
 
  private:
+  // An explicit integrator's step is bounded by the fastest motion, whatever
+  // the tolerance: |lambda| h below about 3.3 for Dormand-Prince, 2.5 with its
+  // step-size control (the two-pulley example with a 1e-7 kg*m^2 alternator,
+  // |lambda| = 5.7e5 /s: 914 049 steps for 3.6 s, the estimate 8.2e5). A pulley of
+  // inertia J between spans of lengths l_a, l_b turns against the stiffness
+  // r^2 EA (1/l_a + 1/l_b) and the damping r^2 DA (1/l_a + 1/l_b): |lambda|
+  // is about the larger of sqrt(k/J) and c/J. An analysis that would need
+  // more than a million such steps per operating point gets a warning.
+  void checkStiffness() {
+    const std::size_t n = m_.route.size();
+    double fastest = 0;
+    const ir::Pulley* which = nullptr;
+    for (std::size_t k = 0; k < n; ++k) {
+      const ir::Pulley& p = m_.pulleys[static_cast<std::size_t>(m_.route[k])];
+      if (p.prescribed || !(p.inertia > 0)) continue;
+      const double compliance = 1 / m_.spans[(k + n - 1) % n].length + 1 / m_.spans[k].length;
+      const double r2 = p.radius * p.radius;
+      const double rate = std::max(std::sqrt(r2 * m_.belt.stiffness * compliance / p.inertia),
+                                   r2 * m_.belt.damping * compliance / p.inertia);
+      if (rate > fastest) fastest = rate, which = &p;
+    }
+    if (!which) return;
+    for (const ir::Analysis& a : m_.analyses) {
+      if (a.integrator == ir::IntegratorKind::Cvode) continue;
+      double longest = 0;  // s per operating point
+      for (const double speed : a.speeds) {
+        const double cycle = m_.cycleAngle / speed;
+        longest = std::max(longest, (a.settle.inCycles ? a.settle.value * cycle : a.settle.value) +
+                                        (a.record.inCycles ? a.record.value * cycle : a.record.value));
+      }
+      const double steps = longest * fastest / 2.5;
+      if (steps <= kStiffSteps) continue;
+      diagnostics_.report(Code::StiffForExplicitIntegrator, a.location,
+                          "analysis `" + a.name + "` would need of the order of " +
+                              rt::formatShort(steps) +
+                              " steps per operating point (the limit is 1e+07): pulley `" +
+                              which->name + "` responds on its spans within " +
+                              rt::formatShort(1 / fastest) +
+                              " s, which an explicit integrator must resolve; check its "
+                              "inertia, or use `integrator = cvode`");
+      diagnostics_.note(which->location, "`" + which->name + "` is declared here");
+    }
+  }
+  static constexpr double kStiffSteps = 1e6;
+
   const ir::Pulley& pulleyAt(std::size_t routePosition) const {
     return m_.pulleys[static_cast<std::size_t>(m_.route[routePosition % m_.route.size()])];
   }
