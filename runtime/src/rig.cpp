@@ -221,7 +221,8 @@ int runRigs(const std::vector<RigSpec>& rigs, const RunOptions& options) {
     } else {
       cells.insert(cells.end(), 4, std::string());
       ++failures;
-      std::cerr << "error: rig " << rig.name << " at " << c.label << ": " << r.message << "\n";
+      std::cerr << "error: rig " << rig.name << " at " << decimalLabel(c.amplitude * 1e3)
+                << " mm, " << decimalLabel(c.frequency) << " Hz: " << r.message << "\n";
     }
     summary.rawRow(cells);
     if (!options.quiet && r.ok)
