@@ -101,7 +101,8 @@ std::string Emitter::spanId(const ir::Span& s) {
 }
 
 // Guards: one per span, then for each tensioner its friction (2) or valve (1)
-// guards, its stop guards (2) and its contact guards, as in the interpreter.
+// guards, its stop guards (2), its contact and its clearance guards, as in the
+// interpreter (rt::armGuardCount).
 int Emitter::firstGuard(const ir::Tensioner& t) const {
   int g = static_cast<int>(m_.spans.size());
   for (const ir::Tensioner& other : m_.tensioners) {
@@ -373,7 +374,7 @@ void Emitter::members(std::size_t harmonics, bool series) {
          << "  std::array<rt::ValveMode, kArmCount> valveModes_{};  // hydraulic struts\n";
   out_ << "  bool static_ = false;\n";
   if (anyHaltingGuard())
-    out_ << "  std::string halt_;  // set by a contact guard: the simulation ends there\n";
+    out_ << "  std::string halt_;  // set by a contact or clearance guard: the run ends there\n";
   if (harmonics)
     out_ << "  std::array<rt::HarmonicCoefficients, " << harmonics << "> harmonics_{};\n";
   if (series) out_ << "  rt::PeriodicSpline series_;\n";

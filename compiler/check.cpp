@@ -699,7 +699,12 @@ class Checker {
           "an engine order is a positive plain number, e.g. `order 2` or `order 1.5`");
     } else {
       h.order = q->number;
-      checkOrderRepeats(h.order, q->numberText, b.argument.location, e.strokes);
+      if (h.order > kMaxOrder)
+        diagnostics_.report(Code::OutOfRange, b.argument.location,
+                            "engine orders go up to " + rt::formatWhole(kMaxOrder) + "; `" +
+                                q->numberText + "` is not one");
+      else
+        checkOrderRepeats(h.order, q->numberText, b.argument.location, e.strokes);
       for (const ir::Harmonic& other : e.harmonics) {
         if (other.order == h.order) {
           diagnostics_.report(
@@ -751,8 +756,13 @@ class Checker {
                         "coefficients are known");
     if (order) {
       const ast::Property* o = r.find("order");
-      checkOrderRepeats(*order, rt::roundTrip(*order),
-                        o->value ? o->value->location : o->keyLocation, e.strokes);
+      const Location where = o->value ? o->value->location : o->keyLocation;
+      if (*order > kMaxOrder) {
+        diagnostics_.report(Code::OutOfRange, where,
+                            "engine orders go up to " + rt::formatWhole(kMaxOrder));
+        return;
+      }
+      checkOrderRepeats(*order, rt::roundTrip(*order), where, e.strokes);
     }
     if (!order || !delta) return;
     ir::Harmonic h;
@@ -1061,11 +1071,10 @@ class Checker {
     }
   }
 
+  static std::string rpm(double w) { return rt::formatRpm(w); }
+
   // An analysis speed beyond the range of an amplitude or phase table uses the
   // value at the table's end: say so.
-  // A crank speed in rad/s as whole rpm, for messages.
-  static std::string rpm(double w) { return rt::formatWhole(w * 30 / kPi); }
-
   void checkSpeedsInTables() {
     if (model_.crank < 0) return;
     const int e = model_.pulleys[static_cast<std::size_t>(model_.crank)].excitation;
@@ -1101,64 +1110,87 @@ class Checker {
     const ir::Excitation* ex = e >= 0 ? &model_.excitations[static_cast<std::size_t>(e)] : nullptr;
     const double cycleAngle = ex && ex->strokes == 2 ? 2 * kPi : 4 * kPi;
     for (std::size_t i = 0; i < model_.analyses.size(); ++i) {
-      const ir::Analysis& a = model_.analyses[i];
-      bool reversed = false, single = false;
-      double fewest = std::numeric_limits<double>::infinity(), fewestSpeed = 0, fewestOrder = 0;
-      for (const double speed : a.speeds) {
-        const double lowest = ex ? lowestCrankSpeed(*ex, speed, cycleAngle) : speed;
-        if (!reversed && lowest <= 0) {
-          reversed = true;
-          diagnostics_.report(Code::CrankTurnsBack, analysisSpeedLocations_[i],
-                              "at " + rpm(speed) + " rpm the excitation `" + ex->name +
-                                  "` makes the crank turn backwards (its speed falls to " +
-                                  rpm(lowest) + " rpm); its amplitudes are too large");
-          diagnostics_.note(ex->location, "the excitation");
-        }
-        const double record =
-            a.record.inCycles ? a.record.value * cycleAngle / speed : a.record.value;
-        if (!single && a.outputInterval > record) {
-          single = true;
-          diagnostics_.report(Code::OutputLongerThanRecord, a.location,
-                              "analysis `" + a.name + "` records " + rt::formatShort(record) +
-                                  " s at " + rpm(speed) + " rpm but outputs every " +
-                                  rt::formatShort(a.outputInterval) +
-                                  " s: its summary would come from one sample");
-        }
-        for (const ir::Harmonic& h : ex ? ex->harmonics : std::vector<ir::Harmonic>{}) {
-          const double samples = 2 * kPi / (h.order * speed) / a.outputInterval;
-          if (samples < fewest) {
-            fewest = samples;
-            fewestSpeed = speed;
-            fewestOrder = h.order;
-          }
-        }
-      }
-      if (!single && fewest < kSamplesPerPeriod)
-        diagnostics_.report(Code::OutputTooCoarse, a.location,
-                            "analysis `" + a.name + "` outputs every " +
-                                rt::formatShort(a.outputInterval) + " s, " + rt::formatShort(fewest) +
-                                " samples per period of order " + rt::roundTrip(fewestOrder) +
-                                " at " + rpm(fewestSpeed) + " rpm" +
-                                "; the summary's minima, maxima and means come from the samples "
-                                "(at least " + std::to_string(kSamplesPerPeriod) +
-                                " per period keep a peak within 5 % of the amplitude)");
+      if (ex) checkCrankTurnsForwards(*ex, i, cycleAngle);
+      if (!checkRecordingHoldsSamples(model_.analyses[i], cycleAngle) && ex)
+        checkOutputResolvesOrders(*ex, model_.analyses[i]);
     }
   }
+
+  void checkCrankTurnsForwards(const ir::Excitation& ex, std::size_t analysis, double cycleAngle) {
+    for (const double speed : model_.analyses[analysis].speeds) {
+      const double lowest = lowestCrankSpeed(ex, speed, cycleAngle);
+      if (lowest > 0) continue;
+      diagnostics_.report(Code::CrankTurnsBack, analysisSpeedLocations_[analysis],
+                          "at " + rpm(speed) + " rpm the excitation `" + ex.name +
+                              "` makes the crank turn backwards (its speed falls to " +
+                              rpm(lowest) + " rpm); its amplitudes are too large");
+      diagnostics_.note(ex.location, "the excitation");
+      return;
+    }
+  }
+
+  // True (and E405) when at some speed the recording is shorter than one
+  // output interval.
+  bool checkRecordingHoldsSamples(const ir::Analysis& a, double cycleAngle) {
+    for (const double speed : a.speeds) {
+      const double record = a.record.inCycles ? a.record.value * cycleAngle / speed : a.record.value;
+      if (a.outputInterval <= record) continue;
+      diagnostics_.report(Code::OutputLongerThanRecord, a.location,
+                          "analysis `" + a.name + "` records " + rt::formatShort(record) +
+                              " s at " + rpm(speed) + " rpm but outputs every " +
+                              rt::formatShort(a.outputInterval) +
+                              " s: its summary would come from one sample");
+      return true;
+    }
+    return false;
+  }
+
+  // W406 at the speed and order with the fewest samples per period.
+  void checkOutputResolvesOrders(const ir::Excitation& ex, const ir::Analysis& a) {
+    double fewest = std::numeric_limits<double>::infinity(), speedAt = 0, orderAt = 0;
+    for (const double speed : a.speeds)
+      for (const ir::Harmonic& h : ex.harmonics) {
+        const double samples = 2 * kPi / (h.order * speed) / a.outputInterval;
+        if (samples < fewest) fewest = samples, speedAt = speed, orderAt = h.order;
+      }
+    if (fewest >= kSamplesPerPeriod) return;
+    diagnostics_.report(Code::OutputTooCoarse, a.location,
+                        "analysis `" + a.name + "` outputs every " +
+                            rt::formatShort(a.outputInterval) + " s, " + rt::formatShort(fewest) +
+                            " samples per period of order " + rt::roundTrip(orderAt) + " at " +
+                            rpm(speedAt) +
+                            " rpm; the summary's minima, maxima and means come from the samples "
+                            "(at least " + std::to_string(kSamplesPerPeriod) +
+                            " per period keep a peak within 5 % of the amplitude)");
+  }
+
+  // Orders beyond the hundreds are no engine's; the excitation kernel counts
+  // half orders in an int.
+  static constexpr double kMaxOrder = 1000;
 
   // 10 samples per period: a sampled sine's extreme is within 1 - cos(pi/10)
   // = 4.9 % of its amplitude.
   static constexpr int kSamplesPerPeriod = 10;
 
-  // The lowest crank speed over an engine cycle at mean speed `speed` (rad/s):
-  // the orders' rate sampled 64 times per period of the highest order, or a
-  // time series' slope at its knots and between them.
+  // The lowest crank speed over an engine cycle at mean speed `speed` (rad/s),
+  // or a positive lower bound of it: the orders' rate sampled 128 times per
+  // period of the highest order (at most 2^18 samples), or a time series'
+  // slope at its knots and between them.
   static double lowestCrankSpeed(const ir::Excitation& ex, double speed, double cycleAngle) {
     double lowest = speed;
     if (ex.kind == ir::Excitation::Kind::Orders) {
       const std::vector<rt::HarmonicCoefficients> harmonics = runtimeHarmonics(ex, speed);
+      // The rate is at most speed * sum k A_k: below 1 the crank cannot turn back
+      // (the usual case, and no sampling needed).
+      double bound = 0;
       int highest = 1;
-      for (const rt::HarmonicCoefficients& h : harmonics) highest = std::max(highest, h.halfOrders);
-      const int samples = 32 * highest * static_cast<int>(std::lround(cycleAngle / kPi));
+      for (const rt::HarmonicCoefficients& h : harmonics) {
+        bound += 0.5 * h.halfOrders * h.amplitude;
+        highest = std::max(highest, h.halfOrders);
+      }
+      if (bound < 1) return speed * (1 - bound);
+      const int samples =
+          std::min(32 * highest * static_cast<int>(std::lround(cycleAngle / kPi)), 1 << 18);
       for (int k = 0; k < samples; ++k)
         lowest = std::min(lowest, speed + rt::orderExcitation(harmonics, speed,
                                                               cycleAngle / speed * k / samples)
@@ -1166,7 +1198,7 @@ class Checker {
       return lowest;
     }
     const std::vector<double>& knots = ex.series.crankAngle;
-    if (knots.size() < 2) return lowest;
+    if (knots.size() < 3) return lowest;  // a spline needs three (the reader asks for four)
     const rt::PeriodicSpline spline(knots, ex.series.deviation, cycleAngle);
     for (std::size_t k = 0; k < knots.size(); ++k) {
       const double next = k + 1 < knots.size() ? knots[k + 1] : knots.front() + cycleAngle;

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "beltc/runtime/format.hpp"
 #include "compiler/check.hpp"
 #include "compiler/hash.hpp"
 #include "compiler/lower.hpp"
@@ -15,8 +16,9 @@ std::optional<ir::Model> compileSource(int file, SourceManager& sources, Diagnos
   const SourceFile& source = sources.file(file);
   if (source.text.size() > kMaxDriveFileBytes) {
     diagnostics.report(Code::LimitExceeded, {file, 1, 1, 1},
-                       "the drive file has " + std::to_string(source.text.size() >> 20) +
-                           " MB; a drive file has at most " + std::to_string(kMaxDriveFileBytes >> 20) +
+                       "the drive file has " + rt::formatShort(source.text.size() / 1048576.0) +
+                           " MB; a drive file has at most " +
+                           std::to_string(kMaxDriveFileBytes >> 20) +
                            " MB (measured data belongs in a CSV time series)");
     return std::nullopt;
   }

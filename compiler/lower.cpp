@@ -64,8 +64,9 @@ class Lowering {
  private:
   // An explicit integrator's step is bounded by the fastest motion, whatever
   // the tolerance: |lambda| h below about 3.3 for Dormand-Prince, 2.5 with its
-  // step-size control (the two-pulley example with a 1e-7 kg*m^2 alternator,
-  // |lambda| = 5.7e5 /s: 914 049 steps for 3.6 s, the estimate 8.2e5). A pulley of
+  // step-size control (tests/errors/stiff-pulley.belt with a 1e-7 kg*m^2
+  // pulley, |lambda| = 5.7e5 /s over 3.3 s: 837 976 steps, the estimate
+  // 7.55e5; Bulirsch-Stoer takes fewer, longer steps, 349 744). A pulley of
   // inertia J between spans of lengths l_a, l_b turns against the stiffness
   // r^2 EA (1/l_a + 1/l_b) and the damping r^2 DA (1/l_a + 1/l_b): |lambda|
   // is about the larger of sqrt(k/J) and c/J. An analysis that would need
@@ -97,7 +98,7 @@ class Lowering {
       diagnostics_.report(Code::StiffForExplicitIntegrator, a.location,
                           "analysis `" + a.name + "` would need of the order of " +
                               rt::formatShort(steps) +
-                              " steps per operating point (the limit is 1e+07): pulley `" +
+                              " steps per operating point (a run stops at 1e+07): pulley `" +
                               which->name + "` responds on its spans within " +
                               rt::formatShort(1 / fastest) +
                               " s, which an explicit integrator must resolve; check its "

@@ -1,5 +1,6 @@
 #include "compiler/timeseries.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -367,17 +368,21 @@ class SeriesReader {
       average /= cycleAngle_;
       for (double& d : deviation) d -= average;
     }
-    // Periodicity: the closing row should repeat the first.
-    double lo = deviation[0], hi = deviation[0];
-    for (const double d : deviation) lo = std::min(lo, d), hi = std::max(hi, d);
-    const double gap = std::abs(deviation.back() - deviation.front());
-    if (gap > 0.01 * (hi - lo) + 1e-12) {
+    // Periodicity: the closing row should repeat the first (for a speed
+    // series its speed: the integrated angle closes by construction).
+    const bool angle = series.ordinate == ir::TimeSeries::Ordinate::Angle;
+    const std::vector<double>& closing = angle ? deviation : ys;
+    const auto [lo, hi] = std::minmax_element(closing.begin(), closing.end());
+    const double gap = std::abs(closing.back() - closing.front());
+    if (gap > 0.01 * (*hi - *lo) + 1e-12 * std::max(1.0, std::abs(*hi))) {
       lastRow.length = 1;
-      diagnostics_.report(Code::SeriesNotClosed, lastRow,
-                          "the last row of the time series differs from the first by " +
-                              degrees(gap) +
-                              " deg of crank angle; the cycle is treated as periodic and the "
-                              "last row as the first of the next cycle");
+      diagnostics_.report(
+          Code::SeriesNotClosed, lastRow,
+          "the last row of the time series differs from the first by " +
+              (angle ? degrees(gap) + " deg of crank angle"
+                                    : rt::formatShort(gap * 30 / std::numbers::pi, 6) + " rpm") +
+              "; the cycle is treated as periodic and the last row as the first of the next "
+              "cycle");
     }
     series.crankAngle.assign(theta.begin(), theta.end() - 1);
     series.deviation.assign(deviation.begin(), deviation.end() - 1);
@@ -386,12 +391,9 @@ class SeriesReader {
 
   // Six significant digits: a span of 719.99 deg is not "720 deg".
   static std::string degrees(double rad) {
-    char buffer[32];
-    const auto end = std::to_chars(buffer, buffer + sizeof buffer, rad * 180 / std::numbers::pi,
-                                   std::chars_format::general, 6);
-    return std::string(buffer, end.ptr);
+    return rt::formatShort(rad * 180 / std::numbers::pi, 6);
   }
-  static std::string rpm(double w) { return rt::formatWhole(w * 30 / std::numbers::pi); }
+  static std::string rpm(double w) { return rt::formatRpm(w); }
 
   const ast::Block& block_;
   double cycleAngle_;

@@ -123,7 +123,7 @@ class InterpretedModel {
   std::vector<Span> spans_;
   std::vector<Tensioner> tensioners_;
   std::vector<rt::SpanMode> modes_;
-  std::string halt_;  // set by a contact guard: the simulation ends there
+  std::string halt_;  // set by a contact or clearance guard: the run ends there
   // Excitation.
   const ir::Excitation* excitation_ = nullptr;
   std::vector<rt::HarmonicCoefficients> harmonics_;

@@ -56,8 +56,11 @@ int main(int argc, char** argv) {
   if (argc > 1 && argv[1][0] != '-' &&
       std::none_of(commands.begin(), commands.end(),
                    [&](const CLI::App* c) { return c->get_name() == std::string_view(argv[1]); })) {
-    std::cerr << "error: unknown command `" << argv[1]
-              << "`; the commands are check, ir, emit, build, run and sim (beltc --help)\n";
+    std::string names;
+    for (std::size_t i = 0; i < commands.size(); ++i)
+      names += (i == 0 ? "" : i + 1 == commands.size() ? " and " : ", ") + commands[i]->get_name();
+    std::cerr << "error: unknown command `" << argv[1] << "`; the commands are " << names
+              << " (beltc --help)\n";
     return 1;
   }
   try {
@@ -78,7 +81,7 @@ int main(int argc, char** argv) {
     if (*run) return beltc::runCommand(file, options);
     if (*sim) return beltc::simCommand(file, options);
   } catch (const std::bad_alloc&) {
-    std::cerr << "error: out of memory reading " << file << " (is the file that large?)\n";
+    std::cerr << "error: out of memory working on " << file << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << " (this is a bug in beltc, please report it)\n";

@@ -31,6 +31,7 @@ double ColumnStatistics::mean() const {
 }
 
 bool CsvWriter::open(const std::string& path) {
+  file_.reset();  // closed first, so that errno below is fopen's
   file_.reset(std::fopen(path.c_str(), "w"));
   buffer_.clear();
   return file_ != nullptr;

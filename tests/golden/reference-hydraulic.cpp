@@ -575,7 +575,7 @@ class Drive {
   std::array<rt::StopMode, kArmCount> stopModes_{};    // arms with end stops
   std::array<rt::ValveMode, kArmCount> valveModes_{};  // hydraulic struts
   bool static_ = false;
-  std::string halt_;  // set by a contact guard: the simulation ends there
+  std::string halt_;  // set by a contact or clearance guard: the run ends there
   std::array<rt::HarmonicCoefficients, 2> harmonics_{};
 };
 

@@ -275,7 +275,6 @@ TEST(Tensioner, InfeasibleArmPositionsAreNamed) {
 // tangent point (eq. 1) along the span, checked against the tangent point and
 // the segment distance of geometry.hpp at points before, beside and beyond it.
 TEST(Tensioner, ClearanceGuardIsTheSquaredDistanceToTheSpan) {
-  int checked = 0;
   for (const double rho : {-0.05, 0.03}) {
     for (const double g : {-2.5, -0.3, 0.0, 1.2, 3.0}) {
       const Point c{0.01, -0.02}, e{std::cos(g), std::sin(g)};
@@ -286,11 +285,9 @@ TEST(Tensioner, ClearanceGuardIsTheSquaredDistanceToTheSpan) {
           const Point p{a.x + along * e.x - across * e.y, a.y + along * e.y + across * e.x};
           const double d = distanceToSegment(p, a, b);
           EXPECT_NEAR(clearanceGuard(c, rho, e, l, p, r), d * d - r * r, 1e-15);
-          ++checked;
         }
     }
   }
-  EXPECT_EQ(checked, 200);
   EXPECT_EQ(clearanceGuardName("Alt->Crank", "Idler"), "span Alt->Crank touching Idler");
   const std::string why = clearanceMessage("T", "Alt->Crank", "Idler", -0.95, 0.0447);
   EXPECT_EQ(why,

@@ -13,11 +13,12 @@ inline std::string roundTrip(double value) {
   return std::string(buffer, result.ptr);
 }
 
-// Three significant digits, for sizes in messages ("within 3e-09 s").
-inline std::string formatShort(double value) {
+// Three (or `digits`) significant digits, for sizes in messages ("within
+// 3e-09 s", "at t = 0.0447078 s").
+inline std::string formatShort(double value, int digits = 3) {
   char buffer[32];
   const auto result =
-      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 3);
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, digits);
   return std::string(buffer, result.ptr);
 }
 
@@ -27,6 +28,15 @@ inline std::string formatWhole(double value) {
   if (!(value > -1e15 && value < 1e15)) return formatShort(value);
   const long long whole = static_cast<long long>(value < 0 ? value - 0.5 : value + 0.5);
   return std::to_string(whole);
+}
+
+// An angular speed in rad/s as whole rpm, and an angle in rad as whole
+// degrees, for messages.
+inline std::string formatRpm(double radiansPerSecond) {
+  return formatWhole(radiansPerSecond * 30 / 3.14159265358979323846);
+}
+inline std::string formatDegrees(double radians) {
+  return formatWhole(radians * 180 / 3.14159265358979323846);
 }
 
 }  // namespace beltc::rt

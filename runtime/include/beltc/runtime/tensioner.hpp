@@ -5,12 +5,12 @@
 // valve. Angles are absolute and counter-clockwise positive.
 #pragma once
 
-#include <charconv>
 #include <cmath>
 #include <span>
 #include <string>
 #include <string_view>
 
+#include "beltc/runtime/format.hpp"
 #include "beltc/runtime/geometry.hpp"
 
 namespace beltc::rt {
@@ -405,10 +405,7 @@ namespace detail {
 // stops would keep the arm clear", t in s and the arm's angle in rad.
 inline std::string haltMessage(double t, const std::string& what, double angle,
                                std::string_view with) {
-  char time[32];
-  const auto written = std::to_chars(time, time + sizeof time, t, std::chars_format::general, 6);
-  return "at t = " + std::string(time, written.ptr) + " s " + what + " (the arm at " +
-         std::to_string(static_cast<long>(std::lround(angle * 180 / 3.14159265358979323846))) +
+  return "at t = " + formatShort(t, 6) + " s " + what + " (the arm at " + formatDegrees(angle) +
          " deg): the belt model has no contact " + std::string(with) +
          "; end stops would keep the arm clear";
 }
@@ -446,14 +443,12 @@ struct PulleyDisc {
 inline std::string armInfeasibility(std::string_view tensioner, const StopParameters* stops,
                                     double angle, const PulleyDisc& own,
                                     std::span<const PulleyDisc> others) {
-  const auto degrees = [](double rad) {
-    return std::to_string(static_cast<long>(std::lround(rad * 180 / 3.14159265358979323846)));
-  };
   if (stops && (angle < stops->min || angle > stops->max)) {
     const bool low = angle < stops->min;
     return "tensioner " + std::string(tensioner) + " would have to pass its " +
            (low ? "lower" : "upper") + " end stop to reach its equilibrium: the arm would be at " +
-           degrees(angle) + " deg, the stop is at " + degrees(low ? stops->min : stops->max) +
+           formatDegrees(angle) + " deg, the stop is at " +
+           formatDegrees(low ? stops->min : stops->max) +
            " deg";
   }
   for (const PulleyDisc& other : others) {
@@ -461,7 +456,7 @@ inline std::string armInfeasibility(std::string_view tensioner, const StopParame
     if (std::sqrt(dx * dx + dy * dy) < own.radius + other.radius)
       return "tensioner " + std::string(tensioner) + " would have to move pulley " +
              std::string(own.name) + " through pulley " + std::string(other.name) +
-             " to reach its equilibrium (the arm at " + degrees(angle) + " deg)";
+             " to reach its equilibrium (the arm at " + formatDegrees(angle) + " deg)";
   }
   return {};
 }
