@@ -129,6 +129,29 @@ TEST(Tensioner, EquilibriumBeyondTheStopIsReportedPerOperatingPoint) {
   EXPECT_EQ(rows, 2);
 }
 
+// A drive run by the interpreter from its static equilibrium at 800 rpm for
+// `duration` (DOPRI5, tight tolerances): the result, and the state where the
+// run ended, from the dense output of the step that ended it.
+struct RunToTheEnd {
+  rt::SimulationResult result;
+  InterpretedModel::State state;
+};
+RunToTheEnd runAt800Rpm(const ir::Model& ir, double duration) {
+  InterpretedModel model(ir);
+  model.setOperatingPoint(800 * 2 * kPi / 60);
+  InterpretedModel::State y(model.stateSize());
+  std::string why;
+  EXPECT_TRUE(rt::staticEquilibrium(model, y, why)) << why;
+  rt::DormandPrince54<InterpretedModel> integrator(model, rt::Tolerances{1e-9, 1e-12});
+  const long samples = std::lround(duration / 1e-3) + 1;
+  RunToTheEnd run{rt::simulate(integrator, model, 0.0, y, duration,
+                               rt::OutputGrid{0, 1e-3, samples},
+                               [](double, const InterpretedModel::State&) {}),
+                  y};
+  integrator.denseOutput(run.result.timeReached, run.state);
+  return run;
+}
+
 // An arm's pulley swinging into another pulley ends the operating point where
 // the two discs touch: the event is located on the dense output, so at the
 // reported time the centres are r + r_o = 65 mm apart (the drive:
@@ -143,15 +166,8 @@ TEST(Tensioner, PulleyTouchingAnotherEndsTheRunWhereTheyTouch) {
     const auto ir = compileOrFail(drive);
     ASSERT_TRUE(ir);
     ASSERT_EQ(ir->tensioners[0].contacts.size(), 1u);  // the alternator only
-    InterpretedModel model(*ir);
-    model.setOperatingPoint(800 * 2 * kPi / 60);
-    InterpretedModel::State y(model.stateSize());
-    std::string why;
-    ASSERT_TRUE(rt::staticEquilibrium(model, y, why)) << why;
-    rt::DormandPrince54<InterpretedModel> integrator(model, rt::Tolerances{1e-9, 1e-12});
-    const rt::SimulationResult r = rt::simulate(integrator, model, 0.0, y, 0.1,
-                                                rt::OutputGrid{0, 1e-3, 101},
-                                                [](double, const InterpretedModel::State&) {});
+    const RunToTheEnd run = runAt800Rpm(*ir, 0.1);
+    const rt::SimulationResult& r = run.result;
     if (!step) {
       EXPECT_TRUE(r.ok) << r.message;
       continue;
@@ -162,10 +178,8 @@ TEST(Tensioner, PulleyTouchingAnotherEndsTheRunWhereTheyTouch) {
         << r.message;
     EXPECT_GT(r.timeReached, 0.025);
     EXPECT_LT(r.timeReached, 0.035);
-    // The state at the contact, from the step in which it was located.
-    integrator.denseOutput(r.timeReached, y);
     const ir::Tensioner& t = ir->tensioners[0];
-    const double angle = t.nominalAngle + y[t.coordinate];
+    const double angle = t.nominalAngle + run.state[t.coordinate];
     const double x = t.pivot.x + t.armLength * std::cos(angle);
     const double yc = t.pivot.y + t.armLength * std::sin(angle);
     EXPECT_NEAR(std::hypot(x - 0.0, yc - 0.3), 0.065, 1e-9);
@@ -188,15 +202,8 @@ TEST(Tensioner, PulleyPressedThroughASpanEndsTheRunWhereItTouches) {
     ASSERT_TRUE(ir);
     const ir::Tensioner& t = ir->tensioners[0];
     ASSERT_TRUE(t.contacts.size() == 1 && t.clearances.size() == 2);  // (Alt; two spans)
-    InterpretedModel model(*ir);
-    model.setOperatingPoint(800 * 2 * kPi / 60);
-    InterpretedModel::State y(model.stateSize());
-    std::string why;
-    ASSERT_TRUE(rt::staticEquilibrium(model, y, why)) << why;
-    rt::DormandPrince54<InterpretedModel> integrator(model, rt::Tolerances{1e-9, 1e-12});
-    const rt::SimulationResult r = rt::simulate(integrator, model, 0.0, y, 0.2,
-                                                rt::OutputGrid{0, 1e-3, 201},
-                                                [](double, const InterpretedModel::State&) {});
+    const RunToTheEnd run = runAt800Rpm(*ir, 0.2);
+    const rt::SimulationResult& r = run.result;
     if (!step) {
       EXPECT_TRUE(r.ok) << r.message;
       continue;
@@ -207,8 +214,7 @@ TEST(Tensioner, PulleyPressedThroughASpanEndsTheRunWhereItTouches) {
         << r.message;
     EXPECT_GT(r.timeReached, 0.04);
     EXPECT_LT(r.timeReached, 0.05);
-    integrator.denseOutput(r.timeReached, y);
-    const double angle = t.nominalAngle + y[t.coordinate];
+    const double angle = t.nominalAngle + run.state[t.coordinate];
     EXPECT_NEAR(t.pivot.x + t.armLength * std::cos(angle), 0.030, 1e-9);
   }
 }
