@@ -225,7 +225,11 @@ void Emitter::switchModesFunction() {
              << ": the simulation ends\n"
              << "          halt_ = rt::clearanceMessage(" << quoted(t.name) << ", " << quoted(span)
              << ", " << quoted(pulley(c.pulley).name) << ", kNominalAngle_" << t.name << " + y["
-             << stateIndex(t.coordinate, false) << "], t);\n"
+             << stateIndex(t.coordinate, false) << "], t"
+             << (c.otherTensioner < 0
+                     ? std::string()
+                     : ", " + quoted(m_.tensioners[static_cast<std::size_t>(c.otherTensioner)].name))
+             << ");\n"
              << "          break;\n";
       }
     }

@@ -111,6 +111,7 @@ struct Tensioner {
   struct Clearance {
     int span = -1;
     int pulley = -1;
+    int otherTensioner = -1;  // a second arm that moves the span or the pulley too
     bool operator==(const Clearance&) const = default;
   };
   std::vector<Clearance> clearances;

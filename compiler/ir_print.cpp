@@ -115,7 +115,13 @@ std::string print(const Model& m) {
       for (std::size_t k = 0; k < t.clearances.size(); ++k)
         out << (k == 0 ? " " : ", ")
             << m.spans[static_cast<std::size_t>(t.clearances[k].span)].name << " and "
-            << m.pulleys[static_cast<std::size_t>(t.clearances[k].pulley)].name;
+            << m.pulleys[static_cast<std::size_t>(t.clearances[k].pulley)].name
+            << (t.clearances[k].otherTensioner < 0
+                    ? std::string()
+                    : " (with " +
+                          m.tensioners[static_cast<std::size_t>(t.clearances[k].otherTensioner)]
+                              .name +
+                          ")");
     }
     if (t.hasStops)
       out << ", stops " << roundTrip(t.stopMin) << " .. " << roundTrip(t.stopMax) << " rad ("

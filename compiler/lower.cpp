@@ -536,15 +536,17 @@ class Lowering {
         const ir::Span& s = m_.spans[k];
         for (std::size_t i = 0; i < m_.pulleys.size(); ++i) {
           if (static_cast<int>(i) == s.from || static_cast<int>(i) == s.to) continue;
-          int first = static_cast<int>(m_.tensioners.size()), involved = 0;  // arms in the pair
-          for (const int a : {armOf(s.from), armOf(s.to), m_.pulleys[i].tensioner}) {
-            if (a < 0) continue;
-            ++involved;
-            first = std::min(first, a);
-          }
+          // The arms in the pair (one pulley each, so distinct): the first
+          // owns the guard, another is named in its message.
+          std::vector<int> arms;
+          for (const int a : {armOf(s.from), armOf(s.to), m_.pulleys[i].tensioner})
+            if (a >= 0) arms.push_back(a);
+          std::sort(arms.begin(), arms.end());
+          const int first = arms.empty() ? -1 : arms.front();
+          const int other = arms.size() > 1 ? arms[1] : -1;
           if (first != static_cast<int>(j)) continue;
-          if (involved > 1 || nearest[k * m_.pulleys.size() + i] < margin)
-            t.clearances.push_back({static_cast<int>(k), static_cast<int>(i)});
+          if (other >= 0 || nearest[k * m_.pulleys.size() + i] < margin)
+            t.clearances.push_back({static_cast<int>(k), static_cast<int>(i), other});
         }
       }
     }

@@ -307,9 +307,11 @@ void InterpretedModel::switchModes(const std::vector<int>& fired, double t, Stat
       const rt::ArmGuard g = tn.guard(local);
       if (g.kind == rt::ArmGuardKind::Clearance) {
         const ir::Tensioner::Clearance& c = tn.clearances[static_cast<std::size_t>(g.index)];
-        halt_ = rt::clearanceMessage(tn.name, spans_[static_cast<std::size_t>(c.span)].name,
-                                     pulleys_[static_cast<std::size_t>(c.pulley)].name,
-                                     tn.nominalAngle + y[tn.coordinate], t);
+        halt_ = rt::clearanceMessage(
+            tn.name, spans_[static_cast<std::size_t>(c.span)].name,
+            pulleys_[static_cast<std::size_t>(c.pulley)].name, tn.nominalAngle + y[tn.coordinate], t,
+            c.otherTensioner < 0 ? std::string_view()
+                                 : ir_.tensioners[static_cast<std::size_t>(c.otherTensioner)].name);
       } else if (g.kind == rt::ArmGuardKind::Contact) {
         const int other = tn.contacts[static_cast<std::size_t>(g.index)];
         halt_ = rt::contactMessage(tn.name, pulleys_[static_cast<std::size_t>(tn.pulley)].name,

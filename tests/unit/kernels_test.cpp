@@ -294,6 +294,10 @@ TEST(Tensioner, ClearanceGuardIsTheSquaredDistanceToTheSpan) {
             "at t = 0.0447 s span Alt->Crank touches pulley Idler, moved by the arm of tensioner "
             "T (the arm at -54 deg): the belt model has no contact with a pulley it is not routed "
             "over; end stops would keep the arm clear");
+  EXPECT_EQ(clearanceMessage("T1", "I2->I1", "Alt", -0.95, 0.0447, "T2"),
+            "at t = 0.0447 s span I2->I1 touches pulley Alt, moved by the arms of tensioners T1 "
+            "and T2 (the arm of T1 at -54 deg): the belt model has no contact with a pulley it is "
+            "not routed over; end stops would keep the arm clear");
 }
 
 // The rig's prescribed arm motion: the pulley centre at s along the axis,

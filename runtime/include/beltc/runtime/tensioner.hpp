@@ -404,9 +404,9 @@ namespace detail {
 // "at t = T s WHAT (the arm at N deg): the belt model has no contact WITH; end
 // stops would keep the arm clear", t in s and the arm's angle in rad.
 inline std::string haltMessage(double t, const std::string& what, double angle,
-                               std::string_view with) {
-  return "at t = " + formatShort(t, 6) + " s " + what + " (the arm at " + formatDegrees(angle) +
-         " deg): the belt model has no contact " + std::string(with) +
+                               std::string_view with, const std::string& arm = "the arm") {
+  return "at t = " + formatShort(t, 6) + " s " + what + " (" + arm + " at " +
+         formatDegrees(angle) + " deg): the belt model has no contact " + std::string(with) +
          "; end stops would keep the arm clear";
 }
 }  // namespace detail
@@ -420,13 +420,20 @@ inline std::string contactMessage(std::string_view tensioner, std::string_view p
                              angle, "between pulleys");
 }
 
+// `other`: a second tensioner whose arm moves the span or the pulley too
+// (`angle` is the first one's).
 inline std::string clearanceMessage(std::string_view tensioner, std::string_view span,
-                                    std::string_view pulley, double angle, double t) {
+                                    std::string_view pulley, double angle, double t,
+                                    std::string_view other = {}) {
+  const std::string what = "span " + std::string(span) + " touches pulley " + std::string(pulley);
+  if (other.empty())
+    return detail::haltMessage(t, what + ", moved by the arm of tensioner " + std::string(tensioner),
+                               angle, "with a pulley it is not routed over");
   return detail::haltMessage(t,
-                             "span " + std::string(span) + " touches pulley " +
-                                 std::string(pulley) + ", moved by the arm of tensioner " +
-                                 std::string(tensioner),
-                             angle, "with a pulley it is not routed over");
+                             what + ", moved by the arms of tensioners " + std::string(tensioner) +
+                                 " and " + std::string(other),
+                             angle, "with a pulley it is not routed over",
+                             "the arm of " + std::string(tensioner));
 }
 
 // ---------------------------------------------------------- feasibility
