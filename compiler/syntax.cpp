@@ -214,19 +214,7 @@ class DiagnosticListener : public antlr4::BaseErrorListener {
       return true;
     }
     const std::string name = "`" + start->getText() + "`";
-    BeltParser::DeclarationContext* declaration = nullptr;
-    for (antlr4::tree::ParseTree* c = parser->getContext(); c && !declaration; c = c->parent)
-      declaration = dynamic_cast<BeltParser::DeclarationContext*>(c);
-    if (declaration && declaration->kind && declaration->name && before == start &&
-        offending->getType() == BeltLexer::IDENT &&  // then a token (EOF at least) follows
-        tokens->get(offending->getTokenIndex() + 1)->getType() == BeltLexer::T__0) {
-      const std::string outer = declaration->kind->getText() + " " + declaration->name->getText();
-      reportSyntaxError(tokenLocation(file_, start),
-                        "`" + start->getText() + " " + offending->getText() +
-                            " {` inside `" + outer + "`: is the `}` that closes `" + outer +
-                            "` missing?");
-      return true;
-    }
+    if (before == start && reportUnclosedDeclaration(parser, start, offending)) return true;
     if (before == start && offending->getLine() == start->getLine() &&
         offending->getType() != BeltLexer::IDENT) {
       reportSyntaxError(tokenLocation(file_, offending),
@@ -242,6 +230,24 @@ class DiagnosticListener : public antlr4::BaseErrorListener {
                         "unexpected name " + name + ": a property reads `name = value`" +
                             (trailing ? " (is " + name + " left over from the value before it?)"
                                       : std::string()));
+    return true;
+  }
+
+  // `kind Name {` where a member of a declaration was expected: the `}`
+  // closing that declaration is missing.
+  bool reportUnclosedDeclaration(antlr4::Parser* parser, const antlr4::Token* kind,
+                                 antlr4::Token* name) {
+    BeltParser::DeclarationContext* declaration = nullptr;
+    for (antlr4::tree::ParseTree* c = parser->getContext(); c && !declaration; c = c->parent)
+      declaration = dynamic_cast<BeltParser::DeclarationContext*>(c);
+    if (!declaration || !declaration->kind || !declaration->name ||
+        name->getType() != BeltLexer::IDENT ||  // then a token (EOF at least) follows
+        parser->getTokenStream()->get(name->getTokenIndex() + 1)->getType() != BeltLexer::T__0)
+      return false;
+    const std::string outer = declaration->kind->getText() + " " + declaration->name->getText();
+    reportSyntaxError(tokenLocation(file_, kind),
+                      "`" + kind->getText() + " " + name->getText() + " {` inside `" + outer +
+                          "`: is the `}` that closes `" + outer + "` missing?");
     return true;
   }
 
