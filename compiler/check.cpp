@@ -894,7 +894,7 @@ class Checker {
       const double cycleTime = 4 * kPi / speed;  // four-stroke; the stricter case
       const double settle = a.settle.inCycles ? a.settle.value : a.settle.value / cycleTime;
       const double record = a.record.inCycles ? a.record.value : a.record.value / cycleTime;
-      const double recordTime = a.record.inCycles ? a.record.value * cycleTime : a.record.value;
+      const double recordTime = seconds(a.record, cycleTime);
       if (settle + record > kMaxCyclesPerOperatingPoint) {
         diagnostics_.report(Code::LimitExceeded, d.nameLocation,
                             "analysis `" + d.name + "` simulates more than " +
@@ -1133,7 +1133,7 @@ class Checker {
   // output interval.
   bool checkRecordingHoldsSamples(const ir::Analysis& a, double cycleAngle) {
     for (const double speed : a.speeds) {
-      const double record = a.record.inCycles ? a.record.value * cycleAngle / speed : a.record.value;
+      const double record = seconds(a.record, cycleAngle / speed);
       if (a.outputInterval <= record) continue;
       diagnostics_.report(Code::OutputLongerThanRecord, a.location,
                           "analysis `" + a.name + "` records " + rt::formatShort(record) +

@@ -8,6 +8,7 @@
 
 #include "beltc/runtime/format.hpp"
 #include "beltc/runtime/geometry.hpp"
+#include "beltc/runtime/span.hpp"
 #include "beltc/runtime/tensioner.hpp"
 #include "compiler/results.hpp"
 
@@ -78,10 +79,15 @@ class Lowering {
     for (std::size_t k = 0; k < n; ++k) {
       const ir::Pulley& p = m_.pulleys[static_cast<std::size_t>(m_.route[k])];
       if (p.prescribed || !(p.inertia > 0)) continue;
-      const double compliance = 1 / m_.spans[(k + n - 1) % n].length + 1 / m_.spans[k].length;
+      const auto span = [&](std::size_t i) {
+        return rt::spanParameters(m_.belt.tension, m_.belt.stiffness, m_.belt.damping,
+                                  m_.spans[i].length);
+      };
+      const rt::SpanParameters in = span((k + n - 1) % n), out = span(k);
       const double r2 = p.radius * p.radius;
-      const double rate = std::max(std::sqrt(r2 * m_.belt.stiffness * compliance / p.inertia),
-                                   r2 * m_.belt.damping * compliance / p.inertia);
+      const double rate = std::max(
+          std::sqrt(r2 * (in.stiffnessPerLength + out.stiffnessPerLength) / p.inertia),
+          r2 * (in.dampingPerLength + out.dampingPerLength) / p.inertia);
       if (rate > fastest) fastest = rate, which = &p;
     }
     if (!which) return;
@@ -90,8 +96,7 @@ class Lowering {
       double longest = 0;  // s per operating point
       for (const double speed : a.speeds) {
         const double cycle = m_.cycleAngle / speed;
-        longest = std::max(longest, (a.settle.inCycles ? a.settle.value * cycle : a.settle.value) +
-                                        (a.record.inCycles ? a.record.value * cycle : a.record.value));
+        longest = std::max(longest, seconds(a.settle, cycle) + seconds(a.record, cycle));
       }
       const double steps = longest * fastest / 2.5;
       if (steps <= kStiffSteps) continue;
@@ -342,6 +347,16 @@ class Lowering {
     findClearances();
   }
 
+  // Where an arm at `angle` puts its pulley's centre.
+  static rt::Point armCentre(const ir::Tensioner& t, double angle) {
+    return rt::armPosition(point(t.pivot), t.armLength, angle).center;
+  }
+
+  // Whether two pulleys' discs overlap, by the run's contact guard.
+  static bool discsOverlap(rt::Point a, rt::Point b, const ir::Pulley& p, const ir::Pulley& q) {
+    return rt::contactGuard(a, b, p.radius + q.radius) < 0;
+  }
+
   // The arm angles, between the stops, at which something happens.
   struct AngleRange {
     bool empty = true;
@@ -370,10 +385,7 @@ class Lowering {
   void contactWithinStops(const ir::Tensioner& t, const ir::Pulley& own, const ir::Pulley& other) {
     AngleRange touching;
     for (const double angle : anglesWithinStops(t)) {
-      const rt::ArmPosition arm = rt::armPosition(point(t.pivot), t.armLength, angle);
-      if (std::hypot(other.center.x - arm.center.x, other.center.y - arm.center.y) <
-          own.radius + other.radius)
-        touching.add(angle);
+      if (discsOverlap(armCentre(t, angle), point(other.center), own, other)) touching.add(angle);
     }
     if (!touching.empty)
       warnWithinStops(Code::ContactWithinStops, t,
@@ -398,12 +410,11 @@ class Lowering {
     const std::vector<double> mine = anglesWithinStops(t), theirs = anglesWithinStops(u);
     std::vector<rt::Point> centres;
     for (const double b : theirs)
-      centres.push_back(rt::armPosition(point(u.pivot), u.armLength, b).center);
+      centres.push_back(armCentre(u, b));
     for (const double a : mine) {
-      const rt::Point c = rt::armPosition(point(t.pivot), t.armLength, a).center;
+      const rt::Point c = armCentre(t, a);
       for (std::size_t k = 0; k < centres.size(); ++k) {
-        if (std::hypot(centres[k].x - c.x, centres[k].y - c.y) >= own.radius + other.radius)
-          continue;
+        if (!discsOverlap(c, centres[k], own, other)) continue;
         diagnostics_.report(Code::ContactWithinStops, t.stopsLocation,
                             "within their stops, the arms of tensioners `" + t.name + "` and `" +
                                 u.name + "` can bring pulleys `" + own.name + "` and `" +
@@ -427,9 +438,8 @@ class Lowering {
       int through = -1;
       AngleRange crossing;
       for (const double angle : anglesWithinStops(t)) {
-        const rt::Point arm = rt::armPosition(point(t.pivot), t.armLength, angle).center;
         std::pair<rt::Point, rt::Point> segment;
-        if (!spanSegment(s, t.pulley, arm, segment)) continue;  // the pulleys overlap: W607's case
+        if (!spanSegment(s, t.pulley, armCentre(t, angle), segment)) continue;  // the pulleys overlap: W607's case
         double distance = 0;
         const int j = pulleyOnSpan(segment, s.from, s.to, distance);
         if (j < 0 || (through >= 0 && j != through)) continue;
@@ -472,12 +482,10 @@ class Lowering {
   std::vector<double> reachableAngles(const ir::Tensioner& t) const {
     const ir::Pulley& own = m_.pulleys[static_cast<std::size_t>(t.pulley)];
     const auto touches = [&](double angle) {
-      const rt::Point c = rt::armPosition(point(t.pivot), t.armLength, angle).center;
-      for (const ir::Pulley& other : m_.pulleys)
-        if (other.tensioner < 0 &&
-            std::hypot(other.center.x - c.x, other.center.y - c.y) < own.radius + other.radius)
-          return true;
-      return false;
+      const rt::Point c = armCentre(t, angle);
+      return std::any_of(m_.pulleys.begin(), m_.pulleys.end(), [&](const ir::Pulley& other) {
+        return other.tensioner < 0 && discsOverlap(c, point(other.center), own, other);
+      });
     };
     std::vector<double> angles{t.nominalAngle};
     const int steps = static_cast<int>(std::lround(kPi / kSweepStep));
@@ -499,7 +507,7 @@ class Lowering {
     const std::size_t pulleys = m_.pulleys.size();
     std::vector<double> nearest(m_.spans.size() * pulleys, std::numeric_limits<double>::infinity());
     for (const double angle : reachableAngles(t)) {
-      const rt::Point c = rt::armPosition(point(t.pivot), t.armLength, angle).center;
+      const rt::Point c = armCentre(t, angle);
       for (std::size_t k = 0; k < m_.spans.size(); ++k) {
         const ir::Span& s = m_.spans[k];
         const bool moving = s.from == t.pulley || s.to == t.pulley;

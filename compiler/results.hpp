@@ -21,6 +21,12 @@ std::vector<rt::OutputColumn> outputColumns(const ir::Model& model);
 
 std::vector<rt::AnalysisSpec> runtimeAnalyses(const ir::Model& model);
 
+// A settling or recording length in seconds, for an engine cycle of
+// `cycleTime` seconds (as runOperatingPoint converts it).
+inline double seconds(const ir::Duration& d, double cycleTime) {
+  return d.inCycles ? d.value * cycleTime : d.value;
+}
+
 // An excitation's orders at a crank speed (rad/s), their amplitudes and
 // phases interpolated in their tables (none for a time series).
 std::vector<rt::HarmonicCoefficients> runtimeHarmonics(const ir::Excitation& e, double crankSpeed);
