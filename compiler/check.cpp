@@ -699,12 +699,7 @@ class Checker {
           "an engine order is a positive plain number, e.g. `order 2` or `order 1.5`");
     } else {
       h.order = q->number;
-      if (h.order > kMaxOrder)
-        diagnostics_.report(Code::OutOfRange, b.argument.location,
-                            "engine orders go up to " + rt::formatWhole(kMaxOrder) + "; `" +
-                                q->numberText + "` is not one");
-      else
-        checkOrderRepeats(h.order, q->numberText, b.argument.location, e.strokes);
+      checkOrderValue(h.order, q->numberText, b.argument.location, e.strokes);
       for (const ir::Harmonic& other : e.harmonics) {
         if (other.order == h.order) {
           diagnostics_.report(
@@ -729,13 +724,20 @@ class Checker {
     e.harmonics.push_back(std::move(h));
   }
 
-  // An order must repeat over one engine cycle (strokes / 2 crank
-  // revolutions): a multiple of 0.5 for a four-stroke engine, whole for a
-  // two-stroke one; otherwise the recorded cycles would not hold whole periods.
-  void checkOrderRepeats(double order, const std::string& text, const Location& where,
-                         int strokes) {
+  // An order is at most kMaxOrder and repeats over one engine cycle
+  // (strokes / 2 crank revolutions): a multiple of 0.5 for a four-stroke
+  // engine, whole for a two-stroke one; otherwise the recorded cycles would not
+  // hold whole periods. False (and an error) if not.
+  bool checkOrderValue(double order, const std::string& text, const Location& where,
+                       int strokes) {
+    if (order > kMaxOrder) {
+      diagnostics_.report(Code::OutOfRange, where,
+                          "engine orders go up to " + rt::formatWhole(kMaxOrder) + "; `" + text +
+                              "` is not one");
+      return false;
+    }
     const double perCycle = order * strokes / 2;  // periods per engine cycle
-    if (std::abs(perCycle - std::round(perCycle)) <= 1e-9) return;
+    if (std::abs(perCycle - std::round(perCycle)) <= 1e-9) return true;
     diagnostics_.report(Code::OutOfRange, where,
                         strokes == 4 ? "engine orders of a four-stroke engine are multiples of 0.5 "
                                        "(one engine cycle is two crank revolutions); `" +
@@ -743,6 +745,7 @@ class Checker {
                                      : "engine orders of a two-stroke engine are whole numbers "
                                        "(one engine cycle is one crank revolution); `" +
                                            text + "` is not");
+    return false;
   }
 
   // A degree of cyclic irregularity delta = (w_max - w_min) / w_mean, with a
@@ -754,17 +757,12 @@ class Checker {
                         "a degree of cyclic irregularity implies a single engine order with phase "
                         "0; give `order N { amplitude = ...  phase = ... }` blocks if the Fourier "
                         "coefficients are known");
-    if (order) {
-      const ast::Property* o = r.find("order");
-      const Location where = o->value ? o->value->location : o->keyLocation;
-      if (*order > kMaxOrder) {
-        diagnostics_.report(Code::OutOfRange, where,
-                            "engine orders go up to " + rt::formatWhole(kMaxOrder));
-        return;
-      }
-      checkOrderRepeats(*order, rt::roundTrip(*order), where, e.strokes);
-    }
-    if (!order || !delta) return;
+    if (!order) return;
+    const ast::Property* o = r.find("order");
+    if (!checkOrderValue(*order, rt::roundTrip(*order),
+                         o->value ? o->value->location : o->keyLocation, e.strokes) ||
+        !delta)
+      return;
     ir::Harmonic h;
     h.order = *order;
     h.location = p.keyLocation;
@@ -882,10 +880,9 @@ class Checker {
     return result;
   }
 
-  // "12000 operating points"; a count too large to be exact in three digits.
+  // "12000 operating points" (a count too large to be exact in three digits).
   static std::string operatingPoints(double count) {
-    return (count < 1e15 ? std::to_string(static_cast<long long>(count)) : rt::formatShort(count)) +
-           " operating points";
+    return rt::formatWhole(count) + " operating points";
   }
 
   // Long runs and huge outputs are errors, not hours of computing.
