@@ -154,7 +154,7 @@ std::string Emitter::run() {
   constants();
   driveClass();
   out_ << "}  // namespace\n\n"
-       << "int main(int argc, char** argv) { return rt::driveMain<Drive>(argc, argv); }\n";
+       << "int main(int argc, char** argv) { return rt::driveMain<Drive>(argc, argv, kProgram); }\n";
   return out_.str();
 }
 
@@ -169,14 +169,23 @@ std::string Emitter::runRigsOnly() {
        << "#include <beltc/runtime/drive.hpp>\n\n"
        << "#include <vector>\n\n"
        << "namespace {\n\nnamespace rt = beltc::rt;\n\n";
+  programInfo();
   rigsFunction("");
   out_ << "}  // namespace\n\n"
-       << "int main(int argc, char** argv) { return rt::rigMain(argc, argv, " << quoted(m_.name)
-       << ", rigs()); }\n";
+       << "int main(int argc, char** argv) { return rt::rigMain(argc, argv, kProgram, rigs()); }\n";
   return out_.str();
 }
 
+// What the program says of itself: its drive, default output directory and
+// the identity its results are resumed by.
+void Emitter::programInfo() {
+  out_ << "constexpr rt::ProgramInfo kProgram = {" << quoted(m_.name) << ", "
+       << quoted(m_.resultsName) << ", " << quoted(m_.identity) << ", " << quoted(kBeltcVersion)
+       << "};\n\n";
+}
+
 void Emitter::constants() {
+  programInfo();
   const ir::Belt& b = m_.belt;
   out_ << "// Belt " << b.name << " (" << where(b.location) << ")\n"
        << "constexpr double kMassPerLength = " << literal(b.massPerLength) << ";  // kg/m\n"
@@ -585,7 +594,9 @@ void Emitter::columnsFunction() {
         break;
     }
     out_ << "      {" << quoted(c.name) << ", " << quoted(c.unit) << ", " << literal(c.scale)
-         << ", rt::Statistic::" << statistic << "},\n";
+         << ", rt::Statistic::" << statistic;
+    if (!c.whenZeroThroughout.empty()) out_ << ",\n       " << quoted(c.whenZeroThroughout);
+    out_ << "},\n";
   }
   out_ << "  };\n  return columns;\n}\n\n";
 }

@@ -7,10 +7,9 @@
 #include <string>
 
 #include "compiler/ir.hpp"
+#include "compiler/version.hpp"
 
 namespace beltc {
-
-inline constexpr const char* kBeltcVersion = "0.1.0";
 
 std::string emitCpp(const ir::Model& model);
 

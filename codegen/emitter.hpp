@@ -73,6 +73,7 @@ class Emitter {
   // --- structure (emit.cpp)
   void header();
   void array(const std::string& name, const std::vector<double>& values, const char* unit);
+  void programInfo();
   void constants();
   void spanConstants();
   void pulleyConstants();

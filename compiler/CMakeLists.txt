@@ -3,7 +3,6 @@ add_library(beltc_compiler STATIC
   source.cpp
   diagnostics.cpp
   units.cpp
-  suggest.cpp
   syntax.cpp
   property_reader.cpp
   check.cpp
@@ -16,5 +15,6 @@ add_library(beltc_compiler STATIC
 target_include_directories(beltc_compiler PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(beltc_compiler PUBLIC beltc_runtime PRIVATE beltc_grammar)
 target_compile_options(beltc_compiler PRIVATE ${BELTC_WARNINGS})
+target_compile_definitions(beltc_compiler PUBLIC BELTC_VERSION="${PROJECT_VERSION}")
 # syntax.cpp includes ANTLR's headers, which do not compile as C++20 with char8_t.
 set_source_files_properties(syntax.cpp PROPERTIES COMPILE_OPTIONS "-fno-char8_t")

@@ -11,10 +11,11 @@
 #include "beltc/runtime/output.hpp"
 #include "compiler/property_reader.hpp"
 #include "compiler/results.hpp"
-#include "compiler/suggest.hpp"
+#include "beltc/runtime/suggest.hpp"
 #include "compiler/timeseries.hpp"
 
 namespace beltc {
+using rt::didYouMean;
 namespace {
 
 constexpr double kPi = std::numbers::pi;

@@ -3,10 +3,12 @@
 #include <filesystem>
 
 #include "beltc/runtime/format.hpp"
+#include "beltc/runtime/output.hpp"
 #include "compiler/check.hpp"
 #include "compiler/hash.hpp"
 #include "compiler/lower.hpp"
 #include "compiler/syntax.hpp"
+#include "compiler/version.hpp"
 
 namespace beltc {
 
@@ -34,6 +36,11 @@ std::optional<ir::Model> compileSource(int file, SourceManager& sources, Diagnos
   if (!model) return std::nullopt;
   model->sourceFile = std::filesystem::path(source.path).filename().string();
   model->sourceHash = hashHex(source.text);
+  std::string determinants = std::string(kBeltcVersion) + '\0' + model->sourceHash;
+  for (const ir::Excitation& e : model->excitations)
+    if (e.kind == ir::Excitation::Kind::TimeSeries) determinants += '\0' + e.series.fileHash;
+  model->identity = hashHex(determinants);
+  model->resultsName = rt::resultsName(std::filesystem::path(source.path).stem().string());
   if (!lowerModel(*model, diagnostics)) return std::nullopt;
   return model;
 }

@@ -218,6 +218,10 @@ struct Model {
   std::string name;
   std::string sourceFile;  // as given on the command line
   std::string sourceHash;  // of the drive file's text
+  // What determines the results: beltc's version, the drive file and its
+  // time series (a run resumes only results of the same identity).
+  std::string identity;
+  std::string resultsName;  // the default output directory is results/<this>
   Belt belt;
   std::vector<Pulley> pulleys;  // declaration order
   std::vector<Tensioner> tensioners;  // declaration order

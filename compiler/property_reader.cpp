@@ -4,9 +4,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "compiler/suggest.hpp"
+#include "beltc/runtime/suggest.hpp"
 
 namespace beltc {
+using rt::didYouMean;
 
 std::string writtenAs(const ast::Quantity& q) {
   return "`" + q.numberText + (q.unit.empty() ? "" : " " + q.unit.text) + "`";

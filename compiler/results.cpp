@@ -15,9 +15,11 @@ std::vector<rt::OutputColumn> outputColumns(const ir::Model& model) {
   for (const ir::Pulley& p : model.pulleys)
     columns.push_back({p.name + ".speed", "rpm", rpm, rt::Statistic::Irregularity});
   for (const ir::Span& s : model.spans)
-    columns.push_back({s.name + ".force", "N", 1.0, rt::Statistic::MinMeanMax});
+    columns.push_back({s.name + ".force", "N", 1.0, rt::Statistic::MinMeanMax,
+                       "the span " + s.name + " is slack throughout the recording"});
   for (const ir::Pulley& p : model.pulleys)
-    columns.push_back({p.name + ".hub_load", "N", 1.0, rt::Statistic::MinMax});
+    columns.push_back({p.name + ".hub_load", "N", 1.0, rt::Statistic::MinMax,
+                       "the hub of " + p.name + " is unloaded throughout the recording"});
   for (const ir::Tensioner& t : model.tensioners) {
     columns.push_back({t.name + ".angle", "deg", degrees, rt::Statistic::MeanAmplitude});
     columns.push_back({t.name + ".displacement", "mm", 1e3, rt::Statistic::Amplitude});

@@ -2,16 +2,20 @@
 
 #include "beltc/runtime/program.hpp"
 #include "compiler/results.hpp"
+#include "compiler/version.hpp"
 #include "interpreter/interpreted_model.hpp"
 
 namespace beltc::interp {
 
 int simulate(const ir::Model& model, const rt::RunOptions& options) {
   const std::vector<rt::AnalysisSpec> analyses = runtimeAnalyses(model);
-  return rt::runProgram(model.name, analyses, runtimeRigs(model), options, [&] {
-    InterpretedModel interpreted(model);
-    return rt::runAnalyses(interpreted, analyses, options);
-  });
+  const rt::ProgramInfo info = {model.name, model.resultsName, model.identity, kBeltcVersion};
+  rt::installStopHandlers();
+  return rt::runProgram(info, analyses, runtimeRigs(model), options,
+                        [&](rt::ResultsDirectory& directory) {
+                          InterpretedModel interpreted(model);
+                          return rt::runAnalyses(interpreted, analyses, options, directory);
+                        });
 }
 
 }  // namespace beltc::interp

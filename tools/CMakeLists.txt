@@ -38,7 +38,7 @@ configure_file(config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/config.hpp.in2 @ONLY)
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/beltc/config.hpp
      INPUT ${CMAKE_CURRENT_BINARY_DIR}/config.hpp.in2)
 
-add_library(beltc_tools STATIC build_program.cpp commands.cpp)
+add_library(beltc_tools STATIC build_program.cpp commands.cpp files.cpp process.cpp program_cache.cpp)
 target_include_directories(beltc_tools PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(beltc_tools PUBLIC beltc_codegen beltc_interpreter)
 target_compile_options(beltc_tools PRIVATE ${BELTC_WARNINGS})

@@ -32,6 +32,12 @@ int main(int argc, char** argv) {
   auto* build = app.add_subcommand("build", "emit the C++ and compile it to an executable");
   auto* run = app.add_subcommand("run", "build (cached by content hash) and run the analyses");
   auto* sim = app.add_subcommand("sim", "run the analyses with the interpreter (no C++ compile)");
+  auto* cache = app.add_subcommand("cache", "show the program cache: where it is, its programs");
+  auto* clean = cache->add_subcommand("clean", "remove the cached programs");
+  double olderThanDays = 0;
+  clean->add_option("--older-than", olderThanDays, "only those unused for DAYS days")
+      ->check(CLI::NonNegativeNumber);
+  app.set_version_flag("--version", beltc::versionText());
   for (CLI::App* command : {check, ir, emit, build, run, sim})
     command->add_option("file", file, "drive file (*.belt)")->required();
   emit->add_option("-o,--output", output, "C++ file to write");
@@ -44,6 +50,8 @@ int main(int argc, char** argv) {
         "--no-series", [&](std::int64_t) { options.writeSeries = false; },
         "write summary.csv only, no time series");
     command->add_flag("--quiet", options.quiet, "no progress lines");
+    command->add_flag("--resume", options.resume,
+                      "keep the complete results of an interrupted run and run only the rest");
     command
         ->add_option("-j,--jobs", options.jobs,
                      "operating points simulated at once (default: one per processor)")
@@ -80,6 +88,8 @@ int main(int argc, char** argv) {
     if (*build) return beltc::buildCommand(file, output);
     if (*run) return beltc::runCommand(file, options);
     if (*sim) return beltc::simCommand(file, options);
+    if (*clean) return beltc::cacheCleanCommand(olderThanDays);
+    if (*cache) return beltc::cacheCommand();
   } catch (const std::bad_alloc&) {
     std::cerr << "error: out of memory working on " << file << "\n";
     return 1;

@@ -1,10 +1,5 @@
 #include "tools/build_program.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -13,8 +8,7 @@
 
 #include "beltc/config.hpp"
 #include "compiler/hash.hpp"
-
-extern char** environ;
+#include "tools/process.hpp"
 
 namespace beltc {
 namespace fs = std::filesystem;
@@ -35,43 +29,6 @@ std::string compiler() {
 }
 }  // namespace
 
-ProcessResult runProcess(const std::vector<std::string>& argv, bool capture) {
-  ProcessResult result;
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  char logPath[] = "/tmp/beltc-output-XXXXXX";
-  int logFile = -1;
-  if (capture) {
-    logFile = mkstemp(logPath);
-    if (logFile >= 0) {
-      posix_spawn_file_actions_adddup2(&actions, logFile, STDOUT_FILENO);
-      posix_spawn_file_actions_adddup2(&actions, logFile, STDERR_FILENO);
-    }
-  }
-  pid_t pid = 0;
-  const int error = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (error == 0) {
-    result.started = true;
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  }
-  if (logFile >= 0) {
-    close(logFile);
-    std::ifstream in(logPath);
-    std::ostringstream text;
-    text << in.rdbuf();
-    result.output = text.str();
-    unlink(logPath);
-  }
-  return result;
-}
-
 std::vector<std::string> compileCommand(const std::string& source, const std::string& executable) {
   // The precompiled header's directory comes first; the flags are the ones it
   // was built with (tools/CMakeLists.txt).
@@ -90,18 +47,15 @@ std::vector<std::string> compileCommand(const std::string& source, const std::st
   return command;
 }
 
-bool compileProgram(const std::string& source, const std::string& executable,
-                    std::string& message) {
+CompileResult compileProgram(const std::string& source, const std::string& executable) {
   const ProcessResult r = runProcess(compileCommand(source, executable), true);
-  if (!r.started) {
-    message = "cannot start the C++ compiler `" + compiler() + "` (set BELTC_CXX to choose one)";
-    return false;
-  }
-  if (r.exitCode != 0) {
-    message = r.output;
-    return false;
-  }
-  return true;
+  if (!r.started)
+    return {CompileOutcome::CompilerMissing, "cannot start the C++ compiler `" + compiler() +
+                                                 "`: " + r.startError +
+                                                 " (set BELTC_CXX to choose one)"};
+  if (interruptedBy()) return {CompileOutcome::Interrupted, "interrupted"};
+  if (r.exitCode != 0) return {CompileOutcome::Failed, r.output};
+  return {CompileOutcome::Compiled, {}};
 }
 
 std::string runtimeFingerprint() {
@@ -121,15 +75,6 @@ std::string runtimeFingerprint() {
   }
   for (const std::string& part : compileCommand("", "")) data += part + '\0';
   return hashHex(data);
-}
-
-std::string cacheDirectory() {
-  if (const char* dir = std::getenv("BELTC_CACHE_DIR"); dir && *dir) return dir;
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
-    return (fs::path(xdg) / "beltc").string();
-  if (const char* home = std::getenv("HOME"); home && *home)
-    return (fs::path(home) / ".cache" / "beltc").string();
-  return (fs::temp_directory_path() / "beltc-cache").string();
 }
 
 }  // namespace beltc

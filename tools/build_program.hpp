@@ -7,27 +7,23 @@
 
 namespace beltc {
 
-struct ProcessResult {
-  bool started = false;
-  int exitCode = -1;
-  std::string output;  // stdout and stderr, when captured
-};
-
-// Runs a program and waits. With `capture`, its output goes to a string.
-ProcessResult runProcess(const std::vector<std::string>& argv, bool capture);
-
 // The compiler command line for `source` -> `executable`.
 std::vector<std::string> compileCommand(const std::string& source, const std::string& executable);
 
-// Compiles; on failure `message` holds the compiler's output.
-bool compileProgram(const std::string& source, const std::string& executable, std::string& message);
+enum class CompileOutcome {
+  Compiled,
+  CompilerMissing,  // the compiler cannot be started: the user's set-up, not beltc
+  Failed,           // the compiler rejected the generated code: a bug in beltc
+  Interrupted,      // beltc was told to stop while the compiler ran
+};
+struct CompileResult {
+  CompileOutcome outcome;
+  std::string message;  // why it could not start, or the compiler's output
+};
+CompileResult compileProgram(const std::string& source, const std::string& executable);
 
-// A fingerprint of the runtime a program compiles against (headers, library),
-// for the cache key of `beltc run`.
+// A fingerprint of the runtime a program compiles against (headers, library,
+// compiler and flags), part of the program cache's key.
 std::string runtimeFingerprint();
-
-// The cache directory of `beltc run`: $BELTC_CACHE_DIR, else
-// $XDG_CACHE_HOME/beltc, else ~/.cache/beltc.
-std::string cacheDirectory();
 
 }  // namespace beltc

@@ -2,16 +2,23 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
 
+#include "beltc/runtime/output.hpp"
 #include "codegen/emit.hpp"
 #include "compiler/frontend.hpp"
 #include "compiler/hash.hpp"
 #include "interpreter/simulate.hpp"
-#include "tools/build_program.hpp"
+#include "tools/files.hpp"
+#include "tools/process.hpp"
+#include "tools/program_cache.hpp"
 
 namespace beltc {
 namespace fs = std::filesystem;
@@ -26,44 +33,24 @@ std::optional<ir::Model> frontEnd(const std::string& file) {
   return model;
 }
 
-bool writeFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  return static_cast<bool>(out);
-}
-
-std::string firstLines(const std::string& text, int count) {
-  std::size_t end = 0;
-  for (int i = 0; i < count && end != std::string::npos; ++i) {
-    end = text.find('\n', end);
-    if (end != std::string::npos) ++end;
-  }
-  return end == std::string::npos ? text : text.substr(0, end) + "...\n";
-}
-
-// Compiles the emitted program; reports a failure as the bug it is.
-bool compileEmitted(const std::string& source, const std::string& executable) {
-  std::string message;
-  if (compileProgram(source, executable, message)) return true;
-  std::cerr << "error: compiling the generated program failed; this is a bug in beltc, please "
-               "report it with the drive file.\n"
-            << firstLines(message, 40);
-  return false;
-}
-
 std::vector<std::string> programArguments(const std::string& executable, const rt::RunOptions& o) {
   std::vector<std::string> args = {executable, "--out", o.outputDirectory};
   if (!o.onlyAnalysis.empty()) args.insert(args.end(), {"--analysis", o.onlyAnalysis});
   if (!o.writeSeries) args.push_back("--no-series");
   if (o.quiet) args.push_back("--quiet");
   if (o.jobs > 0) args.insert(args.end(), {"--jobs", std::to_string(o.jobs)});
+  if (o.resume) args.push_back("--resume");
   return args;
 }
 
 }  // namespace
 
+std::string versionText() {
+  return std::string("beltc ") + kBeltcVersion;
+}
+
 std::string defaultOutputDirectory(const std::string& file) {
-  return (fs::path("results") / fs::path(file).stem()).string();
+  return (fs::path("results") / rt::resultsName(fs::path(file).stem().string())).string();
 }
 
 int checkCommand(const std::string& file) {
@@ -85,32 +72,44 @@ int emitCommand(const std::string& file, const std::string& output) {
     std::cout << code;
     return 0;
   }
-  if (!writeFile(output, code)) {
-    std::cerr << "error: cannot write " << output << "\n";
+  std::string error;
+  if (!writeFileAtomically(output, code, error)) {
+    std::cerr << "error: " << error << "\n";
     return 1;
   }
   return 0;
 }
 
+namespace {
+// The program of the drive, from the cache (compiled if it is not there).
+std::optional<fs::path> cachedProgram(const ir::Model& model, const std::string& file, bool quiet,
+                                      int& status) {
+  std::string error;
+  std::optional<ProgramCache> cache = ProgramCache::open(error);
+  if (!cache) {
+    std::cerr << "error: " << error << "\n";
+    status = 1;
+    return std::nullopt;
+  }
+  return cache->program(emitCpp(model), file, quiet, status);
+}
+}  // namespace
+
 int buildCommand(const std::string& file, const std::string& executable) {
   const auto model = frontEnd(file);
   if (!model) return 1;
-  const std::string code = emitCpp(*model);
-  std::error_code error;
-  const fs::path directory = fs::path(cacheDirectory()) / ("build-" + hashHex(code));
-  fs::create_directories(directory, error);
-  const std::string source = (directory / (fs::path(file).stem().string() + ".cpp")).string();
-  const std::string built = (directory / "drive").string();
-  if (!writeFile(source, code)) {
-    std::cerr << "error: cannot write " << source << "\n";
-    return 1;
-  }
-  if (!compileEmitted(source, built)) return 1;
-  // Compiled in the cache, then copied: a place the user cannot write to is
-  // their error, not a compiler failure.
-  fs::copy_file(built, executable, fs::copy_options::overwrite_existing, error);
-  if (error) {
-    std::cerr << "error: cannot write " << executable << ": " << error.message() << "\n";
+  int status = 1;
+  const std::optional<fs::path> program = cachedProgram(*model, file, true, status);
+  if (!program) return status;
+  // Copied from the cache and renamed into place: a build that fails or is
+  // killed leaves no half-written program, and concurrent builds to one
+  // path each publish a whole one.
+  std::string contents, error;
+  rt::AtomicFile out;
+  out.makeExecutable();
+  if (!readWholeFile(*program, contents, error) || !out.open(executable) ||
+      !out.write(contents) || !out.commit()) {
+    std::cerr << "error: " << (error.empty() ? out.error() : error) << "\n";
     return 1;
   }
   return 0;
@@ -119,36 +118,68 @@ int buildCommand(const std::string& file, const std::string& executable) {
 int runCommand(const std::string& file, const rt::RunOptions& options) {
   const auto model = frontEnd(file);
   if (!model) return 1;
-  const std::string code = emitCpp(*model);
-  const std::string key = hashHex(code + '\0' + runtimeFingerprint());
-  const fs::path directory = fs::path(cacheDirectory()) / key;
-  const fs::path executable = directory / "drive";
-  std::error_code error;
-  if (!fs::exists(executable, error)) {
-    fs::create_directories(directory, error);
-    const std::string source = (directory / "drive.cpp").string();
-    const std::string partial =
-        (directory / ("drive.partial." + std::to_string(getpid()))).string();
-    if (!writeFile(source, code)) {
-      std::cerr << "error: cannot write " << source << "\n";
-      return 1;
-    }
-    if (!options.quiet)
-      std::cout << "compiling " << file << " (cached in " << directory.string() << ")\n";
-    if (!compileEmitted(source, partial)) return 1;
-    fs::rename(partial, executable, error);
-    if (error) {
-      std::cerr << "error: cannot place the program in the cache: " << error.message() << "\n";
-      return 1;
-    }
-  }
+  int status = 1;
+  const std::optional<fs::path> program = cachedProgram(*model, file, options.quiet, status);
+  if (!program) return status;
   std::cout.flush();
-  const ProcessResult r = runProcess(programArguments(executable.string(), options), false);
+  const ProcessResult r = runProcess(programArguments(program->string(), options), false);
   if (!r.started) {
-    std::cerr << "error: cannot start " << executable.string() << "\n";
+    if (interruptedBy()) return 128 + interruptedBy();
+    std::cerr << "error: cannot start " << program->string() << ": " << r.startError << "\n";
     return 1;
   }
   return r.exitCode;
+}
+
+namespace {
+std::string megabytes(std::uintmax_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f MB", static_cast<double>(bytes) / 1e6);
+  return text;
+}
+
+std::string utcTime(fs::file_time_type time) {
+  const std::time_t t =
+      std::chrono::system_clock::to_time_t(std::chrono::file_clock::to_sys(time));
+  std::tm parts{};
+  gmtime_r(&t, &parts);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M UTC", &parts);
+  return text;
+}
+}  // namespace
+
+int cacheCommand() {
+  std::string error;
+  std::optional<ProgramCache> cache = ProgramCache::open(error);
+  if (!cache) {
+    std::cerr << "error: " << error << "\n";
+    return 1;
+  }
+  const std::vector<ProgramCache::Entry> entries = cache->entries();
+  std::uintmax_t total = 0;
+  for (const ProgramCache::Entry& e : entries) total += e.bytes;
+  std::cout << "program cache " << cache->directory().string() << ": " << entries.size()
+            << (entries.size() == 1 ? " program, " : " programs, ") << megabytes(total) << "\n";
+  for (const ProgramCache::Entry& e : entries)
+    std::cout << "  " << e.key << "  " << megabytes(e.bytes) << "  last used "
+              << utcTime(e.lastUsed) << "  " << (e.driveFile.empty() ? "?" : e.driveFile)
+              << (e.intact ? "" : "  (damaged: rebuilt at its next use)") << "\n";
+  return 0;
+}
+
+int cacheCleanCommand(double olderThanDays) {
+  std::string error;
+  std::optional<ProgramCache> cache = ProgramCache::open(error);
+  if (!cache) {
+    std::cerr << "error: " << error << "\n";
+    return 1;
+  }
+  const auto [count, bytes] = cache->clean(std::chrono::seconds(
+      static_cast<long long>(std::min(olderThanDays, 1e6) * 86400.0)));
+  std::cout << "removed " << count << (count == 1 ? " program" : " programs") << " ("
+            << megabytes(bytes) << ") from " << cache->directory().string() << "\n";
+  return 0;
 }
 
 int simCommand(const std::string& file, const rt::RunOptions& options) {

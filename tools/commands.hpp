@@ -15,6 +15,14 @@ int emitCommand(const std::string& file, const std::string& output);
 int buildCommand(const std::string& file, const std::string& executable);
 int runCommand(const std::string& file, const rt::RunOptions& options);
 int simCommand(const std::string& file, const rt::RunOptions& options);
+// `beltc cache`: where the program cache is, its size and entries.
+int cacheCommand();
+// `beltc cache clean [--older-than DAYS]`: removes the entries unused for
+// that long (all by default).
+int cacheCleanCommand(double olderThanDays);
+
+// "beltc 0.1.0"
+std::string versionText();
 
 // results/<drive file name without extension>
 std::string defaultOutputDirectory(const std::string& file);

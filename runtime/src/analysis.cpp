@@ -4,105 +4,136 @@
 #include <cstdio>
 #include <iostream>
 
+#include "beltc/runtime/format.hpp"
+#include "beltc/runtime/interrupt.hpp"
 #include "beltc/runtime/parallel.hpp"
 
 namespace beltc::rt {
 
+std::string seriesFileName(const AnalysisSpec& analysis, double crankSpeed) {
+  return analysis.name + "-" + speedLabel(crankSpeed) + "rpm.csv";
+}
+
+std::vector<std::string> runWarnings(const std::vector<OutputColumn>& columns,
+                                     const std::vector<ColumnStatistics>& statistics,
+                                     double crankSpeed) {
+  std::vector<std::string> warnings;
+  if (crankSpeed > kFastestEngine)
+    warnings.push_back("a crank speed of " + formatRpm(crankSpeed) +
+                       " is beyond any engine (road engines reach about 9 000 rpm, racing engines "
+                       "20 000 rpm)");
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    const ColumnStatistics& s = statistics[i];
+    if (!columns[i].whenZeroThroughout.empty() && s.samples > 0 && s.min == 0 && s.max == 0)
+      warnings.push_back(columns[i].whenZeroThroughout);
+  }
+  return warnings;
+}
+
 namespace {
+std::string joinWarnings(const std::vector<std::string>& warnings) {
+  std::string text;
+  for (const std::string& w : warnings) text += (text.empty() ? "" : "; ") + w;
+  return text;
+}
+
+std::string progressLine(const OperatingPointResult& r) {
+  char line[160];
+  std::snprintf(line, sizeof line, "%ld steps (%ld rejected), %ld events, %.3f s",
+                r.simulation.stats.steps, r.simulation.stats.rejectedSteps, r.simulation.events,
+                r.wallSeconds);
+  return line;
+}
 
 struct OperatingPoint {
   const AnalysisSpec* analysis;
-  double speed;  // rpm
+  double speed;  // rad/s
 };
 
-struct Outcome {
-  std::string writeError;  // the time series file could not be opened: the run stops
-  OperatingPointResult result;
-};
-
-// Opens the point's time series (when asked for) and simulates it. Nothing
-// is printed here (the caller prints, in order); an exception (out of
-// memory, say) becomes a failed operating point.
-Outcome simulatePoint(const OperatingPoint& p, const RunOptions& options,
-                      const std::vector<std::string>& seriesHeader,
-                      const OperatingPointRunner& run) noexcept {
-  Outcome o;
-  try {
-    CsvWriter series;
-    if (options.writeSeries &&
-        !series.openResults(options.outputDirectory,
-                            p.analysis->name + "-" + speedLabel(p.speed) + "rpm.csv",
-                            seriesHeader, &o.writeError))
-      return o;
-    o.result = run(*p.analysis, p.speed, options.writeSeries ? &series : nullptr);
-  } catch (...) {
-    o.result = {};
-    o.result.ok = false;
-    o.result.message = internalError();
-  }
-  return o;
+std::string pointLabel(const OperatingPoint& p) {
+  return p.analysis->name + " at " + speedLabel(p.speed) + " rpm";
 }
-
 }  // namespace
 
 int runAnalyses(std::string_view modelName, const std::vector<OutputColumn>& columns,
                 const std::vector<AnalysisSpec>& analyses, const RunOptions& options,
-                const RunnerFactory& makeRunner, int maxWorkers) {
-  CsvWriter summary;
-  if (!summary.openResults(options.outputDirectory, "summary.csv", summaryHeader(columns)))
-    return 1;
+                ResultsDirectory& directory, const RunnerFactory& makeRunner, int maxWorkers) {
   std::vector<std::string> seriesHeader = {"time [s]"};
   for (const OutputColumn& c : columns) seriesHeader.push_back(c.name + " [" + c.unit + "]");
   std::vector<OperatingPoint> points;
+  std::vector<TableTask> tasks;
   for (const AnalysisSpec& analysis : analyses) {
     if (!options.onlyAnalysis.empty() && analysis.name != options.onlyAnalysis) continue;
-    for (const double speed : analysis.speeds) points.push_back({&analysis, speed});
-  }
-
-  int failures = 0;
-  // The summary row, and the error or progress line, of point k.
-  const auto record = [&](const OperatingPoint& p, const OperatingPointResult& r) {
-    const std::string label = p.analysis->name + " at " + speedLabel(p.speed) + " rpm";
-    std::vector<std::string> cells = {p.analysis->name, speedLabel(p.speed),
-                                      r.ok ? std::string("ok") : "failed: " + r.message};
-    const std::vector<std::string> values =
-        r.ok ? summaryCells(columns, r.statistics) : emptySummaryCells(columns);
-    cells.insert(cells.end(), values.begin(), values.end());
-    summary.rawRow(cells);
-    if (!r.ok) {
-      ++failures;
-      std::cerr << "error: " << modelName << ": " << label << ": " << r.message << "\n";
-    } else if (!options.quiet) {
-      char line[256];
-      std::snprintf(line, sizeof line, "%s: %ld steps (%ld rejected), %ld events, %.3f s\n",
-                    label.c_str(), r.simulation.stats.steps, r.simulation.stats.rejectedSteps,
-                    r.simulation.events, r.wallSeconds);
-      std::cout << line << std::flush;
+    for (const double speed : analysis.speeds) {
+      points.push_back({&analysis, speed});
+      tasks.push_back({analysis.name + " " + speedLabel(speed),
+                       options.writeSeries ? seriesFileName(analysis, speed) : std::string(),
+                       seriesHeader});
     }
-  };
-
-  // Each point on a worker with a model of its own; the results written here,
-  // in order. A time series that cannot be opened stops the run there.
+  }
   const int workers = workerCount(options.jobs, points.size(), maxWorkers);
   std::vector<OperatingPointRunner> runners;
   for (int w = 0; w < workers; ++w) runners.push_back(makeRunner());
-  std::vector<Outcome> outcomes(points.size());
-  const bool written = runInOrder(
-      points.size(), workers,
-      [&](std::size_t k, int worker) {
-        outcomes[k] = simulatePoint(points[k], options, seriesHeader,
-                                    runners[static_cast<std::size_t>(worker)]);
-        return outcomes[k].writeError.empty();
-      },
-      [&](std::size_t k) {
-        if (!outcomes[k].writeError.empty()) {
-          std::cerr << outcomes[k].writeError;
-          return false;
-        }
-        record(points[k], outcomes[k].result);
-        return true;
-      });
-  if (!written) return 1;
+
+  const auto run = [&](std::size_t k, int worker, CsvWriter* series) {
+    const OperatingPoint& p = points[k];
+    OperatingPointResult r;
+    try {
+      r = runners[static_cast<std::size_t>(worker)](*p.analysis, p.speed, series);
+    } catch (...) {
+      r = {};
+      r.ok = false;
+      r.message = internalError();
+    }
+    TaskOutcome o;
+    o.interrupted = r.simulation.interrupted;
+    o.cells = {p.analysis->name, speedLabel(p.speed), r.ok ? std::string("ok") : "failed: " + r.message};
+    const std::vector<std::string> values =
+        r.ok ? summaryCells(columns, r.statistics) : emptySummaryCells(columns);
+    o.cells.insert(o.cells.end(), values.begin(), values.end());
+    o.cells.push_back(joinWarnings(r.warnings));
+    o.progress = r.ok ? progressLine(r) : std::string();
+    return o;
+  };
+  int failures = 0;
+  const auto report = [&](std::size_t k, const TaskOutcome& o) {
+    const std::string& status = o.cells[2];
+    if (status.starts_with("failed: ")) {
+      ++failures;
+      std::cerr << "error: " << modelName << ": " << pointLabel(points[k]) << ": "
+                << status.substr(8) << "\n";
+    } else if (!options.quiet) {
+      std::cout << pointLabel(points[k]) << ": " << (o.resumed ? "resumed" : o.progress) << "\n"
+                << std::flush;
+    }
+    if (!o.cells.back().empty())
+      std::cerr << "warning: " << modelName << ": " << pointLabel(points[k]) << ": "
+                << o.cells.back() << "\n";
+  };
+  const auto notRun = [&](std::size_t k) {
+    std::vector<std::string> cells = {points[k].analysis->name, speedLabel(points[k].speed),
+                                      "not run (interrupted)"};
+    const std::vector<std::string> values = emptySummaryCells(columns);
+    cells.insert(cells.end(), values.begin(), values.end());
+    cells.push_back("");
+    return cells;
+  };
+  std::vector<std::string> header = summaryHeader(columns);
+  header.push_back("warnings");
+  std::vector<std::size_t> interrupted;
+  const int written =
+      runTable(directory, "summary.csv", header, tasks, workers, run, report, notRun, interrupted);
+  if (written == 1) return 1;
+  if (!interrupted.empty()) {
+    std::string list;
+    for (std::size_t i = 0; i < interrupted.size() && i < 3; ++i)
+      list += (i ? ", " : "") + pointLabel(points[interrupted[i]]);
+    if (interrupted.size() > 3) list += " and " + std::to_string(interrupted.size() - 3) + " more";
+    std::cerr << modelName << ": interrupted by " << signalName(stopSignal()) << ": "
+              << interrupted.size() << " of " << points.size()
+              << " operating points not run (" << list << "); summary.csv says which\n";
+    return written;
+  }
   return failures ? 2 : 0;
 }
 

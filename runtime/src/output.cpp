@@ -1,11 +1,7 @@
 #include "beltc/runtime/output.hpp"
 
-#include <cerrno>
 #include <cmath>
-#include <filesystem>
-#include <iostream>
 #include <numbers>
-#include <system_error>
 
 #include "beltc/runtime/format.hpp"
 
@@ -30,34 +26,11 @@ double ColumnStatistics::mean() const {
   return span > 0 ? integral / span : lastValue;
 }
 
-bool CsvWriter::open(const std::string& path) {
-  file_.reset();  // closed first, so that errno below is fopen's
-  file_.reset(std::fopen(path.c_str(), "w"));
+bool CsvWriter::open(const std::string& path, const std::vector<std::string>& header) {
   buffer_.clear();
-  return file_ != nullptr;
-}
-
-bool CsvWriter::openResults(const std::string& directory, const std::string& file,
-                            const std::vector<std::string>& names, std::string* error) {
-  std::error_code ignored;
-  std::filesystem::create_directories(directory, ignored);
-  const std::string path = (std::filesystem::path(directory) / file).string();
-  if (!open(path)) {
-    const int why = errno;  // from fopen
-    const std::string message =
-        "error: cannot write " + path + ": " + std::generic_category().message(why) + "\n";
-    if (error)
-      *error = message;
-    else
-      std::cerr << message;
-    return false;
-  }
-  header(names);
+  if (!file_.open(path)) return false;
+  rawRow(header);
   return true;
-}
-
-void CsvWriter::header(const std::vector<std::string>& names) {
-  rawRow(names);
 }
 
 void CsvWriter::rawRow(const std::vector<std::string>& cells) {
@@ -66,7 +39,7 @@ void CsvWriter::rawRow(const std::vector<std::string>& cells) {
     buffer_ += csvEscape(cells[i]);
   }
   buffer_ += '\n';
-  flush();
+  if (buffer_.size() > (1 << 16)) flush();
 }
 
 void CsvWriter::row(const double* values, std::size_t count) {
@@ -81,11 +54,13 @@ void CsvWriter::row(const double* values, std::size_t count) {
 }
 
 void CsvWriter::flush() {
-  if (file_ && !buffer_.empty()) {
-    std::fwrite(buffer_.data(), 1, buffer_.size(), file_.get());
-    std::fflush(file_.get());
-  }
+  file_.write(buffer_);
   buffer_.clear();
+}
+
+bool CsvWriter::commit() {
+  flush();
+  return file_.commit();
 }
 
 std::string csvEscape(const std::string& cell) {
@@ -106,6 +81,18 @@ std::string decimalLabel(double value) {
   while (label.back() == '0') label.pop_back();
   if (label.back() == '.') label.pop_back();
   return label;
+}
+
+std::string resultsName(std::string_view stem) {
+  std::string name;
+  bool leading = true;  // only dots so far
+  for (const char c : stem) {
+    leading = leading && c == '.';
+    const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '_' || c == '+' || c == '-' || (c == '.' && !leading);
+    name += safe ? c : '_';
+  }
+  return name.empty() ? "drive" : name;
 }
 
 std::string speedLabel(double crankSpeed) {

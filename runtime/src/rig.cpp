@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "beltc/runtime/format.hpp"
+#include "beltc/runtime/interrupt.hpp"
 #include "beltc/runtime/parallel.hpp"
 
 namespace beltc::rt {
@@ -145,8 +146,8 @@ RigResult runCondition(const RigSpec& rig, double amplitude, double frequency, C
           series->row(row.data(), row.size());
         }
       });
-  if (series) series->flush();
   result.ok = sim.ok;
+  result.interrupted = sim.interrupted;
   result.message = sim.message;
   result.loopWork /= rig.recordPeriods;
   return result;
@@ -154,86 +155,97 @@ RigResult runCondition(const RigSpec& rig, double amplitude, double frequency, C
 
 }  // namespace
 
-int runRigs(const std::vector<RigSpec>& rigs, const RunOptions& options) {
-  if (rigs.empty()) return 0;
-  CsvWriter summary;
-  if (!summary.openResults(
-          options.outputDirectory, "rigs.csv",
-          {"rig", "tensioner", "amplitude [mm]", "frequency [Hz]", "status", "force.min [N]",
-           "force.max [N]", "loop_work [J]", "strut_force.max [N]"}))
-    return 1;
-  struct Condition {
-    const RigSpec* rig;
-    double amplitude, frequency;
-    std::string label;       // "2mm-10Hz"
-    std::string writeError;  // the loop file could not be opened: the run stops
-    RigResult result;
-  };
-  std::vector<Condition> conditions;
+std::vector<RigCondition> rigConditions(const std::vector<RigSpec>& rigs,
+                                        const std::string& onlyRig) {
+  std::vector<RigCondition> conditions;
   for (const RigSpec& rig : rigs) {
-    if (!options.onlyAnalysis.empty() && rig.name != options.onlyAnalysis) continue;
+    if (!onlyRig.empty() && rig.name != onlyRig) continue;
     for (const double amplitude : rig.amplitudes)
       for (const double frequency : rig.frequencies)
         conditions.push_back({&rig, amplitude, frequency,
-                              decimalLabel(amplitude * 1e3) + "mm-" + decimalLabel(frequency) + "Hz",
-                              {}, {}});
+                              rig.name + "-" + decimalLabel(amplitude * 1e3) + "mm-" +
+                                  decimalLabel(frequency) + "Hz.csv"});
   }
-  // Each condition is a run of its own (runCondition builds its model):
-  // they run on several threads, their rows and messages are written in order.
-  const auto run = [&](std::size_t k, int) {
-    Condition& c = conditions[k];
-    const RigSpec& rig = *c.rig;
+  return conditions;
+}
+
+int runRigs(const std::string& driveName, const std::vector<RigSpec>& rigs,
+            const RunOptions& options, ResultsDirectory& directory) {
+  const std::vector<RigCondition> conditions = rigConditions(rigs, options.onlyAnalysis);
+  if (conditions.empty()) return 0;
+  const auto label = [&](std::size_t k) {
+    const RigCondition& c = conditions[k];
+    return "rig " + c.rig->name + " at " + decimalLabel(c.amplitude * 1e3) + " mm, " +
+           decimalLabel(c.frequency) + " Hz";
+  };
+  std::vector<TableTask> tasks;
+  for (const RigCondition& c : conditions) {
+    const std::string& t = c.rig->tensioner.name;
+    std::vector<std::string> header = {"time [s]", t + ".displacement [mm]", t + ".force [N]",
+                                       t + ".angle [deg]"};
+    if (c.rig->tensioner.hydraulic)
+      header.insert(header.end(), {t + ".strut_force [N]", t + ".hydraulic_force [N]"});
+    tasks.push_back({c.file.substr(0, c.file.size() - 4), options.writeSeries ? c.file : "",
+                     std::move(header)});
+  }
+  // Each condition is a run of its own (runCondition builds its model): they
+  // run on several threads, their rows and messages are written in order.
+  const auto run = [&](std::size_t k, int, CsvWriter* series) {
+    const RigCondition& c = conditions[k];
+    RigResult r;
     try {
-      const std::string& t = rig.tensioner.name;
-      std::vector<std::string> header = {"time [s]", t + ".displacement [mm]", t + ".force [N]",
-                                         t + ".angle [deg]"};
-      if (rig.tensioner.hydraulic)
-        header.insert(header.end(), {t + ".strut_force [N]", t + ".hydraulic_force [N]"});
-      CsvWriter series;
-      if (options.writeSeries &&
-          !series.openResults(options.outputDirectory, rig.name + "-" + c.label + ".csv", header,
-                              &c.writeError))
-        return false;
-      c.result = runCondition(rig, c.amplitude, c.frequency, options.writeSeries ? &series : nullptr);
+      r = runCondition(*c.rig, c.amplitude, c.frequency, series);
     } catch (...) {
-      c.result = {};
-      c.result.ok = false;
-      c.result.message = internalError();
+      r = {};
+      r.ok = false;
+      r.message = internalError();
     }
-    return true;
+    TaskOutcome o;
+    o.interrupted = r.interrupted;
+    o.cells = {c.rig->name, c.rig->tensioner.name, decimalLabel(c.amplitude * 1e3),
+               decimalLabel(c.frequency), r.ok ? std::string("ok") : "failed: " + r.message};
+    if (r.ok)
+      o.cells.insert(o.cells.end(), {roundTrip(r.forceMin), roundTrip(r.forceMax),
+                                     roundTrip(r.loopWork),
+                                     c.rig->tensioner.hydraulic ? roundTrip(r.strutForceMax)
+                                                                : std::string()});
+    else
+      o.cells.insert(o.cells.end(), 4, std::string());
+    o.progress = "force " + decimalLabel(r.forceMin) + " to " + decimalLabel(r.forceMax) + " N";
+    return o;
   };
   int failures = 0;
-  const auto commit = [&](std::size_t k) {
-    const Condition& c = conditions[k];
-    if (!c.writeError.empty()) {
-      std::cerr << c.writeError;
-      return false;
-    }
-    const RigSpec& rig = *c.rig;
-    const RigResult& r = c.result;
-    std::vector<std::string> cells = {rig.name, rig.tensioner.name, decimalLabel(c.amplitude * 1e3),
-                                      decimalLabel(c.frequency),
-                                      r.ok ? std::string("ok") : "failed: " + r.message};
-    if (r.ok) {
-      cells.insert(cells.end(),
-                   {roundTrip(r.forceMin), roundTrip(r.forceMax), roundTrip(r.loopWork),
-                    rig.tensioner.hydraulic ? roundTrip(r.strutForceMax) : std::string()});
-    } else {
-      cells.insert(cells.end(), 4, std::string());
+  const auto report = [&](std::size_t k, const TaskOutcome& o) {
+    const std::string& status = o.cells[4];
+    if (status.starts_with("failed: ")) {
       ++failures;
-      std::cerr << "error: rig " << rig.name << " at " << decimalLabel(c.amplitude * 1e3)
-                << " mm, " << decimalLabel(c.frequency) << " Hz: " << r.message << "\n";
+      std::cerr << "error: " << driveName << ": " << label(k) << ": " << status.substr(8) << "\n";
+    } else if (!options.quiet) {
+      std::cout << label(k) << ": " << (o.resumed ? "resumed" : o.progress) << "\n";
     }
-    summary.rawRow(cells);
-    if (!options.quiet && r.ok)
-      std::cout << "rig " << rig.name << " at " << decimalLabel(c.amplitude * 1e3) << " mm, "
-                << decimalLabel(c.frequency) << " Hz: force " << decimalLabel(r.forceMin) << " to "
-                << decimalLabel(r.forceMax) << " N\n";
-    return true;
   };
-  const int workers =
-      workerCount(options.jobs, conditions.size(), std::numeric_limits<int>::max());
-  if (!runInOrder(conditions.size(), workers, run, commit)) return 1;
+  const auto notRun = [&](std::size_t k) {
+    const RigCondition& c = conditions[k];
+    std::vector<std::string> cells = {c.rig->name, c.rig->tensioner.name,
+                                      decimalLabel(c.amplitude * 1e3), decimalLabel(c.frequency),
+                                      "not run (interrupted)"};
+    cells.insert(cells.end(), 4, std::string());
+    return cells;
+  };
+  std::vector<std::size_t> interrupted;
+  const int written = runTable(
+      directory, "rigs.csv",
+      {"rig", "tensioner", "amplitude [mm]", "frequency [Hz]", "status", "force.min [N]",
+       "force.max [N]", "loop_work [J]", "strut_force.max [N]"},
+      tasks, workerCount(options.jobs, conditions.size(), std::numeric_limits<int>::max()), run,
+      report, notRun, interrupted);
+  if (written == 1) return 1;
+  if (!interrupted.empty()) {
+    std::cerr << driveName << ": interrupted by " << signalName(stopSignal()) << ": "
+              << interrupted.size() << " of " << conditions.size()
+              << " rig conditions not run; rigs.csv says which\n";
+    return written;
+  }
   return failures ? 2 : 0;
 }
 

@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "test_paths.hpp"
-#include "tools/build_program.hpp"
+#include "tools/process.hpp"
 
 namespace beltc {
 namespace {
@@ -169,16 +169,17 @@ TEST(Parallel, OperatingPointsOnSeveralThreadsWriteTheSameFiles) {
       EXPECT_GE(files, 3u);  // rigs.csv and a loop per condition
     } else {
       EXPECT_EQ(referenceStatus[true], 0);
-      EXPECT_EQ(files, 7u);  // the summary and six time series
+      EXPECT_EQ(files, 8u);  // the summary, six time series and the manifest
     }
   }
   fs::remove_all(work);
 }
 
-// A time series that cannot be written (here a directory is in the way)
-// stops the run at its operating point, whatever the number of threads: the
-// error once, the summary rows before it kept, exit status 1.
-TEST(Parallel, AFileThatCannotBeWrittenStopsTheRunAtItsPoint) {
+// A file in the way of the run that no run wrote (here a directory where a
+// time series goes) is refused before anything runs, whatever the number of
+// threads: the error once, naming it, exit status 1, and nothing written.
+// (A write that fails during the run: tests/cli, disk full.)
+TEST(Parallel, AFileInTheWayIsRefusedBeforeTheRun) {
   const fs::path work = fs::temp_directory_path() / "beltc-parallel-unwritable";
   const std::string drive = testing::sourcePath("examples/reference.belt");
   for (const std::string jobs : {"1", "3"}) {
@@ -187,15 +188,14 @@ TEST(Parallel, AFileThatCannotBeWrittenStopsTheRunAtItsPoint) {
     const ProcessResult r = runProcess(
         {beltcPath(), "sim", drive, "--out", work.string(), "--quiet", "--jobs", jobs}, true);
     EXPECT_EQ(r.exitCode, 1) << r.output;
-    const std::string error =
-        "error: cannot write " + (work / "Sweep-950rpm.csv").string() + ": Is a directory\n";
+    const std::string error = "error: " + (work / "Sweep-950rpm.csv").string() +
+                              " was not written by a beltc run (no manifest lists it); remove "
+                              "it, or choose another --out\n";
     EXPECT_EQ(r.output.substr(r.output.size() - std::min(r.output.size(), error.size())), error)
         << r.output;
-    EXPECT_EQ(r.output.find("cannot write"), r.output.rfind("cannot write")) << r.output;
-    const auto rows = testing::readCsv((work / "summary.csv").string());
-    ASSERT_EQ(rows.size(), 3u) << "--jobs " << jobs;  // the header, Idle and Sweep at 700 rpm
-    EXPECT_EQ(rows[1][0], "Idle");
-    EXPECT_EQ(rows[2][1], "700");
+    EXPECT_EQ(r.output.find("error:"), r.output.rfind("error:")) << r.output;
+    EXPECT_FALSE(fs::exists(work / "summary.csv"));
+    EXPECT_FALSE(fs::exists(work / "Idle-800rpm.csv"));
   }
   fs::remove_all(work);
 }

@@ -21,6 +21,8 @@ namespace {
 
 namespace rt = beltc::rt;
 
+constexpr rt::ProgramInfo kProgram = {"MeasuredExcitation", "measured-excitation", "e48321c22552fe0d", "0.1.0"};
+
 // Belt PK6 (measured-excitation.belt:5)
 constexpr double kMassPerLength = 0.1;  // kg/m
 constexpr double kCycleAngle = 12.566370614359172;  // crank rotation per engine cycle, rad
@@ -330,14 +332,18 @@ const std::vector<rt::OutputColumn>& Drive::outputColumns() const {
       {"Crank.angle", "deg", 57.29577951308232, rt::Statistic::None},
       {"Crank.speed", "rpm", 9.549296585513721, rt::Statistic::Irregularity},
       {"Alternator.speed", "rpm", 9.549296585513721, rt::Statistic::Irregularity},
-      {"Crank->Alternator.force", "N", 1.0, rt::Statistic::MinMeanMax},
-      {"Alternator->Crank.force", "N", 1.0, rt::Statistic::MinMeanMax},
-      {"Crank.hub_load", "N", 1.0, rt::Statistic::MinMax},
-      {"Alternator.hub_load", "N", 1.0, rt::Statistic::MinMax},
+      {"Crank->Alternator.force", "N", 1.0, rt::Statistic::MinMeanMax,
+       "the span Crank->Alternator is slack throughout the recording"},
+      {"Alternator->Crank.force", "N", 1.0, rt::Statistic::MinMeanMax,
+       "the span Alternator->Crank is slack throughout the recording"},
+      {"Crank.hub_load", "N", 1.0, rt::Statistic::MinMax,
+       "the hub of Crank is unloaded throughout the recording"},
+      {"Alternator.hub_load", "N", 1.0, rt::Statistic::MinMax,
+       "the hub of Alternator is unloaded throughout the recording"},
   };
   return columns;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) { return rt::driveMain<Drive>(argc, argv); }
+int main(int argc, char** argv) { return rt::driveMain<Drive>(argc, argv, kProgram); }

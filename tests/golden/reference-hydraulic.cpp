@@ -34,6 +34,8 @@ namespace {
 
 namespace rt = beltc::rt;
 
+constexpr rt::ProgramInfo kProgram = {"ReferenceHydraulic", "reference-hydraulic", "80ff4ce2f2662091", "0.1.0"};
+
 // Belt PK6 (reference-hydraulic.belt:8)
 constexpr double kMassPerLength = 0.1;  // kg/m
 constexpr double kCycleAngle = 12.566370614359172;  // crank rotation per engine cycle, rad
@@ -624,20 +626,34 @@ const std::vector<rt::OutputColumn>& Drive::outputColumns() const {
       {"Idler.speed", "rpm", 9.549296585513721, rt::Statistic::Irregularity},
       {"SteeringPump.speed", "rpm", 9.549296585513721, rt::Statistic::Irregularity},
       {"AC.speed", "rpm", 9.549296585513721, rt::Statistic::Irregularity},
-      {"Crank->TensionerPulley.force", "N", 1.0, rt::Statistic::MinMeanMax},
-      {"TensionerPulley->WaterPump.force", "N", 1.0, rt::Statistic::MinMeanMax},
-      {"WaterPump->Alternator.force", "N", 1.0, rt::Statistic::MinMeanMax},
-      {"Alternator->Idler.force", "N", 1.0, rt::Statistic::MinMeanMax},
-      {"Idler->SteeringPump.force", "N", 1.0, rt::Statistic::MinMeanMax},
-      {"SteeringPump->AC.force", "N", 1.0, rt::Statistic::MinMeanMax},
-      {"AC->Crank.force", "N", 1.0, rt::Statistic::MinMeanMax},
-      {"Crank.hub_load", "N", 1.0, rt::Statistic::MinMax},
-      {"TensionerPulley.hub_load", "N", 1.0, rt::Statistic::MinMax},
-      {"WaterPump.hub_load", "N", 1.0, rt::Statistic::MinMax},
-      {"Alternator.hub_load", "N", 1.0, rt::Statistic::MinMax},
-      {"Idler.hub_load", "N", 1.0, rt::Statistic::MinMax},
-      {"SteeringPump.hub_load", "N", 1.0, rt::Statistic::MinMax},
-      {"AC.hub_load", "N", 1.0, rt::Statistic::MinMax},
+      {"Crank->TensionerPulley.force", "N", 1.0, rt::Statistic::MinMeanMax,
+       "the span Crank->TensionerPulley is slack throughout the recording"},
+      {"TensionerPulley->WaterPump.force", "N", 1.0, rt::Statistic::MinMeanMax,
+       "the span TensionerPulley->WaterPump is slack throughout the recording"},
+      {"WaterPump->Alternator.force", "N", 1.0, rt::Statistic::MinMeanMax,
+       "the span WaterPump->Alternator is slack throughout the recording"},
+      {"Alternator->Idler.force", "N", 1.0, rt::Statistic::MinMeanMax,
+       "the span Alternator->Idler is slack throughout the recording"},
+      {"Idler->SteeringPump.force", "N", 1.0, rt::Statistic::MinMeanMax,
+       "the span Idler->SteeringPump is slack throughout the recording"},
+      {"SteeringPump->AC.force", "N", 1.0, rt::Statistic::MinMeanMax,
+       "the span SteeringPump->AC is slack throughout the recording"},
+      {"AC->Crank.force", "N", 1.0, rt::Statistic::MinMeanMax,
+       "the span AC->Crank is slack throughout the recording"},
+      {"Crank.hub_load", "N", 1.0, rt::Statistic::MinMax,
+       "the hub of Crank is unloaded throughout the recording"},
+      {"TensionerPulley.hub_load", "N", 1.0, rt::Statistic::MinMax,
+       "the hub of TensionerPulley is unloaded throughout the recording"},
+      {"WaterPump.hub_load", "N", 1.0, rt::Statistic::MinMax,
+       "the hub of WaterPump is unloaded throughout the recording"},
+      {"Alternator.hub_load", "N", 1.0, rt::Statistic::MinMax,
+       "the hub of Alternator is unloaded throughout the recording"},
+      {"Idler.hub_load", "N", 1.0, rt::Statistic::MinMax,
+       "the hub of Idler is unloaded throughout the recording"},
+      {"SteeringPump.hub_load", "N", 1.0, rt::Statistic::MinMax,
+       "the hub of SteeringPump is unloaded throughout the recording"},
+      {"AC.hub_load", "N", 1.0, rt::Statistic::MinMax,
+       "the hub of AC is unloaded throughout the recording"},
       {"Tensioner.angle", "deg", 57.29577951308232, rt::Statistic::MeanAmplitude},
       {"Tensioner.displacement", "mm", 1000.0, rt::Statistic::Amplitude},
       {"Tensioner.belt_torque", "N*m", 1.0, rt::Statistic::MinMax},
@@ -648,4 +664,4 @@ const std::vector<rt::OutputColumn>& Drive::outputColumns() const {
 
 }  // namespace
 
-int main(int argc, char** argv) { return rt::driveMain<Drive>(argc, argv); }
+int main(int argc, char** argv) { return rt::driveMain<Drive>(argc, argv, kProgram); }

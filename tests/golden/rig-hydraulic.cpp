@@ -11,6 +11,8 @@ namespace {
 
 namespace rt = beltc::rt;
 
+constexpr rt::ProgramInfo kProgram = {"TensionerRigHydraulic", "rig-hydraulic", "4384315fbe2d44de", "0.1.0"};
+
 const std::vector<rt::RigSpec>& rigs() {
   static const std::vector<rt::RigSpec> list = {
       // Mapping (rig-hydraulic.belt:23)
@@ -45,4 +47,4 @@ const std::vector<rt::RigSpec>& rigs() {
 
 }  // namespace
 
-int main(int argc, char** argv) { return rt::rigMain(argc, argv, "TensionerRigHydraulic", rigs()); }
+int main(int argc, char** argv) { return rt::rigMain(argc, argv, kProgram, rigs()); }

@@ -11,6 +11,8 @@ namespace {
 
 namespace rt = beltc::rt;
 
+constexpr rt::ProgramInfo kProgram = {"TensionerRigMechanical", "rig-mechanical", "e8e11b7aa8c9d247", "0.1.0"};
+
 const std::vector<rt::RigSpec>& rigs() {
   static const std::vector<rt::RigSpec> list = {
       // Mapping (rig-mechanical.belt:18)
@@ -45,4 +47,4 @@ const std::vector<rt::RigSpec>& rigs() {
 
 }  // namespace
 
-int main(int argc, char** argv) { return rt::rigMain(argc, argv, "TensionerRigMechanical", rigs()); }
+int main(int argc, char** argv) { return rt::rigMain(argc, argv, kProgram, rigs()); }

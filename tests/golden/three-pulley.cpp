@@ -23,6 +23,8 @@ namespace {
 
 namespace rt = beltc::rt;
 
+constexpr rt::ProgramInfo kProgram = {"ThreePulley", "three-pulley", "192178b67af31808", "0.1.0"};
+
 // Belt PK6 (three-pulley.belt:5)
 constexpr double kMassPerLength = 0.1;  // kg/m
 constexpr double kCycleAngle = 12.566370614359172;  // crank rotation per engine cycle, rad
@@ -319,16 +321,22 @@ const std::vector<rt::OutputColumn>& Drive::outputColumns() const {
       {"Crank.speed", "rpm", 9.549296585513721, rt::Statistic::Irregularity},
       {"Compressor.speed", "rpm", 9.549296585513721, rt::Statistic::Irregularity},
       {"Idler.speed", "rpm", 9.549296585513721, rt::Statistic::Irregularity},
-      {"Crank->Idler.force", "N", 1.0, rt::Statistic::MinMeanMax},
-      {"Idler->Compressor.force", "N", 1.0, rt::Statistic::MinMeanMax},
-      {"Compressor->Crank.force", "N", 1.0, rt::Statistic::MinMeanMax},
-      {"Crank.hub_load", "N", 1.0, rt::Statistic::MinMax},
-      {"Compressor.hub_load", "N", 1.0, rt::Statistic::MinMax},
-      {"Idler.hub_load", "N", 1.0, rt::Statistic::MinMax},
+      {"Crank->Idler.force", "N", 1.0, rt::Statistic::MinMeanMax,
+       "the span Crank->Idler is slack throughout the recording"},
+      {"Idler->Compressor.force", "N", 1.0, rt::Statistic::MinMeanMax,
+       "the span Idler->Compressor is slack throughout the recording"},
+      {"Compressor->Crank.force", "N", 1.0, rt::Statistic::MinMeanMax,
+       "the span Compressor->Crank is slack throughout the recording"},
+      {"Crank.hub_load", "N", 1.0, rt::Statistic::MinMax,
+       "the hub of Crank is unloaded throughout the recording"},
+      {"Compressor.hub_load", "N", 1.0, rt::Statistic::MinMax,
+       "the hub of Compressor is unloaded throughout the recording"},
+      {"Idler.hub_load", "N", 1.0, rt::Statistic::MinMax,
+       "the hub of Idler is unloaded throughout the recording"},
   };
   return columns;
 }
 
 }  // namespace
 
-int main(int argc, char** argv) { return rt::driveMain<Drive>(argc, argv); }
+int main(int argc, char** argv) { return rt::driveMain<Drive>(argc, argv, kProgram); }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -12,6 +13,7 @@
 #include "beltc/runtime/analysis.hpp"
 #include "compiler/results.hpp"
 #include "interpreter/interpreted_model.hpp"
+#include "interpreter/simulate.hpp"
 #include "physics_support.hpp"
 #include "test_paths.hpp"
 #include "test_support.hpp"
@@ -286,12 +288,12 @@ TEST(Physics, MeansCoverWholeEngineCycles) {
   text.replace(text.find("record = 4 cycles"), 17, "record = 1 cycles");
   text.replace(text.find("output every 0.1 ms"), 19, "output every 0.07 ms");
   const ir::Model ir = compiledModel(text);
-  InterpretedModel model(ir);
   rt::RunOptions options;
   options.outputDirectory = testing::buildPath("tests/physics/whole-cycles");
   options.quiet = true;
   options.writeSeries = false;
-  ASSERT_EQ(rt::runAnalyses(model, runtimeAnalyses(ir), options), 0);
+  std::filesystem::remove_all(options.outputDirectory);
+  ASSERT_EQ(interp::simulate(ir, options), 0);
   const auto rows = testing::readCsv(options.outputDirectory + "/summary.csv");
   ASSERT_EQ(rows.size(), 2u);
   const auto at = std::find(rows[0].begin(), rows[0].end(), "Crank.speed.mean [rpm]");

@@ -13,6 +13,7 @@
 #include "beltc/runtime/rig.hpp"
 #include "compiler/frontend.hpp"
 #include "compiler/results.hpp"
+#include "interpreter/simulate.hpp"
 #include "physics_support.hpp"
 #include "test_paths.hpp"
 
@@ -38,7 +39,7 @@ Loop runRig(const std::string& text, const std::string& condition) {
       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   options.quiet = true;
   std::filesystem::remove_all(options.outputDirectory);
-  EXPECT_EQ(rt::runRigs(runtimeRigs(*model), options), 0);
+  EXPECT_EQ(interp::simulate(*model, options), 0);
   Loop loop;
   const auto cells = testing::readCsv(options.outputDirectory + "/Rig-" + condition + ".csv");
   for (std::size_t r = 1; r < cells.size(); ++r) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "compiler/frontend.hpp"
 #include "compiler/results.hpp"
 #include "interpreter/interpreted_model.hpp"
+#include "interpreter/simulate.hpp"
 #include "physics_support.hpp"
 #include "test_paths.hpp"
 
@@ -110,11 +112,11 @@ TEST(Tensioner, EquilibriumBeyondTheStopIsReportedPerOperatingPoint) {
       "  analysis Sweep { speed = [700, 900] rpm  settle = 0 cycles  record = 1 cycles }\n");
   const auto ir = compileOrFail(text);
   ASSERT_TRUE(ir);
-  InterpretedModel model(*ir);
   rt::RunOptions options;
   options.outputDirectory = BELTC_BUILD_DIR "/tests/physics/beyond-the-stop";
   options.quiet = true;
-  EXPECT_EQ(rt::runAnalyses(model, runtimeAnalyses(*ir), options), 2);  // failed at run time
+  std::filesystem::remove_all(options.outputDirectory);
+  EXPECT_EQ(interp::simulate(*ir, options), 2);  // failed at run time
   std::ifstream in(options.outputDirectory + "/summary.csv");
   std::string line;
   std::getline(in, line);  // header

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "beltc/runtime/analysis.hpp"
+#include "beltc/runtime/program.hpp"
 #include "beltc/runtime/rig.hpp"
 #include "codegen/emit.hpp"
 #include "compiler/frontend.hpp"
@@ -94,10 +95,13 @@ TEST(Robustness, MutatedExamplesGetDiagnosticsNeverCrashes) {
         }
         rt::RunOptions options;
         options.outputDirectory = testing::buildPath("tests/robustness/mutant-rigs");
+        std::filesystem::remove_all(options.outputDirectory);
         options.writeSeries = false;
         options.quiet = true;
         int status = 0;
-        ASSERT_NO_THROW(status = rt::runRigs(rigs, options)) << text;
+        ASSERT_NO_THROW(status = rt::runProgram({"Mutant", "mutant", "mutant", "0"}, {}, rigs,
+                                                options, [](rt::ResultsDirectory&) { return 0; }))
+            << text;
         EXPECT_NE(status, 1) << text;
       }
       // A short run of the first operating point of the first analysis.

@@ -22,6 +22,7 @@
 #include "beltc/runtime/linear.hpp"
 #include "beltc/runtime/model.hpp"
 #include "beltc/runtime/output.hpp"
+#include "beltc/runtime/results_directory.hpp"
 
 namespace beltc::rt {
 
@@ -34,7 +35,17 @@ struct RunOptions {
   // (they are independent runs); 0: one per processor the process may use. The files and
   // messages are the same, in the same order, whatever the number.
   int jobs = 0;
+  // Keep the complete results of an earlier run of the same program and
+  // settings in the output directory, and run only the rest.
+  bool resume = false;
 };
+
+// Above this crank speed no engine runs (road engines reach about 9 000 rpm,
+// racing engines 20 000 rpm): an operating point there gets a warning.
+inline constexpr double kFastestEngine = 20000 * 3.14159265358979323846 / 30;  // rad/s
+
+// The file of an operating point's time series: "<analysis>-<speed>rpm.csv".
+std::string seriesFileName(const AnalysisSpec& analysis, double crankSpeed);
 
 // The static equilibrium (physics.md §2): the positions q with dq/dt = 0 at
 // which the accelerations vanish under the mean loads, the crank held at its
@@ -93,10 +104,18 @@ bool staticEquilibrium(M& model, typename M::State& y, std::string& message) {
 struct OperatingPointResult {
   bool ok = true;
   std::string message;
+  // What makes an `ok` doubtful: a span slack, or a hub unloaded, throughout
+  // the recording; a speed beyond any engine.
+  std::vector<std::string> warnings;
   std::vector<ColumnStatistics> statistics;
   SimulationResult simulation;
   double wallSeconds = 0;
 };
+
+// The warnings of an operating point that ran (OperatingPointResult::warnings).
+std::vector<std::string> runWarnings(const std::vector<OutputColumn>& columns,
+                                     const std::vector<ColumnStatistics>& statistics,
+                                     double crankSpeed);
 
 // Simulates one operating point; writes its time series if `series` is open.
 template <DriveModel M>
@@ -174,9 +193,9 @@ OperatingPointResult runOperatingPoint(M& model, const AnalysisSpec& analysis, d
       }
       break;
   }
-  if (series) series->flush();
   result.ok = result.simulation.ok;
   if (!result.ok) result.message = result.simulation.message;
+  if (result.ok) result.warnings = runWarnings(columns, result.statistics, crankSpeed);
   result.wallSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
@@ -192,17 +211,19 @@ using RunnerFactory = std::function<OperatingPointRunner()>;
 
 // Runs the analyses' operating points, each from its own static equilibrium,
 // on up to `maxWorkers` (and options.jobs) threads, and writes summary.csv
-// row by row in the order of the analyses; returns 0 if every operating
-// point succeeded, 2 if some failed (their errors are on stderr and in
-// summary.csv), 1 if the output cannot be written. Not a template: it lives
-// in the runtime library.
+// row by row in the order of the analyses, into `directory`; returns 0 if
+// every operating point succeeded, 2 if some failed (their errors are on
+// stderr and in summary.csv), 1 if the output cannot be written, 128 + the
+// signal if the run was asked to stop. Not a template: it lives in the
+// runtime library.
 int runAnalyses(std::string_view modelName, const std::vector<OutputColumn>& columns,
                 const std::vector<AnalysisSpec>& analyses, const RunOptions& options,
-                const RunnerFactory& makeRunner, int maxWorkers);
+                ResultsDirectory& directory, const RunnerFactory& makeRunner, int maxWorkers);
 
 // A copyable model runs on several threads, a copy each; any other on one.
 template <DriveModel M>
-int runAnalyses(M& model, const std::vector<AnalysisSpec>& analyses, const RunOptions& options) {
+int runAnalyses(M& model, const std::vector<AnalysisSpec>& analyses, const RunOptions& options,
+                ResultsDirectory& directory) {
   const auto runnerOn = [](M& m) {
     return OperatingPointRunner([&m](const AnalysisSpec& a, double crankSpeed, CsvWriter* series) {
       return runOperatingPoint(m, a, crankSpeed, series);
@@ -212,7 +233,7 @@ int runAnalyses(M& model, const std::vector<AnalysisSpec>& analyses, const RunOp
     std::vector<std::unique_ptr<M>> copies;  // for the workers after the first
     bool first = true;
     return runAnalyses(
-        model.name(), model.outputColumns(), analyses, options,
+        model.name(), model.outputColumns(), analyses, options, directory,
         [&] {
           if (std::exchange(first, false)) return runnerOn(model);
           copies.push_back(std::make_unique<M>(model));
@@ -220,8 +241,8 @@ int runAnalyses(M& model, const std::vector<AnalysisSpec>& analyses, const RunOp
         },
         std::numeric_limits<int>::max());
   } else {
-    return runAnalyses(
-        model.name(), model.outputColumns(), analyses, options, [&] { return runnerOn(model); }, 1);
+    return runAnalyses(model.name(), model.outputColumns(), analyses, options, directory,
+                       [&] { return runnerOn(model); }, 1);
   }
 }
 

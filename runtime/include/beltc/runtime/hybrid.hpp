@@ -46,6 +46,7 @@
 #include <vector>
 
 #include "beltc/runtime/integrators/common.hpp"
+#include "beltc/runtime/interrupt.hpp"
 
 namespace beltc::rt {
 
@@ -62,6 +63,7 @@ struct SimulationResult {
   double timeReached = 0;  // tEnd when ok; otherwise the last time the solution is valid at
   long events = 0;         // mode switches applied (calls of switchModes)
   IntegratorStats stats;
+  bool interrupted = false;  // stopped because the run was asked to stop (interrupt.hpp)
 };
 
 struct EventOptions {
@@ -391,6 +393,10 @@ SimulationResult simulate(Integrator& integrator, Hybrid& model, double t0,
   const double negligible =
       16.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t0), std::abs(tEnd));
   while (t < tEnd) {
+    if (stopSignal()) {
+      result.interrupted = true;
+      return finish(false, std::string("interrupted by ") + signalName(stopSignal()), t);
+    }
     if (tEnd - t <= negligible) {
       outputs.deliver(tEnd, t, t, yOutput, dense, observe);
       t = tEnd;

@@ -60,6 +60,9 @@ struct OutputColumn {
   std::string unit;  // "N"
   double scale;      // SI value * scale = value in `unit`
   Statistic statistic;
+  // The warning when the column is 0 over the whole recording (a span that
+  // never carries force, a hub the belt never loads); empty for none.
+  std::string whenZeroThroughout = {};
 };
 
 // The model interface. State is Eigen::Matrix<double, N, 1> (generated) or

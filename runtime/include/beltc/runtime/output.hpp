@@ -3,11 +3,10 @@
 // that reads back as the same double.
 #pragma once
 
-#include <cstdio>
-#include <memory>
 #include <string>
 #include <vector>
 
+#include "beltc/runtime/files.hpp"
 #include "beltc/runtime/model.hpp"
 
 namespace beltc::rt {
@@ -23,34 +22,38 @@ struct ColumnStatistics {
   double mean() const;
 };
 
-// A CSV file written row by row; rows reach the disk as they are completed,
-// so that a failure later leaves everything written before it intact.
+// A CSV file written row by row under a temporary name (files.hpp) and
+// renamed into place by commit(): complete, or not there at all. A write
+// that fails (a full disk) is kept in error() and fails the commit.
 class CsvWriter {
  public:
-  CsvWriter() = default;
-  // Opens (truncates) the file; false if it cannot be created.
-  bool open(const std::string& path);
-  // Opens DIRECTORY/FILE (creating the directory) and writes the header; if
-  // that fails, returns false and says so on stderr, or in *error if given.
-  bool openResults(const std::string& directory, const std::string& file,
-                   const std::vector<std::string>& header, std::string* error = nullptr);
-  bool isOpen() const { return file_ != nullptr; }
-  void header(const std::vector<std::string>& names);
+  // Creates the file's temporary and writes the header; false, with error(),
+  // if it cannot be created.
+  bool open(const std::string& path, const std::vector<std::string>& header);
+  bool isOpen() const { return file_.isOpen(); }
   void row(const double* values, std::size_t count);
   void rawRow(const std::vector<std::string>& cells);
-  void flush();
+  // Writes what is buffered and renames the file into place; false, with
+  // error(), if anything could not be written.
+  bool commit();
+  // Drops the file: nothing appears at its path.
+  void abandon() { file_.abandon(); }
+  // "cannot write PATH: REASON", or empty.
+  const std::string& error() const { return file_.error(); }
 
  private:
-  struct Closer {
-    void operator()(std::FILE* f) const { std::fclose(f); }
-  };
-  std::unique_ptr<std::FILE, Closer> file_;
+  void flush();
+  AtomicFile file_;
   std::string buffer_;
 };
 
 std::string csvEscape(const std::string& cell);
 // A number with at most three decimals, trailing zeros dropped ("2", "0.5").
 std::string decimalLabel(double value);
+// A file name's stem made safe as the name of a results directory: any
+// character but letters, digits, `_`, `+`, `-` and `.` becomes `_`, and so do
+// leading dots (`...belt` would escape results/), and an empty one is `drive`.
+std::string resultsName(std::string_view stem);
 // "800" for 800 rpm, "812.5" for 812.5 rpm.
 std::string speedLabel(double crankSpeed);
 

@@ -7,47 +7,58 @@
 #include <string_view>
 
 #include "beltc/runtime/analysis.hpp"
+#include "beltc/runtime/interrupt.hpp"
+#include "beltc/runtime/results_directory.hpp"
 #include "beltc/runtime/rig.hpp"
 
 namespace beltc::rt {
 
-enum class OptionsResult { Run, Help, Error };
+// What a program (generated, or the interpreter's run) says of itself.
+struct ProgramInfo {
+  std::string_view drive;    // the drive's name, in messages
+  std::string_view results;  // default output directory: results/<this>
+  // What determines the results (the drive file, its time series, beltc's
+  // version): a run resumes only the results of the same identity.
+  std::string_view identity;
+  std::string_view version;  // of the beltc that generated it
+};
+
+enum class OptionsResult { Run, Help, Version, Error };
 
 // Parses `--out DIR`, `--analysis NAME`, `--no-series`, `--quiet`, `--jobs N`,
-// `--help`.
+// `--resume`, `--help`, `--version`, as beltc's `run` does (`--out=DIR`,
+// `-jN` and `-j N` included). Without --out, `options.outputDirectory` is
+// left as it is.
 OptionsResult parseRunOptions(int argc, const char* const* argv, RunOptions& options,
                               std::string& message);
-std::string usage(const std::string& program, const std::string& driveName);
+std::string usage(const std::string& program, const ProgramInfo& info);
 // `--jobs N`: true if `text` is a whole number >= 1 (then in `jobs`).
 bool parseJobs(std::string_view text, int& jobs);
 
-// Checks `--analysis NAME` against the analyses and rigs, runs them, and says
-// where the results are.
-int runProgram(const std::string& driveName, const std::vector<AnalysisSpec>& analyses,
+// Checks `--analysis NAME` against the analyses and rigs, takes the output
+// directory (results_directory.hpp), runs them, and says where the results
+// are.
+int runProgram(const ProgramInfo& info, const std::vector<AnalysisSpec>& analyses,
                const std::vector<RigSpec>& rigs, const RunOptions& options,
-               const std::function<int()>& runTheAnalyses);
+               const std::function<int(ResultsDirectory&)>& runTheAnalyses);
+
+// The `main` of a generated program: parses the options, installs the stop
+// handlers, and runs (the analyses with `runTheAnalyses`).
+int programMain(int argc, char** argv, const ProgramInfo& info,
+                const std::vector<AnalysisSpec>& analyses, const std::vector<RigSpec>& rigs,
+                const std::function<int(const RunOptions&, ResultsDirectory&)>& runTheAnalyses);
 
 // The `main` of a generated program that holds rigs only.
-int rigMain(int argc, char** argv, const std::string& driveName, const std::vector<RigSpec>& rigs);
+int rigMain(int argc, char** argv, const ProgramInfo& info, const std::vector<RigSpec>& rigs);
 
 // M has a default constructor and static `analyses()` and `rigs()`.
 template <DriveModel M>
-int driveMain(int argc, char** argv) {
-  RunOptions options;
-  std::string message;
+int driveMain(int argc, char** argv, const ProgramInfo& info) {
   M model;
-  switch (parseRunOptions(argc, argv, options, message)) {
-    case OptionsResult::Help:
-      std::cout << usage(argv[0], std::string(model.name()));
-      return 0;
-    case OptionsResult::Error:
-      std::cerr << "error: " << message << "\n" << usage(argv[0], std::string(model.name()));
-      return 1;
-    case OptionsResult::Run:
-      break;
-  }
-  return runProgram(std::string(model.name()), M::analyses(), M::rigs(), options,
-                    [&] { return runAnalyses(model, M::analyses(), options); });
+  return programMain(argc, argv, info, M::analyses(), M::rigs(),
+                     [&](const RunOptions& options, ResultsDirectory& directory) {
+                       return runAnalyses(model, M::analyses(), options, directory);
+                     });
 }
 
 }  // namespace beltc::rt

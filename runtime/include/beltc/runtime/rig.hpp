@@ -52,12 +52,25 @@ struct RigResult {
   double forceMin = 0, forceMax = 0;
   double loopWork = 0;  // J per period: the work the rig does on the tensioner
   double strutForceMax = 0;
+  bool interrupted = false;  // the run was asked to stop (interrupt.hpp)
 };
+
+// One test condition of a rig, and the file of its loop:
+// "<rig>-<amplitude>mm-<frequency>Hz.csv".
+struct RigCondition {
+  const RigSpec* rig;
+  double amplitude, frequency;
+  std::string file;
+};
+// The conditions of every rig (or only of `onlyRig`), in order.
+std::vector<RigCondition> rigConditions(const std::vector<RigSpec>& rigs,
+                                        const std::string& onlyRig);
 
 // Runs every condition (amplitude x frequency) of every rig; writes
 // DIR/<rig>-<amplitude>mm-<frequency>Hz.csv (the loop) and DIR/rigs.csv (a
 // row per condition). Returns 0 if all succeeded, 2 if some failed, 1 if the
-// files cannot be written.
-int runRigs(const std::vector<RigSpec>& rigs, const RunOptions& options);
+// files cannot be written, 128 + the signal if the run was asked to stop.
+int runRigs(const std::string& driveName, const std::vector<RigSpec>& rigs,
+            const RunOptions& options, ResultsDirectory& directory);
 
 }  // namespace beltc::rt

@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-namespace beltc {
+namespace beltc::rt {
 
 // The candidate closest to `word` by edit distance, if it is close enough to
 // be a plausible typo; otherwise empty.
@@ -14,4 +14,4 @@ std::string closestMatch(std::string_view word, const std::vector<std::string>& 
 // ", did you mean `x`?" or "".
 std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates);
 
-}  // namespace beltc
+}  // namespace beltc::rt

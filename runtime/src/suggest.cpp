@@ -1,9 +1,9 @@
-#include "compiler/suggest.hpp"
+#include "beltc/runtime/suggest.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-namespace beltc {
+namespace beltc::rt {
 
 namespace {
 std::size_t editDistance(std::string_view a, std::string_view b) {
@@ -42,4 +42,4 @@ std::string didYouMean(std::string_view word, const std::vector<std::string>& ca
   return match.empty() ? std::string() : "; did you mean `" + match + "`?";
 }
 
-}  // namespace beltc
+}  // namespace beltc::rt

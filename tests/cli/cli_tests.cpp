@@ -1,0 +1,512 @@
+// Nothing lost, nothing run that beltc did not build: the program cache
+// (private, verified, safe under concurrency), results that are complete or
+// marked (disk full, interruption, stale files, resume) and processes that
+// die with beltc. Each test reproduces a defect that beltc once had.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/mount.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "test_paths.hpp"
+#include "tools/process.hpp"
+
+namespace beltc {
+namespace {
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+std::string beltc() {
+  return testing::buildPath("tools/beltc");
+}
+
+std::string example(const std::string& name) {
+  return testing::sourcePath("examples/" + name);
+}
+
+// A fresh directory for one test, named after it.
+fs::path workDirectory() {
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("beltc-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::map<std::string, std::string> filesIn(const fs::path& directory) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::directory_iterator(directory))
+    files[entry.path().filename().string()] = testing::readFile(entry.path().string());
+  return files;
+}
+
+int countLines(const std::string& text, const std::string& start) {
+  int n = 0;
+  for (std::size_t at = 0; (at = text.find("\n" + start, at)) != std::string::npos; ++at) ++n;
+  return n;
+}
+
+// The reference drive with a long sweep (22 points of about 0.2 s each in
+// the generated program): long enough to be interrupted midway.
+fs::path longSweep(const fs::path& dir) {
+  std::string text = testing::readExample("reference.belt");
+  text.replace(text.find("speed = 700 rpm .. 1700 rpm step 250 rpm"), 40,
+               "speed = 700 rpm .. 1700 rpm step 50 rpm");
+  text.replace(text.rfind("settle = 20 cycles"), 18, "settle = 100 cycles");
+  const fs::path drive = dir / "long-sweep.belt";
+  std::ofstream(drive) << text;
+  return drive;
+}
+
+// A process started without waiting for it.
+class Background {
+ public:
+  explicit Background(const std::vector<std::string>& argv, bool ownGroup = false) {
+    pid_ = fork();
+    if (pid_ == 0) {
+      if (ownGroup) setpgid(0, 0);
+      const int null = ::open("/dev/null", O_WRONLY);
+      dup2(null, STDOUT_FILENO);
+      dup2(null, STDERR_FILENO);
+      std::vector<char*> args;
+      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+      args.push_back(nullptr);
+      execv(args[0], args.data());
+      _exit(127);
+    }
+  }
+  pid_t pid() const { return pid_; }
+  int wait() {
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+
+ private:
+  pid_t pid_;
+};
+
+// Waits (up to a minute) until `done` holds.
+bool eventually(const std::function<bool()>& done) {
+  for (int i = 0; i < 6000; ++i) {
+    if (done()) return true;
+    std::this_thread::sleep_for(10ms);
+  }
+  return false;
+}
+
+class Cache : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    work_ = workDirectory();
+    setenv("BELTC_CACHE_DIR", (work_ / "cache").c_str(), 1);
+  }
+  fs::path work_;
+};
+
+// The one program of a cache's entries.
+fs::path cachedProgram(const fs::path& cache) {
+  for (const auto& entry : fs::directory_iterator(cache))
+    if (entry.is_directory() && fs::exists(entry.path() / "drive")) return entry.path() / "drive";
+  return {};
+}
+
+TEST_F(Cache, IsCreatedPrivate) {
+  const ProcessResult r = runProcess({beltc(), "build", example("two-pulley.belt"), "-o",
+                                      (work_ / "program").string()},
+                                     true);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  struct stat info {};
+  ASSERT_EQ(stat((work_ / "cache").c_str(), &info), 0);
+  EXPECT_EQ(info.st_mode & 0777, 0700u);
+  EXPECT_EQ(info.st_uid, geteuid());
+}
+
+// Once, another user could plant a program that the next `beltc run` ran with
+// the runner's rights: a cache others may write to, or that another user
+// owns, is refused, and nothing in it runs.
+TEST_F(Cache, ThatOthersCanWriteToIsRefusedAndNothingInItRuns) {
+  ASSERT_EQ(runProcess({beltc(), "build", example("two-pulley.belt"), "-o",
+                        (work_ / "program").string()},
+                       true)
+                .exitCode,
+            0);
+  // The planted program leaves a mark if it ever runs.
+  const fs::path planted = cachedProgram(work_ / "cache");
+  ASSERT_FALSE(planted.empty());
+  const fs::path mark = work_ / "planted-program-ran";
+  std::ofstream(planted) << "#!/bin/sh\ntouch " << mark.string() << "\n";
+  fs::permissions(work_ / "cache", fs::perms::all);  // 0777
+  const ProcessResult r = runProcess(
+      {beltc(), "run", example("two-pulley.belt"), "--out", (work_ / "out").string()}, true);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("error: others can write to the program cache " +
+                          (work_ / "cache").string() + " (mode 0777)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(mark));
+  EXPECT_FALSE(fs::exists(work_ / "out"));
+}
+
+TEST_F(Cache, OwnedByAnotherUserIsRefused) {
+  if (geteuid() != 0) GTEST_SKIP() << "needs root to give the cache to another user";
+  fs::create_directories(work_ / "cache");
+  ASSERT_EQ(chmod((work_ / "cache").c_str(), 0700), 0);
+  ASSERT_EQ(chown((work_ / "cache").c_str(), 65534, 65534), 0);
+  const ProcessResult r = runProcess(
+      {beltc(), "run", example("two-pulley.belt"), "--out", (work_ / "out").string()}, true);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("belongs to uid 65534, not to you (uid 0)"), std::string::npos)
+      << r.output;
+}
+
+// Without HOME and XDG_CACHE_HOME the cache went to the shared
+// /tmp/beltc-cache; now to $XDG_RUNTIME_DIR, else to a directory named after
+// the user.
+TEST_F(Cache, WithoutAHomeGoesToAPerUserDirectory) {
+  unsetenv("BELTC_CACHE_DIR");
+  const std::string home = std::getenv("HOME") ? std::getenv("HOME") : "";
+  unsetenv("HOME");
+  unsetenv("XDG_CACHE_HOME");
+  setenv("XDG_RUNTIME_DIR", (work_ / "runtime").c_str(), 1);
+  ProcessResult r = runProcess({beltc(), "cache"}, true);
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(r.output.find("program cache " + (work_ / "runtime" / "beltc").string() + ": 0 programs"),
+            0u)
+      << r.output;
+  unsetenv("XDG_RUNTIME_DIR");
+  r = runProcess({beltc(), "cache"}, true);
+  EXPECT_EQ(r.output.find("program cache /tmp/beltc-cache-" + std::to_string(geteuid()) + ":"), 0u)
+      << r.output;
+  if (!home.empty()) setenv("HOME", home.c_str(), 1);
+}
+
+// An empty program once said "cannot start", a truncated one crashed (139),
+// one with flipped bytes exited 127: each damaged entry is found by its
+// recorded content hash and compiled again.
+TEST_F(Cache, ADamagedProgramIsCompiledAgain) {
+  const std::string drive = example("two-pulley.belt");
+  const std::vector<std::string> run = {beltc(), "run", drive, "--quiet", "--no-series", "--out",
+                                        (work_ / "out").string()};
+  ASSERT_EQ(runProcess(run, true).exitCode, 0);
+  const fs::path program = cachedProgram(work_ / "cache");
+  const std::string intact = testing::readFile(program.string());
+  const std::vector<std::pair<std::string, std::string>> damages = {
+      {"empty", ""},
+      {"truncated", intact.substr(0, intact.size() / 2)},
+      {"flipped", [&] {
+         std::string s = intact;
+         for (std::size_t i = 64; i < 128; ++i) s[i] = static_cast<char>(~s[i]);
+         return s;
+       }()},
+  };
+  for (const auto& [what, contents] : damages) {
+    std::ofstream(program, std::ios::binary | std::ios::trunc) << contents;
+    const ProcessResult r = runProcess(run, true);
+    EXPECT_EQ(r.exitCode, 0) << what << ": " << r.output;
+    EXPECT_NE(r.output.find("note: the cached program " + program.parent_path().string() +
+                            " is damaged"),
+              std::string::npos)
+        << what << ": " << r.output;
+    EXPECT_EQ(testing::readFile(program.string()), intact) << what;
+  }
+}
+
+// Two runs of one drive at once failed 3 times in 34 (the emitted code was
+// rewritten while the other compiler read it): 8 at once all succeed, and
+// builds to one path each publish a whole program.
+TEST_F(Cache, ConcurrentRunsAndBuildsAllSucceed) {
+  const std::string drive = example("two-pulley.belt");
+  std::vector<std::unique_ptr<Background>> runs;
+  for (int i = 0; i < 8; ++i)
+    runs.push_back(std::make_unique<Background>(std::vector<std::string>{
+        beltc(), "run", drive, "--quiet", "--out", (work_ / ("out-" + std::to_string(i))).string(),
+        "-j1"}));
+  for (auto& r : runs) EXPECT_EQ(r->wait(), 0);
+  for (int i = 0; i < 8; ++i)
+    EXPECT_TRUE(fs::exists(work_ / ("out-" + std::to_string(i)) / "summary.csv")) << i;
+  const std::string same = (work_ / "program").string();
+  std::vector<std::unique_ptr<Background>> builds;
+  for (int i = 0; i < 4; ++i)
+    builds.push_back(std::make_unique<Background>(
+        std::vector<std::string>{beltc(), "build", example("three-pulley.belt"), "-o", same}));
+  for (auto& b : builds) EXPECT_EQ(b->wait(), 0);
+  const ProcessResult r =
+      runProcess({same, "--quiet", "--no-series", "--out", (work_ / "built").string()}, true);
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  std::size_t programs = 0;
+  for (const auto& entry : fs::directory_iterator(work_ / "cache")) programs += entry.is_directory();
+  EXPECT_EQ(programs, 2u);  // two drives, each compiled into one entry
+}
+
+// `beltc build` recompiled every time; it now takes the cached program, and
+// `beltc cache` shows it.
+TEST_F(Cache, BuildUsesTheCache) {
+  const std::vector<std::string> build = {beltc(), "build", example("two-pulley.belt"), "-o",
+                                          (work_ / "program").string()};
+  ASSERT_EQ(runProcess(build, true).exitCode, 0);
+  const fs::path cached = cachedProgram(work_ / "cache");
+  const auto compiled = fs::last_write_time(cached);
+  std::this_thread::sleep_for(20ms);
+  ASSERT_EQ(runProcess(build, true).exitCode, 0);
+  EXPECT_EQ(fs::last_write_time(cached), compiled);
+  EXPECT_EQ(testing::readFile(cached.string()), testing::readFile((work_ / "program").string()));
+  const ProcessResult list = runProcess({beltc(), "cache"}, true);
+  EXPECT_NE(list.output.find(": 1 program, "), std::string::npos) << list.output;
+  EXPECT_NE(list.output.find(cached.parent_path().filename().string()), std::string::npos);
+  EXPECT_NE(list.output.find("two-pulley.belt"), std::string::npos) << list.output;
+}
+
+// A compile killed midway left its partial program behind for ever; its
+// temporary goes at the next use of the cache.
+TEST_F(Cache, AKilledCompileLeavesNothingBehind) {
+  Background run({beltc(), "run", example("two-pulley.belt"), "--quiet", "--out",
+                  (work_ / "out").string()});
+  const auto temporaries = [&] {
+    int n = 0;
+    std::error_code e;
+    for (const auto& entry : fs::directory_iterator(work_ / "cache", e))
+      n += entry.path().filename().string().starts_with("tmp-");
+    return n;
+  };
+  ASSERT_TRUE(eventually([&] { return temporaries() > 0; }));
+  kill(run.pid(), SIGKILL);
+  run.wait();
+  EXPECT_EQ(temporaries(), 1);
+  const ProcessResult next = runProcess({beltc(), "run", example("two-pulley.belt"), "--quiet",
+                                         "--out", (work_ / "out").string()},
+                                        true);
+  EXPECT_EQ(next.exitCode, 0) << next.output;
+  EXPECT_EQ(temporaries(), 0);
+}
+
+TEST_F(Cache, CleanRemovesTheEntriesUnusedThatLong) {
+  for (const char* drive : {"two-pulley.belt", "three-pulley.belt"})
+    ASSERT_EQ(runProcess({beltc(), "build", example(drive), "-o", (work_ / "program").string()},
+                         true)
+                  .exitCode,
+              0);
+  // The two-pulley program was last used ten days ago.
+  ProcessResult list = runProcess({beltc(), "cache"}, true);
+  ASSERT_NE(list.output.find(": 2 programs, "), std::string::npos) << list.output;
+  for (const auto& entry : fs::directory_iterator(work_ / "cache"))
+    if (entry.is_directory() &&
+        testing::readFile((entry.path() / "entry").string()).find("two-pulley") !=
+            std::string::npos)
+      fs::last_write_time(entry.path() / "entry", fs::file_time_type::clock::now() - 240h);
+  ProcessResult clean = runProcess({beltc(), "cache", "clean", "--older-than", "7"}, true);
+  EXPECT_EQ(clean.exitCode, 0);
+  EXPECT_EQ(clean.output.find("removed 1 program ("), 0u) << clean.output;
+  list = runProcess({beltc(), "cache"}, true);
+  EXPECT_NE(list.output.find(": 1 program, "), std::string::npos) << list.output;
+  EXPECT_NE(list.output.find("three-pulley"), std::string::npos) << list.output;
+  clean = runProcess({beltc(), "cache", "clean"}, true);
+  EXPECT_EQ(clean.output.find("removed 1 program ("), 0u) << clean.output;
+  EXPECT_NE(runProcess({beltc(), "cache"}, true).output.find(": 0 programs"), std::string::npos);
+}
+
+// With the disk full, `sim` and `run` exited 0 with summary.csv cut at 4096
+// bytes mid-row. A file-size limit (as a full disk, for any user) and, where
+// a small file system can be mounted, a real full disk: the error names the
+// file and why, the exit status is 1, and no file looks complete.
+TEST(Results, AFullDiskIsAnErrorAndNoFileLooksComplete) {
+  const fs::path work = workDirectory();
+  setenv("BELTC_CACHE_DIR", (work / "cache").c_str(), 1);
+  ASSERT_EQ(runProcess({beltc(), "build", example("reference.belt"), "-o",
+                        (work / "program").string()},
+                       true)
+                .exitCode,
+            0);
+  for (const bool series : {true, false}) {
+    for (const bool generated : {true, false}) {
+      const fs::path out = work / (std::string(generated ? "generated" : "interpreted") +
+                                   (series ? "-series" : "-summary"));
+      std::vector<std::string> command = {"prlimit", "--fsize=4096"};
+      if (generated)
+        command.push_back((work / "program").string());
+      else
+        command.insert(command.end(), {beltc(), "sim", example("reference.belt")});
+      command.insert(command.end(), {"--quiet", "--out", out.string()});
+      if (!series) command.push_back("--no-series");
+      const ProcessResult r = runProcess(command, true);
+      ASSERT_TRUE(r.started) << r.startError;
+      // The series, or (without series) the manifest's record of the rows.
+      const std::string file = series ? "Idle-800rpm.csv" : "manifest.txt";
+      EXPECT_EQ(r.exitCode, 1) << r.output;
+      EXPECT_NE(r.output.find("error: cannot write " + (out / file).string() + ": File too large"),
+                std::string::npos)
+          << r.output;
+      EXPECT_FALSE(fs::exists(out / "summary.csv")) << out;
+      EXPECT_FALSE(fs::exists(out / "Idle-800rpm.csv")) << out;
+      for (const auto& entry : fs::directory_iterator(out))
+        EXPECT_EQ(entry.path().filename(), "manifest.txt") << entry.path();
+    }
+  }
+  const fs::path small = work / "small";
+  fs::create_directories(small);
+  if (mount("tmpfs", small.c_str(), "tmpfs", 0, "size=64k") != 0) {
+    std::cout << "no tmpfs (not permitted here): the file-size limit stood for a full disk\n";
+    return;
+  }
+  const ProcessResult r = runProcess(
+      {beltc(), "sim", example("reference.belt"), "--quiet", "--out", (small / "out").string()},
+      true);
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(small / "out" / "summary.csv"));
+  umount(small.c_str());
+}
+
+// An earlier run's series were left beside a new run's summary: the new run
+// removes what the previous run's manifest lists.
+TEST(Results, ARunRemovesThePreviousRunsFiles) {
+  const fs::path work = workDirectory();
+  const fs::path out = work / "out";
+  const std::string drive = example("reference.belt");
+  ASSERT_EQ(runProcess({beltc(), "sim", drive, "--quiet", "--out", out.string()}, true).exitCode, 0);
+  EXPECT_EQ(filesIn(out).size(), 8u);
+  std::ofstream(out / "notes.txt") << "the user's own file\n";
+  ASSERT_EQ(runProcess({beltc(), "sim", drive, "--quiet", "--analysis", "Idle", "--out",
+                        out.string()},
+                       true)
+                .exitCode,
+            0);
+  std::vector<std::string> names;
+  for (const auto& [name, text] : filesIn(out)) names.push_back(name);
+  EXPECT_EQ(names, (std::vector<std::string>{"Idle-800rpm.csv", "manifest.txt", "notes.txt",
+                                             "summary.csv"}));
+  EXPECT_EQ(testing::readCsv((out / "summary.csv").string()).size(), 2u);
+}
+
+TEST(Results, ADirectoryInUseByAnotherRunIsRefused) {
+  const fs::path work = workDirectory();
+  const int fd = ::open(work.c_str(), O_RDONLY | O_DIRECTORY);
+  ASSERT_EQ(flock(fd, LOCK_EX), 0);
+  const ProcessResult r = runProcess(
+      {beltc(), "sim", example("two-pulley.belt"), "--quiet", "--out", work.string()}, true);
+  close(fd);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("error: " + work.string() +
+                          " is in use by another run (wait for it, or choose another --out)"),
+            std::string::npos)
+      << r.output;
+}
+
+class Interruption : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    work_ = workDirectory();
+    setenv("BELTC_CACHE_DIR", (work_ / "cache").c_str(), 1);
+    drive_ = longSweep(work_).string();
+    ASSERT_EQ(runProcess({beltc(), "build", drive_, "-o", program()}, true).exitCode, 0);
+  }
+  std::string program() const { return (work_ / "program").string(); }
+  // Waits until the run in `out` has committed at least `rows` points.
+  bool committed(const fs::path& out, int rows) const {
+    return eventually([&] {
+      return countLines(testing::readFile((out / "manifest.txt").string()), "row\t") >= rows;
+    });
+  }
+  fs::path work_;
+  std::string drive_;
+};
+
+// SIGINT and SIGTERM stop a run cleanly: the points finished stay written,
+// the summary marks those not run, the exit status is 128 + the signal; and
+// --resume then runs the rest, giving the files of an uninterrupted run byte
+// for byte (the generated program and the interpreter alike).
+TEST_F(Interruption, AStoppedRunResumesToTheSameFiles) {
+  const fs::path whole = work_ / "whole";
+  ASSERT_EQ(runProcess({program(), "--quiet", "-j1", "--out", whole.string()}, true).exitCode, 0);
+  const auto reference = filesIn(whole);
+  for (const int signal : {SIGINT, SIGTERM}) {
+    for (const bool generated : {true, false}) {
+      const fs::path out = work_ / ("stopped-" + std::to_string(signal) + (generated ? "g" : "i"));
+      std::vector<std::string> command =
+          generated ? std::vector<std::string>{program()}
+                    : std::vector<std::string>{beltc(), "sim", drive_};
+      command.insert(command.end(), {"--quiet", "-j1", "--out", out.string()});
+      Background run(command);
+      ASSERT_TRUE(committed(out, 3));
+      kill(run.pid(), signal);
+      EXPECT_EQ(run.wait(), 128 + signal);
+      const auto rows = testing::readCsv((out / "summary.csv").string());
+      ASSERT_EQ(rows.size(), 23u);  // the header and 22 points, the last ones not run
+      EXPECT_EQ(rows[1][2], "ok");
+      EXPECT_EQ(rows.back()[2], "not run (interrupted)");
+      EXPECT_LT(filesIn(out).size(), reference.size());
+      command.push_back("--resume");
+      const ProcessResult resumed = runProcess(command, true);
+      EXPECT_EQ(resumed.exitCode, 0) << resumed.output;
+      EXPECT_TRUE(filesIn(out) == reference) << out;
+    }
+  }
+}
+
+// Killing beltc, even with SIGKILL, orphaned the generated program, which
+// went on running under PID 1: now it is stopped with beltc (it stops
+// cleanly and says so in its manifest). Killing the whole process group
+// leaves unfinished files under their temporary names only, and --resume
+// completes the run.
+TEST_F(Interruption, TheProgramDiesWithBeltc) {
+  const fs::path out = work_ / "out";
+  Background run({beltc(), "run", drive_, "--quiet", "-j1", "--out", out.string()});
+  ASSERT_TRUE(committed(out, 2));
+  kill(run.pid(), SIGKILL);
+  run.wait();
+  ASSERT_TRUE(eventually([&] {
+    return testing::readFile((out / "manifest.txt").string()).ends_with("end\tinterrupted\n");
+  }));
+  const fs::path group = work_ / "group";
+  Background killed({beltc(), "run", drive_, "--quiet", "-j1", "--out", group.string()}, true);
+  ASSERT_TRUE(committed(group, 2));
+  kill(-killed.pid(), SIGKILL);
+  killed.wait();
+  EXPECT_FALSE(fs::exists(group / "summary.csv"));
+  const ProcessResult resumed = runProcess(
+      {beltc(), "run", drive_, "--quiet", "-j2", "--out", group.string(), "--resume"}, true);
+  EXPECT_EQ(resumed.exitCode, 0) << resumed.output;
+  const fs::path whole = work_ / "whole";
+  ASSERT_EQ(runProcess({program(), "--quiet", "--out", whole.string()}, true).exitCode, 0);
+  EXPECT_TRUE(filesIn(group) == filesIn(whole));
+}
+
+// --resume keeps only results of the same drive and settings.
+TEST(Results, ResumeKeepsOnlyResultsOfTheSameDriveAndSettings) {
+  const fs::path work = workDirectory();
+  const fs::path out = work / "out";
+  ASSERT_EQ(runProcess({beltc(), "sim", example("two-pulley.belt"), "--quiet", "--out",
+                        out.string()},
+                       true)
+                .exitCode,
+            0);
+  const ProcessResult r = runProcess(
+      {beltc(), "sim", example("two-pulley.belt"), "--no-series", "--out", out.string(),
+       "--resume"},
+      true);
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("note: cannot resume: " + out.string() +
+                          " holds the results of other options; every operating point runs"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("resumed"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "Idle-800rpm.csv"));
+}
+
+}  // namespace
+}  // namespace beltc
