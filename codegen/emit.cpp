@@ -332,7 +332,12 @@ void Emitter::driveClass() {
        << "  double cycleAngle() const { return kCycleAngle; }\n"
        << "  static const std::vector<rt::AnalysisSpec>& analyses();\n"
        << "  static const std::vector<rt::RigSpec>& rigs();\n"
-       << "  const std::vector<rt::OutputColumn>& outputColumns() const;\n\n";
+       << "  const std::vector<rt::OutputColumn>& outputColumns() const;\n";
+  // What each coordinate's equation balances, for the static equilibrium's messages.
+  out_ << "  std::string_view coordinateName(int i) const {\n"
+       << "    static constexpr std::array<std::string_view, kCoordinates> names = {\n";
+  for (const std::string& name : coordinateNames(m_)) out_ << "        " << quoted(name) << ",\n";
+  out_ << "    };\n    return names[static_cast<std::size_t>(i)];\n  }\n\n";
   operatingPoint(harmonics);
   rhs();
   events();

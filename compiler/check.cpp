@@ -10,8 +10,8 @@
 #include "beltc/runtime/format.hpp"
 #include "beltc/runtime/output.hpp"
 #include "compiler/property_reader.hpp"
-#include "compiler/results.hpp"
 #include "beltc/runtime/suggest.hpp"
+#include "compiler/results.hpp"
 #include "compiler/timeseries.hpp"
 
 namespace beltc {
@@ -19,6 +19,44 @@ using rt::didYouMean;
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+
+// The values of a drive's quantities that can be meant, wide enough for any
+// accessory drive on a test rig or in a car (and for the models of the
+// tests: a 1e-7 kg*m^2 pulley, a 1e9 N*m friction that locks an arm), narrow
+// enough that a unit given wrong by 1e6 or a value like 4.9e-324 is caught.
+namespace physical {
+const Bound beltStiffness =
+    Bound::Positive.within(100, 1e8, "kN", 1e-3, "a belt's longitudinal stiffness EA");
+const Bound beltDamping =
+    Bound::NonNegative.within(0, 1e6, "N*s", 1, "a belt's damping per unit strain rate DA");
+const Bound beltMass = Bound::NonNegative.within(0, 10, "kg/m", 1, "a belt's mass per length");
+const Bound tension = Bound::Positive.within(1, 1e5, "N", 1, "an installation tension");
+const Bound radius = Bound::Positive.within(1e-3, 1, "mm", 1e3, "a pulley's radius");
+const Bound inertia =
+    Bound::Positive.within(1e-7, 1e3, "kg*m^2", 1, "the inertia of a pulley or an arm");
+const Bound torque = Bound::Any.within(-1e4, 1e4, "N*m", 1, "a load torque");
+const Bound armLength = Bound::Positive.within(1e-3, 1, "mm", 1e3, "a tensioner arm's length");
+const Bound pulleyMass = Bound::NonNegative.within(0, 100, "kg", 1, "a pulley's mass");
+const Bound springRate =
+    Bound::NonNegative.within(0, 1e6, "N*m/rad", 1, "a tensioner spring's rate");
+const Bound springTorque = Bound::Any.within(-1e4, 1e4, "N*m", 1, "a tensioner spring's torque");
+const Bound strutLength = Bound::Positive.within(1e-3, 1, "mm", 1e3, "a strut attachment's lever");
+const Bound strutForce = Bound::Any.within(-1e6, 1e6, "N", 1, "a strut's preload");
+const Bound strutRate = Bound::NonNegative.within(0, 1e10, "N/mm", 1e-3, "a strut spring's rate");
+const Bound oilStiffness = Bound::Positive.within(1, 1e10, "N/mm", 1e-3, "an oil stiffness");
+const Bound oilDamping = Bound::Positive.within(1e-3, 1e9, "N*s/mm", 1e-3, "an oil damping");
+const Bound stopStiffness =
+    Bound::Positive.within(1, 1e9, "N*m/rad", 1, "an end stop's stiffness");
+const Bound stopDamping = Bound::NonNegative.within(0, 1e9, "N*m*s/rad^2", 1,
+                                                    "an end stop's damping");
+// The result files name amplitudes to 0.001 mm and frequencies to 0.001 Hz.
+const Bound rigAmplitude = Bound::Positive.within(1e-6, 0.1, "mm", 1e3, "a rig's amplitude");
+const Bound rigFrequency = Bound::Positive.within(0.01, 1e4, "Hz", 1, "a rig's frequency");
+const Bound outputInterval =
+    Bound::Positive.within(1e-7, 10, "s", 1, "an output interval");
+const Bound absoluteTolerance =
+    Bound::Positive.within(1e-15, 1, "", 1, "an absolute tolerance");
+}  // namespace physical
 
 const std::vector<std::string> kDeclarationKinds = {"belt",       "pulley",   "tensioner",
                                                     "excitation", "analysis", "rig"};
@@ -173,14 +211,14 @@ class Checker {
     belt.name = d.name;
     belt.location = d.nameLocation;
     belt.stiffness =
-        r.requiredQuantity("EA", dim::force(), Bound::Positive, "EA = 120 kN").value_or(0);
+        r.requiredQuantity("EA", dim::force(), physical::beltStiffness, "EA = 120 kN").value_or(0);
     belt.damping =
-        r.requiredQuantity("DA", dim::forceTime(), Bound::NonNegative, "DA = 15 N*s").value_or(0);
+        r.requiredQuantity("DA", dim::forceTime(), physical::beltDamping, "DA = 15 N*s").value_or(0);
     belt.massPerLength =
-        r.requiredQuantity("mass", dim::massPerLength(), Bound::NonNegative, "mass = 0.1 kg/m")
+        r.requiredQuantity("mass", dim::massPerLength(), physical::beltMass, "mass = 0.1 kg/m")
             .value_or(0);
     belt.tension =
-        r.requiredQuantity("tension", dim::force(), Bound::Positive, "tension = 300 N").value_or(0);
+        r.requiredQuantity("tension", dim::force(), physical::tension, "tension = 300 N").value_or(0);
     noBlocks(d);
     r.finish();
   }
@@ -205,7 +243,7 @@ class Checker {
       if (const auto c = r.vector("center", dim::length())) p.center = *c;
     }
     p.radius =
-        r.requiredQuantity("radius", dim::length(), Bound::Positive, "radius = 40 mm").value_or(1);
+        r.requiredQuantity("radius", dim::length(), physical::radius, "radius = 40 mm").value_or(1);
     if (const auto side = r.keyword("side", {"inner", "back"}))
       p.side = *side == 0 ? ir::Side::Inner : ir::Side::Back;
     const ast::Property* driven = r.find("driven by");
@@ -230,7 +268,7 @@ class Checker {
                                 "` needs `inertia` (a free pulley, e.g. `inertia = 2e-4 kg*m^2`) "
                                 "or `driven by` (the crank, whose rotation is prescribed)");
       }
-      p.inertia = r.quantity("inertia", dim::inertia(), Bound::Positive).value_or(1);
+      p.inertia = r.quantity("inertia", dim::inertia(), physical::inertia).value_or(1);
       if (const ast::Property* load = r.find("load")) p.load = loadTorque(r, *load);
     }
     noBlocks(d);
@@ -244,14 +282,15 @@ class Checker {
     if (p.value && std::holds_alternative<ast::TableValue>(p.value->kind)) {
       TableOver over{};
       if (auto t =
-              r.table(p, {TableOver::Time, TableOver::Angle}, dim::torque(), Bound::Any, over)) {
+              r.table(p, {TableOver::Time, TableOver::Angle}, dim::torque(), physical::torque,
+                      over)) {
         load.kind = over == TableOver::Time ? ir::LoadTorque::Kind::OverTime
                                             : ir::LoadTorque::Kind::OverAngle;
         load.table = std::move(*t);
       }
       return load;
     }
-    if (const auto m = r.quantity("load", dim::torque(), Bound::Any)) {
+    if (const auto m = r.quantity("load", dim::torque(), physical::torque)) {
       load.kind = ir::LoadTorque::Kind::Constant;
       load.constant = *m;
     }
@@ -291,13 +330,13 @@ class Checker {
     if (!r.has("pivot")) r.missing("pivot", "pivot = (-50, 200) mm");
     if (const auto pivot = r.vector("pivot", dim::length())) t.pivot = *pivot;
     t.armLength =
-        r.requiredQuantity("arm", dim::length(), Bound::Positive, "arm = 80 mm").value_or(1);
+        r.requiredQuantity("arm", dim::length(), physical::armLength, "arm = 80 mm").value_or(1);
     t.nominalAngle =
         r.requiredQuantity("angle", dim::angle(), Bound::Any, "angle = -90 deg").value_or(0);
     t.armInertia =
-        r.requiredQuantity("inertia", dim::inertia(), Bound::Positive, "inertia = 1.5e-4 kg*m^2")
+        r.requiredQuantity("inertia", dim::inertia(), physical::inertia, "inertia = 1.5e-4 kg*m^2")
             .value_or(1);
-    t.pulleyMass = r.quantity("pulley_mass", dim::mass(), Bound::NonNegative).value_or(0);
+    t.pulleyMass = r.quantity("pulley_mass", dim::mass(), physical::pulleyMass).value_or(0);
     checkStops(r, t);
     const bool mechanical = t.kind == ir::Tensioner::Kind::Mechanical;
     const std::vector<std::string> mechanicalKeys = {"spring_rate",      "spring_torque",
@@ -325,7 +364,7 @@ class Checker {
 
   void checkMechanical(PropertyReader& r, ir::Tensioner& t) {
     t.springRate = r.requiredQuantity("spring_rate", dim::torque() / dim::angle(),
-                                      Bound::NonNegative, "spring_rate = 25 N*m/rad")
+                                      physical::springRate, "spring_rate = 25 N*m/rad")
                        .value_or(0);
     const ast::Property* torque = r.find("spring_torque");
     const ast::Property* preload = r.find("preload_angle");
@@ -334,7 +373,7 @@ class Checker {
                           "give the spring's `spring_torque` at the nominal angle or its "
                           "`preload_angle`, not both");
     } else if (torque) {
-      t.springTorque = r.quantity("spring_torque", dim::torque(), Bound::Any).value_or(0);
+      t.springTorque = r.quantity("spring_torque", dim::torque(), physical::springTorque).value_or(0);
       t.springLocation = torque->keyLocation;
     } else if (preload) {
       t.springTorque =
@@ -364,23 +403,23 @@ class Checker {
   }
 
   void checkHydraulic(PropertyReader& r, ir::Tensioner& t) {
-    t.strutAttachment = r.requiredQuantity("strut_attachment", dim::length(), Bound::Positive,
+    t.strutAttachment = r.requiredQuantity("strut_attachment", dim::length(), physical::strutLength,
                                            "strut_attachment = 60 mm")
                             .value_or(1);
     if (!r.has("strut_anchor")) r.missing("strut_anchor", "strut_anchor = (50, 160) mm");
     if (const auto anchor = r.vector("strut_anchor", dim::length())) t.strutAnchor = *anchor;
     t.strutPreload =
-        r.requiredQuantity("strut_preload", dim::force(), Bound::Any, "strut_preload = 400 N")
+        r.requiredQuantity("strut_preload", dim::force(), physical::strutForce, "strut_preload = 400 N")
             .value_or(0);
     if (const ast::Property* p = r.find("strut_preload")) t.springLocation = p->keyLocation;
-    t.strutRate = r.requiredQuantity("strut_rate", dim::force() / dim::length(), Bound::NonNegative,
+    t.strutRate = r.requiredQuantity("strut_rate", dim::force() / dim::length(), physical::strutRate,
                                      "strut_rate = 15 N/mm")
                       .value_or(0);
     t.oilStiffness = r.requiredQuantity("oil_stiffness", dim::force() / dim::length(),
-                                        Bound::Positive, "oil_stiffness = 2000 N/mm")
+                                        physical::oilStiffness, "oil_stiffness = 2000 N/mm")
                          .value_or(1);
     t.oilDamping = r.requiredQuantity("oil_damping", dim::forceTime() / dim::length(),
-                                      Bound::Positive, "oil_damping = 8 N*s/mm")
+                                      physical::oilDamping, "oil_damping = 8 N*s/mm")
                        .value_or(1);
   }
 
@@ -411,12 +450,12 @@ class Checker {
     t.stopMin = *low;
     t.stopMax = *high;
     t.stopStiffness =
-        r.quantity("stop_stiffness", dim::torque() / dim::angle(), Bound::Positive).value_or(1e4);
+        r.quantity("stop_stiffness", dim::torque() / dim::angle(), physical::stopStiffness).value_or(1e4);
     // Hunt-Crossley damping: torque per rad of penetration per rad/s. The
     // default damps an impact at 1 deg penetration like 5 N*m*s/rad would.
     t.stopDamping =
         r.quantity("stop_damping", dim::torque() * dim::time() / dim::angle() / dim::angle(),
-                   Bound::NonNegative)
+                   physical::stopDamping)
             .value_or(300);
     if (t.nominalAngle < t.stopMin || t.nominalAngle > t.stopMax) {
       diagnostics_.report(Code::OutOfRange, stops->value->location,
@@ -503,10 +542,10 @@ class Checker {
       r.missing("direction", "direction = 0 deg");
     }
     rig.amplitudes = positiveList(
-        r, "amplitude", dim::length(), "amplitude = [0.5, 1, 2] mm",
+        r, "amplitude", dim::length(), physical::rigAmplitude, "amplitude = [0.5, 1, 2] mm",
         [](double metres) { return rt::decimalLabel(1e3 * metres); }, "mm");
     rig.frequencies = positiveList(
-        r, "frequency", dim::none() / dim::time(), "frequency = [2, 10] Hz",
+        r, "frequency", dim::none() / dim::time(), physical::rigFrequency, "frequency = [2, 10] Hz",
         [](double hertz) { return rt::decimalLabel(hertz); }, "Hz");
     if (const auto settle = r.quantity("settle", dim::cycles(), Bound::NonNegative))
       rig.settlePeriods = *settle;
@@ -541,7 +580,8 @@ class Checker {
       else
         relative = *rtol;
     }
-    if (const auto atol = r.quantity("atol", dim::none(), Bound::Positive)) absolute = *atol;
+    if (const auto atol = r.quantity("atol", dim::none(), physical::absoluteTolerance))
+      absolute = *atol;
   }
 
   // Whether `v` names the same result file as one of `earlier` (`label`
@@ -562,8 +602,8 @@ class Checker {
   // `label` names a value in the result files (to 0.001 of `unit`): two
   // values with the same label are one listed twice.
   std::vector<double> positiveList(PropertyReader& r, std::string_view key, const Dimension& d,
-                                   std::string_view example, std::string (*label)(double),
-                                   std::string_view unit) {
+                                   const Bound& bound, std::string_view example,
+                                   std::string (*label)(double), std::string_view unit) {
     std::vector<double> values;
     const ast::Property* p = r.find(key);
     if (!p) {
@@ -573,14 +613,14 @@ class Checker {
     const std::string what = "`" + std::string(key) + "`";
     if (const auto* q = p->value ? std::get_if<ast::Quantity>(&p->value->kind) : nullptr) {
       if (auto v = toSI(*q, d, what, diagnostics_);
-          v && checkBound(*v, Bound::Positive, *q, what, diagnostics_))
+          v && checkBound(*v, bound, *q, what, diagnostics_))
         values.push_back(*v);
     } else if (const auto* list =
                    p->value ? std::get_if<ast::ListValue>(&p->value->kind) : nullptr) {
       std::set<std::string> labels;
       for (const ast::Quantity& item : list->items) {
         const auto v = toSI(item, d, what, diagnostics_, &list->unit);
-        if (!v || !checkBound(*v, Bound::Positive, item, what, diagnostics_)) continue;
+        if (!v || !checkBound(*v, bound, item, what, diagnostics_)) continue;
         if (!listedTwice(values, labels, *v, label, item, key, unit)) values.push_back(*v);
       }
     } else {
@@ -674,7 +714,7 @@ class Checker {
 
   // A number (or a table over speed) of the given dimension.
   std::optional<ir::SpeedDependent> speedDependent(PropertyReader& r, const ast::Property& p,
-                                                   const Dimension& d, Bound bound) {
+                                                   const Dimension& d, const Bound& bound) {
     ir::SpeedDependent v;
     if (p.value && std::holds_alternative<ast::TableValue>(p.value->kind)) {
       TableOver over{};
@@ -784,6 +824,12 @@ class Checker {
     a.location = d.nameLocation;
     if (const ast::Property* s = r.find("speed")) {
       a.speeds = speeds(*s, r);
+      const auto fastest = std::max_element(a.speeds.begin(), a.speeds.end());
+      if (fastest != a.speeds.end() && *fastest > rt::kFastestEngine)
+        diagnostics_.report(Code::SpeedBeyondAnyEngine, s->value->location,
+                            "a crank speed of " + rt::formatRpm(*fastest) +
+                                " rpm is beyond any engine (road engines reach about 9 000 rpm, "
+                                "racing engines 20 000 rpm); is the unit right?");
       analysisSpeedLocations_.push_back(s->value ? s->value->location : s->keyLocation);
     } else {
       r.missing("speed", "speed = 800 rpm");
@@ -791,7 +837,7 @@ class Checker {
     }
     a.settle = duration(r, "settle", {20, true}, Bound::NonNegative);
     a.record = duration(r, "record", {2, true}, Bound::Positive);
-    if (const auto dt = r.quantity("output every", dim::time(), Bound::Positive))
+    if (const auto dt = r.quantity("output every", dim::time(), physical::outputInterval))
       a.outputInterval = *dt;
     if (const auto k = r.keyword("integrator", {"dopri5", "bulirsch_stoer", "cvode"}))
       a.integrator = static_cast<ir::IntegratorKind>(*k);
@@ -803,7 +849,7 @@ class Checker {
   }
 
   ir::Duration duration(PropertyReader& r, std::string_view key, ir::Duration fallback,
-                        Bound bound) {
+                        const Bound& bound) {
     int which = 0;
     const auto v = r.quantityOneOf(key, {dim::cycles(), dim::time()}, bound, which);
     if (!v) return fallback;

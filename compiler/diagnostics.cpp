@@ -38,6 +38,7 @@ constexpr std::array kCatalogue = {
     CodeInfo{"E405", Error, "output interval longer than the recording"},
     CodeInfo{"W406", Warning, "output too coarse for the excitation"},
     CodeInfo{"E407", Error, "crank would turn backwards"},
+    CodeInfo{"W408", Warning, "speed beyond any engine"},
     CodeInfo{"E500", Error, "no route"},
     CodeInfo{"E501", Error, "route too short"},
     CodeInfo{"E502", Error, "pulley twice in the route"},
@@ -56,6 +57,7 @@ constexpr std::array kCatalogue = {
     CodeInfo{"W608", Warning, "rig drives the arm past its stops"},
     CodeInfo{"W609", Warning, "arm moves a span through a pulley within the stops"},
     CodeInfo{"W610", Warning, "too stiff for an explicit integrator"},
+    CodeInfo{"E611", Error, "more steps than a run may take"},
     CodeInfo{"E700", Error, "malformed CSV"},
     CodeInfo{"E701", Error, "CSV column missing"},
     CodeInfo{"E702", Error, "time series shorter than a cycle"},
@@ -140,7 +142,7 @@ std::string Diagnostics::format(const Diagnostic& d) const {
   return out.str();
 }
 
-void Diagnostics::print(std::ostream& out) const {
+void Diagnostics::print(std::ostream& out, int limit) const {
   std::vector<const Diagnostic*> ordered;
   for (const Diagnostic& d : diagnostics_) ordered.push_back(&d);
   std::stable_sort(ordered.begin(), ordered.end(), [](const Diagnostic* a, const Diagnostic* b) {
@@ -150,7 +152,11 @@ void Diagnostics::print(std::ostream& out) const {
     if (x.line != y.line) return x.line < y.line;
     return x.column < y.column;
   });
-  for (const Diagnostic* d : ordered) out << format(*d);
+  const std::size_t shown =
+      limit > 0 ? std::min(ordered.size(), static_cast<std::size_t>(limit)) : ordered.size();
+  for (std::size_t i = 0; i < shown; ++i) out << format(*ordered[i]);
+  if (shown < ordered.size())
+    out << "(" << ordered.size() - shown << " more not shown; --max-errors 0 shows all)\n";
   const int errors = errorCount();
   const int warnings = warningCount();
   if (errors || warnings) {

@@ -48,6 +48,7 @@ enum class Code {
   OutputLongerThanRecord,  // E405
   OutputTooCoarse,         // W406
   CrankTurnsBack,          // E407
+  SpeedBeyondAnyEngine,    // W408
   // route
   RouteMissing,           // E500
   RouteTooShort,          // E501
@@ -68,6 +69,7 @@ enum class Code {
   RigPastStops,        // W608
   SpanThroughPulleyWithinStops,  // W609
   StiffForExplicitIntegrator,    // W610
+  BeyondTheStepLimit,            // E611
   // time series
   CsvMalformed,         // E700
   CsvColumnMissing,     // E701
@@ -113,8 +115,11 @@ class Diagnostics {
   bool hasErrors() const { return errorCount() > 0; }
   const std::vector<Diagnostic>& all() const { return diagnostics_; }
 
-  // Prints all diagnostics ordered by position (stable), then a count line.
-  void print(std::ostream& out) const;
+  // Prints the diagnostics ordered by position (stable), at most `limit` of
+  // them (0: all; as -fmax-errors does: 60 000 errors were 360 000 lines),
+  // then a count line of all of them.
+  static constexpr int kDefaultLimit = 50;
+  void print(std::ostream& out, int limit = kDefaultLimit) const;
   std::string format(const Diagnostic& d) const;
 
  private:

@@ -13,15 +13,18 @@
 namespace beltc {
 
 namespace {
+std::string tooLarge(std::uintmax_t bytes) {
+  return "has " + rt::formatShort(static_cast<double>(bytes) / 1048576.0) +
+         " MB; a drive file has at most " + std::to_string(kMaxDriveFileBytes >> 20) +
+         " MB (measured data belongs in a CSV time series)";
+}
+
 std::optional<ir::Model> compileSource(int file, SourceManager& sources, Diagnostics& diagnostics,
                                        const std::string& baseDirectory) {
   const SourceFile& source = sources.file(file);
   if (source.text.size() > kMaxDriveFileBytes) {
     diagnostics.report(Code::LimitExceeded, {file, 1, 1, 1},
-                       "the drive file has " + rt::formatShort(source.text.size() / 1048576.0) +
-                           " MB; a drive file has at most " +
-                           std::to_string(kMaxDriveFileBytes >> 20) +
-                           " MB (measured data belongs in a CSV time series)");
+                       "the drive file " + tooLarge(source.text.size()));
     return std::nullopt;
   }
   if (const Location bad = source.firstInvalidUtf8(file); bad.valid()) {
@@ -48,11 +51,17 @@ std::optional<ir::Model> compileSource(int file, SourceManager& sources, Diagnos
 
 std::optional<ir::Model> compileDrive(const std::string& path, SourceManager& sources,
                                       Diagnostics& diagnostics) {
-  const int file = sources.load(path);
-  if (file < 0) {
-    diagnostics.report(Code::UnreadableFile, {}, "cannot read drive file `" + path + "`");
+  const SourceManager::Loaded loaded = sources.load(path, kMaxDriveFileBytes);
+  if (loaded.tooLarge) {
+    diagnostics.report(Code::LimitExceeded, {}, "`" + path + "` " + tooLarge(loaded.size));
     return std::nullopt;
   }
+  if (loaded.file < 0) {
+    diagnostics.report(Code::UnreadableFile, {},
+                       "cannot read drive file `" + path + "`: " + loaded.why);
+    return std::nullopt;
+  }
+  const int file = loaded.file;
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   return compileSource(file, sources, diagnostics, parent.empty() ? "." : parent.string());
 }

@@ -8,6 +8,7 @@
 
 #include "beltc/runtime/format.hpp"
 #include "beltc/runtime/geometry.hpp"
+#include "beltc/runtime/integrators/common.hpp"
 #include "beltc/runtime/span.hpp"
 #include "beltc/runtime/tensioner.hpp"
 #include "compiler/results.hpp"
@@ -59,7 +60,7 @@ class Lowering {
                             : 4;
     m_.cycleAngle = strokes == 4 ? 4 * kPi : 2 * kPi;
     checkStiffness();
-    return true;
+    return diagnostics_.errorCount() == errors;
   }
 
  private:
@@ -100,11 +101,15 @@ class Lowering {
       }
       const double steps = longest * fastest / 2.5;
       if (steps <= kStiffSteps) continue;
-      diagnostics_.report(Code::StiffForExplicitIntegrator, a.location,
+      // Beyond the limit the run would fail after stepping to it: an error now.
+      const bool beyond = steps > static_cast<double>(rt::Tolerances{}.maxSteps);
+      diagnostics_.report(beyond ? Code::BeyondTheStepLimit : Code::StiffForExplicitIntegrator,
+                          a.location,
                           "analysis `" + a.name + "` would need of the order of " +
-                              rt::formatShort(steps) +
-                              " steps per operating point (a run stops at 1e+07): pulley `" +
-                              which->name + "` responds on its spans within " +
+                              rt::formatShort(steps) + " steps per operating point (" +
+                              (beyond ? "more than a run may take, " : "a run stops at ") +
+                              rt::formatShort(static_cast<double>(rt::Tolerances{}.maxSteps)) +
+                              "): pulley `" + which->name + "` responds on its spans within " +
                               rt::formatShort(1 / fastest) +
                               " s, which an explicit integrator must resolve; check its "
                               "inertia, or use `integrator = cvode`");

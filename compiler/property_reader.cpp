@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "beltc/runtime/format.hpp"
 #include "beltc/runtime/suggest.hpp"
 
 namespace beltc {
@@ -46,16 +47,35 @@ std::optional<double> toSI(const ast::Quantity& q, const Dimension& expected, st
   return value;
 }
 
-bool checkBound(double value, Bound bound, const ast::Quantity& q, std::string_view what,
+bool checkBound(double value, const Bound& bound, const ast::Quantity& q, std::string_view what,
                 Diagnostics& diagnostics) {
-  if (bound == Bound::Positive && !(value > 0)) {
+  if (bound.sign == Bound::Sign::Positive && !(value > 0)) {
     diagnostics.report(Code::OutOfRange, q.location,
                        std::string(what) + " must be positive, found " + writtenAs(q));
     return false;
   }
-  if (bound == Bound::NonNegative && !(value >= 0)) {
+  if (bound.sign == Bound::Sign::NonNegative && !(value >= 0)) {
     diagnostics.report(Code::OutOfRange, q.location,
                        std::string(what) + " must not be negative, found " + writtenAs(q));
+    return false;
+  }
+  if (!(value >= bound.least && value <= bound.most)) {
+    // 1e-7 and 1000, as one would write them (not 1e-07 and 1e+03).
+    const auto told = [&](double v) {
+      std::string text = rt::roundTrip(v * bound.scale);
+      const std::size_t e = text.find('e');
+      if (e != std::string::npos) {
+        std::string exponent = text.substr(e + 1);
+        const bool negative = exponent[0] == '-';
+        exponent.erase(0, exponent.find_first_not_of("+-0"));
+        text = text.substr(0, e + 1) + (negative ? "-" : "") + exponent;
+      }
+      return text;
+    };
+    diagnostics.report(Code::OutOfRange, q.location,
+                       std::string(what) + " of " + writtenAs(q) + " cannot be meant: " +
+                           bound.meaning + " lies between " + told(bound.least) + " and " +
+                           told(bound.most) + " " + bound.unit);
     return false;
   }
   return true;
@@ -121,7 +141,7 @@ void PropertyReader::wrongKind(const ast::Property& p, std::string_view expected
 }
 
 std::optional<double> PropertyReader::quantity(std::string_view key, const Dimension& d,
-                                               Bound bound) {
+                                               const Bound& bound) {
   const ast::Property* p = find(key);
   if (!p) return std::nullopt;
   const auto* q = p->value ? std::get_if<ast::Quantity>(&p->value->kind) : nullptr;
@@ -136,7 +156,8 @@ std::optional<double> PropertyReader::quantity(std::string_view key, const Dimen
 }
 
 std::optional<double> PropertyReader::requiredQuantity(std::string_view key, const Dimension& d,
-                                                       Bound bound, std::string_view example) {
+                                                       const Bound& bound,
+                                                       std::string_view example) {
   if (!has(key)) {
     missing(key, example);
     return std::nullopt;
@@ -145,7 +166,8 @@ std::optional<double> PropertyReader::requiredQuantity(std::string_view key, con
 }
 
 std::optional<double> PropertyReader::quantityOneOf(std::string_view key,
-                                                    const std::vector<Dimension>& dims, Bound bound,
+                                                    const std::vector<Dimension>& dims,
+                                                    const Bound& bound,
                                                     int& index) {
   const ast::Property* p = find(key);
   if (!p) return std::nullopt;
@@ -253,7 +275,8 @@ std::optional<std::string> PropertyReader::string(std::string_view key) {
 
 std::optional<ir::Table> PropertyReader::table(const ast::Property& p,
                                                const std::vector<TableOver>& allowed,
-                                               const Dimension& valueDimension, Bound valueBound,
+                                               const Dimension& valueDimension,
+                                               const Bound& valueBound,
                                                TableOver& over) {
   const auto& t = std::get<ast::TableValue>(p.value->kind);
   static const std::vector<std::string> overNames = {"speed", "time", "angle"};

@@ -4,6 +4,7 @@
 // finish() reports every key the declaration does not know, with a suggestion.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -16,7 +17,29 @@
 
 namespace beltc {
 
-enum class Bound { Any, Positive, NonNegative };
+// What a value may be: its sign and, for a physical quantity, the range of
+// values that can be meant (outside it a unit is wrong or a digit is
+// missing: a pulley of 4.9e-324 kg*m^2 passed the checker and failed as "the
+// Jacobian is singular").
+struct Bound {
+  enum class Sign { Any, Positive, NonNegative };
+  Sign sign = Sign::Any;
+  double least = -std::numeric_limits<double>::infinity();  // SI, inclusive
+  double most = std::numeric_limits<double>::infinity();
+  const char* unit = "";     // the range as messages say it: SI value * scale in `unit`
+  double scale = 1;
+  const char* meaning = "";  // "a pulley's inertia"
+
+  static const Bound Any, Positive, NonNegative;
+  // This bound, limited to [least, most] (SI).
+  Bound within(double least_, double most_, const char* unit_, double scale_,
+               const char* meaning_) const {
+    return {sign, least_, most_, unit_, scale_, meaning_};
+  }
+};
+inline const Bound Bound::Any{};
+inline const Bound Bound::Positive{Bound::Sign::Positive};
+inline const Bound Bound::NonNegative{Bound::Sign::NonNegative};
 
 // "`80 mm`" — a quantity as the user wrote it.
 std::string writtenAs(const ast::Quantity& q);
@@ -28,7 +51,7 @@ std::optional<double> toSI(const ast::Quantity& q, const Dimension& expected, st
                            Diagnostics& diagnostics, const ast::Unit* fallbackUnit = nullptr);
 
 // Checks a bound on an SI value; reports at the quantity.
-bool checkBound(double value, Bound bound, const ast::Quantity& q, std::string_view what,
+bool checkBound(double value, const Bound& bound, const ast::Quantity& q, std::string_view what,
                 Diagnostics& diagnostics);
 
 // Which quantity a table is over: `table(speed)`, `table(time)`, `table(angle)`.
@@ -49,12 +72,12 @@ class PropertyReader {
   void missing(std::string_view key, std::string_view hint);
 
   std::optional<double> quantity(std::string_view key, const Dimension& d,
-                                 Bound bound = Bound::Any);
-  std::optional<double> requiredQuantity(std::string_view key, const Dimension& d, Bound bound,
+                                 const Bound& bound = Bound::Any);
+  std::optional<double> requiredQuantity(std::string_view key, const Dimension& d, const Bound& bound,
                                          std::string_view example);
   // A quantity in any of the given dimensions; `index` tells which one matched.
   std::optional<double> quantityOneOf(std::string_view key, const std::vector<Dimension>& dims,
-                                      Bound bound, int& index);
+                                      const Bound& bound, int& index);
   std::optional<ir::Vec2> vector(std::string_view key, const Dimension& d);
   // A name (an identifier value); reports other kinds of value.
   std::optional<ast::NameRef> name(std::string_view key);
@@ -63,7 +86,7 @@ class PropertyReader {
   std::optional<std::string> string(std::string_view key);
   // A table over one of `allowed`; keys converted to SI and checked for order.
   std::optional<ir::Table> table(const ast::Property& p, const std::vector<TableOver>& allowed,
-                                 const Dimension& valueDimension, Bound valueBound,
+                                 const Dimension& valueDimension, const Bound& valueBound,
                                  TableOver& over);
 
   // Reports every property whose key is not one of the known keys.

@@ -32,6 +32,16 @@ std::vector<rt::OutputColumn> outputColumns(const ir::Model& model) {
   return columns;
 }
 
+std::vector<std::string> coordinateNames(const ir::Model& model) {
+  std::vector<std::string> names(static_cast<std::size_t>(model.coordinateCount));
+  for (const ir::Pulley& p : model.pulleys)
+    if (p.coordinate >= 0) names[static_cast<std::size_t>(p.coordinate)] = "pulley `" + p.name + "`";
+  for (const ir::Tensioner& t : model.tensioners)
+    if (t.coordinate >= 0)
+      names[static_cast<std::size_t>(t.coordinate)] = "the arm of tensioner `" + t.name + "`";
+  return names;
+}
+
 std::vector<rt::AnalysisSpec> runtimeAnalyses(const ir::Model& model) {
   std::vector<rt::AnalysisSpec> specs;
   for (const ir::Analysis& a : model.analyses) {

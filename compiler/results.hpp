@@ -18,6 +18,9 @@ namespace beltc {
 // the locked indicator (mechanical)
 // or strut force (hydraulic).
 std::vector<rt::OutputColumn> outputColumns(const ir::Model& model);
+// What each coordinate's equation balances, by coordinate: "pulley `Alt`",
+// "the arm of tensioner `T`" (for messages of the static equilibrium).
+std::vector<std::string> coordinateNames(const ir::Model& model);
 
 std::vector<rt::AnalysisSpec> runtimeAnalyses(const ir::Model& model);
 

@@ -1,8 +1,11 @@
 #include "compiler/source.hpp"
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <memory>
+#include <system_error>
 
 namespace beltc {
 
@@ -60,15 +63,33 @@ int SourceManager::add(std::string path, std::string text) {
   return static_cast<int>(files_.size()) - 1;
 }
 
-int SourceManager::load(const std::string& path) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) return -1;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return -1;
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return -1;
-  return add(path, text.str());
+SourceManager::Loaded SourceManager::load(const std::string& path, std::uintmax_t maxBytes) {
+  Loaded result;
+  const auto fail = [&](int why) {
+    result.why = std::generic_category().message(why);
+    return result;
+  };
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
+  if (!file) return fail(errno);
+  struct stat info {};
+  if (fstat(fileno(file.get()), &info) != 0) return fail(errno);
+  if (S_ISDIR(info.st_mode)) return fail(EISDIR);
+  if (!S_ISREG(info.st_mode)) {
+    result.why = "not a regular file";  // a device or a pipe: it may never end
+    return result;
+  }
+  result.size = static_cast<std::uintmax_t>(info.st_size);
+  if (result.size > maxBytes) {
+    result.tooLarge = true;
+    result.why = "too large";
+    return result;
+  }
+  std::string text(result.size, '\0');
+  const std::size_t got = std::fread(text.data(), 1, text.size(), file.get());
+  if (std::ferror(file.get())) return fail(errno ? errno : EIO);
+  text.resize(got);  // it may have shrunk since
+  result.file = add(path, std::move(text));
+  return result;
 }
 
 }  // namespace beltc

@@ -39,8 +39,14 @@ class SourceManager {
  public:
   // Returns the file index.
   int add(std::string path, std::string text);
-  // Reads a file; returns -1 if it cannot be read.
-  int load(const std::string& path);
+  struct Loaded {
+    int file = -1;           // the file index, or -1
+    std::string why;         // why it cannot be read (errno text), when file < 0
+    std::uintmax_t size = 0;  // bytes, also of a file too large to read
+    bool tooLarge = false;   // more than the limit: not read
+  };
+  // Reads a regular file of at most `maxBytes` (checked before reading).
+  Loaded load(const std::string& path, std::uintmax_t maxBytes);
   const SourceFile& file(int index) const { return *files_.at(static_cast<std::size_t>(index)); }
 
  private:

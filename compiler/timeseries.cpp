@@ -16,6 +16,33 @@ namespace beltc {
 namespace {
 
 constexpr int kMaxCsvErrors = 10;
+// One engine cycle sampled every 0.01 deg (four-stroke: 72 000 rows) is finer
+// than any crank measurement: a series has at most 100 000 rows, a file at
+// most 16 MB, a line at most 64 KB (a wide export of many channels).
+constexpr std::uintmax_t kMaxCsvBytes = 16 << 20;
+constexpr int kMaxCsvRows = 100000;
+constexpr std::size_t kMaxCsvLineBytes = 64 << 10;
+// Column names quoted in messages: at most this many characters each.
+constexpr std::size_t kMaxQuotedName = 32;
+
+// A column name as a message quotes it: printable, and short.
+std::string excerpt(std::string_view text) {
+  std::string out;
+  std::size_t points = 0;
+  for (std::size_t i = 0; i < text.size() && points < kMaxQuotedName; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 || c == 0x7f) {
+      out += '?';
+    } else {
+      out += static_cast<char>(c);
+    }
+    if ((c & 0xC0) != 0x80) ++points;
+  }
+  // Never cut a multi-byte character in two.
+  while (!out.empty() && (static_cast<unsigned char>(out.back()) & 0xC0) == 0x80) out.pop_back();
+  if (!out.empty() && static_cast<unsigned char>(out.back()) >= 0xC0) out.pop_back();
+  return out.size() < text.size() ? out + "..." : out;
+}
 
 struct Cell {
   std::string text;
@@ -136,13 +163,24 @@ class SeriesReader {
 
     std::filesystem::path path(series.file);
     if (path.is_relative()) path = std::filesystem::path(baseDirectory_) / path;
-    const int file = sources_.load(path.string());
-    if (file < 0) {
-      diagnostics_.report(Code::UnreadableFile, block_.argument.location,
-                          "cannot read the time-series file `" + path.string() + "`");
+    const SourceManager::Loaded loaded = sources_.load(path.string(), kMaxCsvBytes);
+    if (loaded.tooLarge) {
+      diagnostics_.report(Code::LimitExceeded, block_.argument.location,
+                          "the time-series file `" + path.string() + "` has " +
+                              rt::formatShort(static_cast<double>(loaded.size) / 1048576.0) +
+                              " MB; a time series has at most " +
+                              std::to_string(kMaxCsvBytes >> 20) + " MB (one engine cycle)");
       return std::nullopt;
     }
+    if (loaded.file < 0) {
+      diagnostics_.report(Code::UnreadableFile, block_.argument.location,
+                          "cannot read the time-series file `" + path.string() +
+                              "`: " + loaded.why);
+      return std::nullopt;
+    }
+    const int file = loaded.file;
     const SourceFile& source = sources_.file(file);
+    if (!withinLimits(source)) return std::nullopt;
     if (const Location bad = source.firstInvalidUtf8(file); bad.valid()) {
       diagnostics_.report(Code::CsvMalformed, bad,
                           "the time-series file is not UTF-8 text here (another encoding, or not text?); save it as UTF-8");
@@ -153,6 +191,14 @@ class SeriesReader {
     if (table.header.empty()) {
       diagnostics_.report(Code::CsvMalformed, Location{file, 1, 1, 1},
                           "the time-series file is empty; it needs a header row and data rows");
+      return std::nullopt;
+    }
+    // Not a CSV file at all (a file named by mistake): said without quoting it.
+    if (table.header.size() < 2) {
+      diagnostics_.report(Code::CsvMalformed, block_.argument.location,
+                          "`" + path.string() +
+                              "` is not a CSV file of a time series: its first line has no "
+                              "comma-separated columns");
       return std::nullopt;
     }
     const int xColumn = findColumn(table, *x, file);
@@ -231,8 +277,39 @@ class SeriesReader {
     return found;
   }
 
+  // A file of sane size: no line longer than kMaxCsvLineBytes, at most
+  // kMaxCsvRows lines (said once, at the drive file, without quoting the CSV).
+  bool withinLimits(const SourceFile& source) {
+    const std::size_t lines = source.lineStarts.size();
+    for (std::size_t i = 0; i < lines; ++i) {
+      const std::size_t end = i + 1 < lines ? source.lineStarts[i + 1] : source.text.size();
+      if (end - source.lineStarts[i] > kMaxCsvLineBytes) {
+        diagnostics_.report(Code::LimitExceeded, block_.argument.location,
+                            "line " + std::to_string(i + 1) + " of the time-series file has " +
+                                rt::formatShort(static_cast<double>(end - source.lineStarts[i]) /
+                                                1024.0) +
+                                " KB; a line has at most " +
+                                std::to_string(kMaxCsvLineBytes >> 10) + " KB");
+        return false;
+      }
+    }
+    // Lines that hold text (a final line break opens no line), with some to
+    // spare for a header, comments and blank lines.
+    const std::size_t texts = lines - (!source.text.empty() && source.text.back() == '\n');
+    if (texts > static_cast<std::size_t>(kMaxCsvRows) + 1000) {
+      diagnostics_.report(Code::LimitExceeded, block_.argument.location,
+                          "the time-series file has " + rt::formatWhole(static_cast<double>(texts)) +
+                              " lines; a time series has at most " +
+                              rt::formatWhole(kMaxCsvRows) +
+                              " rows (one engine cycle every 0.01 deg is 72 000)");
+      return false;
+    }
+    return true;
+  }
+
   int findColumn(const CsvTable& table, const ColumnRequest& request, int file) {
     std::string available;
+    constexpr std::size_t kListed = 8;
     int found = -1;
     for (std::size_t i = 0; i < table.header.size(); ++i) {
       if (table.header[i].text == request.column) {
@@ -246,13 +323,17 @@ class SeriesReader {
         }
         found = static_cast<int>(i);
       }
-      available += (i ? ", \"" : "\"") + table.header[i].text + "\"";
+      if (i < kListed) available += (i ? ", \"" : "\"") + excerpt(table.header[i].text) + "\"";
     }
     if (found >= 0) return found;
+    if (table.header.size() > kListed)
+      available += " and " + std::to_string(table.header.size() - kListed) + " more";
     diagnostics_.report(Code::CsvColumnMissing, request.location,
-                        "the time-series file has no column \"" + request.column + "\"");
-    diagnostics_.note(Location{file, table.header.front().location.line, 1, 1},
-                      "its columns are " + available);
+                        "the time-series file has no column \"" + excerpt(request.column) + "\"");
+    // Without quoting the file's line: a short excerpt of each name only.
+    diagnostics_.note({}, "the columns of `" + sources_.file(file).path + "` (line " +
+                              std::to_string(table.header.front().location.line) + ") are " +
+                              available);
     return -1;
   }
 

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <utility>
 
+#include "beltc/runtime/suggest.hpp"
+
 namespace beltc {
 
 Dimension Dimension::operator*(const Dimension& o) const {
@@ -208,7 +210,10 @@ std::string suggestUnit(std::string_view symbol) {
              std::tolower(static_cast<unsigned char>(symbol[i]));
     if (same) return u.symbol;
   }
-  return {};
+  // A typo of a known unit (`rmp`, `nm`).
+  std::vector<std::string> symbols;
+  for (const UnitEntry& u : unitTable()) symbols.push_back(u.symbol);
+  return symbol.size() >= 3 ? rt::closestMatch(symbol, symbols) : std::string();
 }
 
 UnitResult evaluateUnit(const std::vector<UnitFactor>& factors) {

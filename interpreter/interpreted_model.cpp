@@ -36,7 +36,8 @@ InterpretedModel::InterpretedModel(const ir::Model& model)
       cycleAngle_(model.cycleAngle),
       crank_(model.crank),
       massPerLength_(model.belt.massPerLength),
-      columns_(beltc::outputColumns(model)) {
+      columns_(beltc::outputColumns(model)),
+      coordinateNames_(beltc::coordinateNames(model)) {
   pulleys_.reserve(ir_.pulleys.size());
   for (const ir::Pulley& p : ir_.pulleys) {
     Pulley q;

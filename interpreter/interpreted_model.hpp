@@ -52,6 +52,7 @@ class InterpretedModel {
   std::string haltReason() const { return halt_; }
 
   const std::vector<rt::OutputColumn>& outputColumns() const { return columns_; }
+  std::string coordinateName(int i) const { return coordinateNames_[static_cast<std::size_t>(i)]; }
   void outputs(double t, const State& y, double* values) const;
   double energy(double t, const State& y) const;
   double dissipatedPower(double t, const State& y) const;
@@ -133,6 +134,7 @@ class InterpretedModel {
   double beltSpeed_ = 0;
   bool static_ = false;
   std::vector<rt::OutputColumn> columns_;
+  std::vector<std::string> coordinateNames_;
   mutable Evaluation scratch_;
 };
 

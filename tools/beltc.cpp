@@ -6,6 +6,8 @@
 #include <string_view>
 
 #include "beltc/runtime/program.hpp"
+#include "beltc/runtime/suggest.hpp"
+#include "compiler/diagnostics.hpp"
 
 #include "tools/commands.hpp"
 
@@ -18,6 +20,33 @@ const CLI::Validator positiveWholeNumber(
                                               : "needs a positive whole number, not `" + text + "`";
     },
     "N");
+
+// What is wrong with the command line, said plainly: an unknown option with
+// the one meant ("--ot": did you mean `--out`?), else CLI11's own words.
+std::string parseErrorMessage(CLI::App& app, int argc, char** argv, const CLI::ParseError& e) {
+  const std::string what = e.what();
+  if (dynamic_cast<const CLI::ExtrasError*>(&e) == nullptr) return what;
+  // The options of the subcommand given (or of beltc itself).
+  CLI::App* command = &app;
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    if (argc > 1 && sub->get_name() == argv[1]) command = sub;
+  std::vector<std::string> known;
+  for (const CLI::Option* option : command->get_options()) {
+    for (const std::string& name : option->get_lnames()) known.push_back("--" + name);
+    for (const std::string& name : option->get_snames()) known.push_back("-" + name);
+  }
+  std::vector<std::string> unknown, stray;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (what.find(arg) == std::string::npos) continue;
+    (arg.starts_with("-") ? unknown : stray).push_back(arg.substr(0, arg.find('=')));
+  }
+  if (!unknown.empty())
+    return "unknown option `" + unknown.front() + "`" +
+           beltc::rt::didYouMean(unknown.front(), known);
+  if (!stray.empty()) return "unexpected argument `" + stray.front() + "`";
+  return what;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -38,8 +67,15 @@ int main(int argc, char** argv) {
   clean->add_option("--older-than", olderThanDays, "only those unused for DAYS days")
       ->check(CLI::NonNegativeNumber);
   app.set_version_flag("--version", beltc::versionText());
-  for (CLI::App* command : {check, ir, emit, build, run, sim})
+  int maxErrors = beltc::Diagnostics::kDefaultLimit;
+  for (CLI::App* command : {check, ir, emit, build, run, sim}) {
     command->add_option("file", file, "drive file (*.belt)")->required();
+    command
+        ->add_option("--max-errors", maxErrors,
+                     "print at most N diagnostics (default " +
+                         std::to_string(beltc::Diagnostics::kDefaultLimit) + "; 0: all)")
+        ->check(CLI::NonNegativeNumber);
+  }
   emit->add_option("-o,--output", output, "C++ file to write");
   build->add_option("-o,--output", output, "executable to write")->required();
   for (CLI::App* command : {run, sim}) {
@@ -73,9 +109,18 @@ int main(int argc, char** argv) {
   }
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 1;
+    std::cerr << "error: " << parseErrorMessage(app, argc, argv, e) << " (beltc "
+              << (argc > 1 && argv[1][0] != '-' ? std::string(argv[1]) + " " : "") << "--help)\n";
+    return 1;
   }
+  beltc::setDiagnosticLimit(maxErrors);
   if (options.outputDirectory.empty())
     options.outputDirectory = beltc::defaultOutputDirectory(file);
 

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "beltc/runtime/output.hpp"
+#include "beltc/runtime/suggest.hpp"
 #include "codegen/emit.hpp"
 #include "compiler/frontend.hpp"
 #include "compiler/hash.hpp"
@@ -25,12 +26,31 @@ namespace fs = std::filesystem;
 
 namespace {
 
+int diagnosticLimit = Diagnostics::kDefaultLimit;
+
 std::optional<ir::Model> frontEnd(const std::string& file) {
   SourceManager sources;
   Diagnostics diagnostics(sources);
   std::optional<ir::Model> model = compileDrive(file, sources, diagnostics);
-  diagnostics.print(std::cerr);
+  diagnostics.print(std::cerr, diagnosticLimit);
   return model;
+}
+
+// `--analysis NAME` names one of the drive's analyses or rigs: said before
+// anything is compiled or run, with the names there are.
+bool analysisNamed(const ir::Model& model, const std::string& file, const std::string& name) {
+  if (name.empty()) return true;
+  std::vector<std::string> names;
+  for (const ir::Analysis& a : model.analyses) names.push_back(a.name);
+  for (const ir::Rig& r : model.rigs) names.push_back(r.name);
+  if (std::find(names.begin(), names.end(), name) != names.end()) return true;
+  std::string list;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  const std::string suggestion = rt::didYouMean(name, names);
+  std::cerr << "error: " << file << " has no analysis or rig named `" << name << "`"
+            << (!suggestion.empty() ? suggestion : names.empty() ? "" : "; it has " + list) << "\n";
+  return false;
 }
 
 std::vector<std::string> programArguments(const std::string& executable, const rt::RunOptions& o) {
@@ -44,6 +64,10 @@ std::vector<std::string> programArguments(const std::string& executable, const r
 }
 
 }  // namespace
+
+void setDiagnosticLimit(int limit) {
+  diagnosticLimit = limit;
+}
 
 std::string versionText() {
   return std::string("beltc ") + kBeltcVersion;
@@ -117,7 +141,7 @@ int buildCommand(const std::string& file, const std::string& executable) {
 
 int runCommand(const std::string& file, const rt::RunOptions& options) {
   const auto model = frontEnd(file);
-  if (!model) return 1;
+  if (!model || !analysisNamed(*model, file, options.onlyAnalysis)) return 1;
   int status = 1;
   const std::optional<fs::path> program = cachedProgram(*model, file, options.quiet, status);
   if (!program) return status;
@@ -184,7 +208,7 @@ int cacheCleanCommand(double olderThanDays) {
 
 int simCommand(const std::string& file, const rt::RunOptions& options) {
   const auto model = frontEnd(file);
-  if (!model) return 1;
+  if (!model || !analysisNamed(*model, file, options.onlyAnalysis)) return 1;
   return interp::simulate(*model, options);
 }
 

@@ -21,6 +21,9 @@ int cacheCommand();
 // that long (all by default).
 int cacheCleanCommand(double olderThanDays);
 
+// At most this many diagnostics are printed (0: all).
+void setDiagnosticLimit(int limit);
+
 // "beltc 0.1.0"
 std::string versionText();
 

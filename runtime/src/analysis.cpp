@@ -20,8 +20,8 @@ std::vector<std::string> runWarnings(const std::vector<OutputColumn>& columns,
   std::vector<std::string> warnings;
   if (crankSpeed > kFastestEngine)
     warnings.push_back("a crank speed of " + formatRpm(crankSpeed) +
-                       " is beyond any engine (road engines reach about 9 000 rpm, racing engines "
-                       "20 000 rpm)");
+                       " rpm is beyond any engine (road engines reach about 9 000 rpm and racing "
+                       "engines 20 000 rpm)");
   for (std::size_t i = 0; i < columns.size(); ++i) {
     const ColumnStatistics& s = statistics[i];
     if (!columns[i].whenZeroThroughout.empty() && s.samples > 0 && s.min == 0 && s.max == 0)

@@ -60,6 +60,20 @@ bool finite(const std::vector<double>& v) {
 }
 }  // namespace
 
+namespace {
+// The equation of largest |r_i| / scale_i (scale 1 where unknown).
+int worstOf(const std::vector<double>& r, const std::vector<double>& scale) {
+  int worst = -1;
+  double largest = -1;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const double s = i < scale.size() && scale[i] > 0 ? scale[i] : 1.0;
+    const double size = std::isfinite(r[i]) ? std::fabs(r[i]) / s : HUGE_VAL;
+    if (size > largest) largest = size, worst = static_cast<int>(i);
+  }
+  return worst;
+}
+}  // namespace
+
 NewtonResult solveNewton(
     std::vector<double>& x,
     const std::function<bool(const std::vector<double>&, std::vector<double>&)>& residual) {
@@ -76,23 +90,31 @@ NewtonResult solveNewton(
   }
   DenseLu lu;
   double damping = 1;
+  // Each row's largest Jacobian entry, to compare residuals of unlike rows.
+  std::vector<double> rowScale(static_cast<std::size_t>(n), 0.0);
+  const auto fail = [&](const char* why) {
+    result.why = why;
+    result.worstEquation = worstOf(r, rowScale);
+    return result;
+  };
   for (; result.iterations < 50; ++result.iterations) {
     for (int j = 0; j < n; ++j) {
       std::vector<double> perturbed = x;
       const double h = 1e-8 * std::fmax(1.0, std::fabs(x[static_cast<std::size_t>(j)]));
       perturbed[static_cast<std::size_t>(j)] += h;
-      if (!residual(perturbed, trial) || !finite(trial)) {
-        result.why = "the equations cannot be evaluated next to the current estimate";
-        return result;
-      }
+      if (!residual(perturbed, trial) || !finite(trial))
+        return fail("the equations cannot be evaluated next to the current estimate");
       for (int i = 0; i < n; ++i)
         jacobian[static_cast<std::size_t>(i * n + j)] =
             (trial[static_cast<std::size_t>(i)] - r[static_cast<std::size_t>(i)]) / h;
     }
-    if (!lu.factor(n, jacobian)) {
-      result.why = "the Jacobian is singular";
-      return result;
-    }
+    std::fill(rowScale.begin(), rowScale.end(), 0.0);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        rowScale[static_cast<std::size_t>(i)] =
+            std::fmax(rowScale[static_cast<std::size_t>(i)],
+                      std::fabs(jacobian[static_cast<std::size_t>(i * n + j)]));
+    if (!lu.factor(n, jacobian)) return fail("the Jacobian is singular");
     correction = r;
     lu.solve(correction);
     const double size = maxNorm(correction);
@@ -106,12 +128,6 @@ NewtonResult solveNewton(
     // natural monotonicity test -- or when the residual, each row scaled by
     // the row's largest Jacobian entry, falls (the test alone stalls where the
     // Jacobian is ill-conditioned, e.g. a heavy pulley next to light ones).
-    std::vector<double> rowScale(static_cast<std::size_t>(n), 0.0);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        rowScale[static_cast<std::size_t>(i)] =
-            std::fmax(rowScale[static_cast<std::size_t>(i)],
-                      std::fabs(jacobian[static_cast<std::size_t>(i * n + j)]));
     const auto scaledNorm = [&](const std::vector<double>& v) {
       double m = 0;
       for (int i = 0; i < n; ++i)
@@ -141,13 +157,9 @@ NewtonResult solveNewton(
         break;
       }
     }
-    if (!accepted) {
-      result.why = "no damped Newton step reduces the correction";
-      return result;
-    }
+    if (!accepted) return fail("no damped Newton step reduces the correction");
   }
-  result.why = "no convergence in 50 iterations";
-  return result;
+  return fail("no convergence in 50 iterations");
 }
 
 }  // namespace beltc::rt

@@ -6,17 +6,26 @@
 namespace beltc::rt {
 
 namespace {
+bool sameLetter(char x, char y) {
+  return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+}
+
+// Edits (insertions, deletions, substitutions and swaps of two neighbours:
+// `rmp` is one edit from `rpm`) that turn `a` into `b`, case aside.
 std::size_t editDistance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> previous(b.size() + 1), current(b.size() + 1);
+  std::vector<std::size_t> beforePrevious(b.size() + 1), previous(b.size() + 1),
+      current(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
     current[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      const bool same = sameLetter(a[i - 1], b[j - 1]);
       current[j] =
           std::min({previous[j] + 1, current[j - 1] + 1, previous[j - 1] + (same ? 0 : 1)});
+      if (i > 1 && j > 1 && sameLetter(a[i - 1], b[j - 2]) && sameLetter(a[i - 2], b[j - 1]))
+        current[j] = std::min(current[j], beforePrevious[j - 2] + 1);
     }
+    std::swap(beforePrevious, previous);
     std::swap(previous, current);
   }
   return previous[b.size()];

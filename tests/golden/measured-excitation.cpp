@@ -156,6 +156,12 @@ class Drive {
   static const std::vector<rt::AnalysisSpec>& analyses();
   static const std::vector<rt::RigSpec>& rigs();
   const std::vector<rt::OutputColumn>& outputColumns() const;
+  std::string_view coordinateName(int i) const {
+    static constexpr std::array<std::string_view, kCoordinates> names = {
+        "pulley `Alternator`",
+    };
+    return names[static_cast<std::size_t>(i)];
+  }
 
   void setOperatingPoint(double crankSpeed) {
     crankSpeed_ = crankSpeed;

@@ -189,6 +189,18 @@ class Drive {
   static const std::vector<rt::AnalysisSpec>& analyses();
   static const std::vector<rt::RigSpec>& rigs();
   const std::vector<rt::OutputColumn>& outputColumns() const;
+  std::string_view coordinateName(int i) const {
+    static constexpr std::array<std::string_view, kCoordinates> names = {
+        "pulley `TensionerPulley`",
+        "pulley `WaterPump`",
+        "pulley `Alternator`",
+        "pulley `Idler`",
+        "pulley `SteeringPump`",
+        "pulley `AC`",
+        "the arm of tensioner `Tensioner`",
+    };
+    return names[static_cast<std::size_t>(i)];
+  }
 
   void setOperatingPoint(double crankSpeed) {
     crankSpeed_ = crankSpeed;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -213,6 +214,115 @@ TEST(Checker, SpeedSeriesIsIntegratedToTheAngleDeviation) {
   // 7.5e-5 rad.
   EXPECT_LT(worstAngle, 2e-7);
   EXPECT_LT(worstSpeed, 2e-6);
+}
+
+}  // namespace
+}  // namespace beltc
+
+namespace beltc {
+namespace {
+
+// Inputs bounded like drive files are (issue 8): a time-series file is read
+// only if it is a regular file of at most 16 MB, with at most 100 000 rows
+// and lines of at most 64 KB; each limit is one short message at the drive
+// file, never an echo of the CSV's content. (100 MB of zero bytes took 10 s
+// and 2.5 GB; a 3-million-row series passed and emitted 136 MB of C++.)
+class SeriesLimits : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // One directory per test: ctest runs them at once.
+    dir_ = std::filesystem::temp_directory_path() /
+           ("beltc-series-limits-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  // The drive of tests/errors/series-missing-file.belt, reading `file`.
+  std::unique_ptr<testing::Compiled> compileWith(const std::string& file) {
+    std::string drive =
+        testing::readFile(testing::sourcePath("tests/errors/series-missing-file.belt"));
+    drive.replace(drive.find("series/nowhere.csv"), 18, file);
+    auto c = std::make_unique<testing::Compiled>();
+    c->model = compileDriveText("series.belt", drive, c->sources, c->diagnostics, dir_.string());
+    return c;
+  }
+  // The one diagnostic, which must be an error with `code` that says `words`.
+  void expectOne(const testing::Compiled& c, Code code, const std::string& words) {
+    EXPECT_FALSE(c.model);
+    ASSERT_EQ(c.diagnostics.all().size(), 1u) << c.messages();
+    EXPECT_EQ(c.diagnostics.all()[0].code, code) << c.messages();
+    EXPECT_NE(c.diagnostics.all()[0].message.find(words), std::string::npos) << c.messages();
+    EXPECT_LT(c.messages().size(), 600u) << c.messages();
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(SeriesLimits, AFileOver16MegabytesIsNotRead) {
+  std::ofstream(dir_ / "zeros.csv", std::ios::binary) << std::string(17 << 20, '\0');
+  expectOne(*compileWith("zeros.csv"), Code::LimitExceeded,
+            "has 17 MB; a time series has at most 16 MB");
+}
+
+TEST_F(SeriesLimits, ALongLineIsOneShortMessage) {
+  std::ofstream(dir_ / "wide.csv") << std::string(10 << 20, 'x') << ",y\n0,0\n";
+  expectOne(*compileWith("wide.csv"), Code::LimitExceeded,
+            "line 1 of the time-series file has 1.02e+04 KB; a line has at most 64 KB");
+}
+
+TEST_F(SeriesLimits, MoreThan100000RowsAreRefused) {
+  std::ofstream out(dir_ / "long.csv");
+  out << "crank angle [deg],angle deviation [deg]\n";
+  for (int i = 0; i <= 150000; ++i) out << i * 720.0 / 150000 << ",0\n";
+  out.close();
+  expectOne(*compileWith("long.csv"), Code::LimitExceeded,
+            "has 150002 lines; a time series has at most 100000 rows");
+}
+
+TEST_F(SeriesLimits, ADeviceIsNotRead) {
+  expectOne(*compileWith("/dev/zero"), Code::UnreadableFile, "/dev/zero`: not a regular file");
+}
+
+// The note used to echo the first line of any readable file (a line of
+// /etc/shadow): a file that is no CSV is said to be none, unquoted, and the
+// columns of one without the wanted column are named in short excerpts.
+TEST_F(SeriesLimits, AFileThatIsNoCsvIsNotQuoted) {
+  const std::string secret = "root:$6$secretsalt$secrethash:19000:0:99999:7:::";
+  std::ofstream(dir_ / "shadow") << secret << "\n" << secret << "\n";
+  const auto c = compileWith("shadow");
+  expectOne(*c, Code::CsvMalformed, "is not a CSV file of a time series");
+  EXPECT_EQ(c->messages().find("secret"), std::string::npos) << c->messages();
+
+  std::ofstream(dir_ / "wide-header.csv")
+      << secret << "," << std::string(200, 'a') << ",c,d,e,f,g,h,i,j,k\n0,1,2,3,4,5,6,7,8,9,10\n";
+  const auto w = compileWith("wide-header.csv");
+  EXPECT_FALSE(w->model);
+  const std::string messages = w->messages();
+  EXPECT_NE(messages.find("\"root:$6$secretsalt$secrethash:19...\", \"" +
+                          std::string(32, 'a') + "...\""),
+            std::string::npos)
+      << messages;
+  EXPECT_NE(messages.find(" and 3 more"), std::string::npos) << messages;
+  EXPECT_EQ(messages.find("99999"), std::string::npos) << messages;
+}
+
+// 60 003 errors printed 360 010 lines: at most 50 are printed, then how many
+// more there are, and the count of all.
+TEST(Diagnostics, AtMostFiftyArePrinted) {
+  std::string text = "drive D {\n";
+  for (int i = 0; i < 200; ++i) text += "  frob X" + std::to_string(i) + " { }\n";
+  text += "}\n";
+  const auto c = testing::compile(text);
+  EXPECT_GE(c->diagnostics.errorCount(), 200);
+  std::ostringstream limited, all;
+  c->diagnostics.print(limited);
+  c->diagnostics.print(all, 0);
+  const std::string shown = limited.str();
+  EXPECT_EQ(static_cast<int>(std::count(shown.begin(), shown.end(), '\n')),
+            50 * 3 + 2);  // each: the message, the line and the caret
+  EXPECT_NE(shown.find("more not shown; --max-errors 0 shows all)\n"), std::string::npos);
+  EXPECT_NE(shown.find(std::to_string(c->diagnostics.errorCount()) + " errors"), std::string::npos);
+  EXPECT_GT(all.str().size(), 3 * shown.size());
 }
 
 }  // namespace

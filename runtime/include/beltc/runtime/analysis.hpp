@@ -40,10 +40,6 @@ struct RunOptions {
   bool resume = false;
 };
 
-// Above this crank speed no engine runs (road engines reach about 9 000 rpm,
-// racing engines 20 000 rpm): an operating point there gets a warning.
-inline constexpr double kFastestEngine = 20000 * 3.14159265358979323846 / 30;  // rad/s
-
 // The file of an operating point's time series: "<analysis>-<speed>rpm.csv".
 std::string seriesFileName(const AnalysisSpec& analysis, double crankSpeed);
 
@@ -77,6 +73,11 @@ bool staticEquilibrium(M& model, typename M::State& y, std::string& message) {
   if (!ok) {
     message =
         "Newton's method found no static equilibrium under the mean loads (" + newton.why + ")";
+    if constexpr (requires { model.coordinateName(0); }) {
+      if (newton.worstEquation >= 0)
+        message += "; the balance of " + std::string(model.coordinateName(newton.worstEquation)) +
+                   " fails most";
+    }
     model.resetModes(0.0, y);
     std::vector<double> values(model.outputColumns().size());
     model.outputs(0.0, y, values.data());

@@ -32,6 +32,10 @@ struct NewtonResult {
   bool converged = false;
   int iterations = 0;
   std::string why;  // when not converged
+  // When not converged: the equation whose residual is largest at the last
+  // estimate, each scaled by its row's largest Jacobian entry (a residual
+  // acceleration per unit of its stiffest coordinate), or -1.
+  int worstEquation = -1;
 };
 NewtonResult solveNewton(
     std::vector<double>& x,

@@ -30,6 +30,10 @@ constexpr IntegratorSet integratorsOf() {
     return {};
 }
 
+// Above this crank speed no engine runs (road engines reach about 9 000 rpm,
+// racing engines 20 000 rpm): an operating point there gets a warning.
+inline constexpr double kFastestEngine = 20000 * 3.14159265358979323846 / 30;  // rad/s
+
 // One analysis of the drive file: operating points run one after another.
 struct AnalysisSpec {
   std::string name;
