@@ -18,6 +18,29 @@ find_package(Threads REQUIRED)
 
 # -Wno-restrict: GCC 12 reports false positives for `"(" + std::string` (GCC bug 105651).
 set(BELTC_WARNINGS -Wall -Wextra -Wpedantic -Wno-restrict)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(BELTC_WARNINGS -Wall -Wextra -Wpedantic)
+endif()
+
+# Sanitizers, e.g. -DBELTC_SANITIZE=address,undefined: beltc, the tests and
+# the generated programs (tools/CMakeLists.txt) are all built with them, so
+# that the whole suite runs under them (scripts/sanitize).
+set(BELTC_SANITIZE "" CACHE STRING "sanitizers for every target and generated program, e.g. address,undefined")
+set(BELTC_SANITIZE_FLAGS "")
+if(BELTC_SANITIZE)
+  set(BELTC_SANITIZE_FLAGS -fsanitize=${BELTC_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${BELTC_SANITIZE_FLAGS})
+  add_link_options(${BELTC_SANITIZE_FLAGS})
+endif()
+# The front-end fuzzer (tests/fuzz, libFuzzer: needs clang): every library is
+# built with coverage for it (scripts/fuzz).
+option(BELTC_FUZZ "Build the libFuzzer target of the front end (clang)" OFF)
+if(BELTC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BELTC_FUZZ needs clang (CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 add_subdirectory(runtime)
 add_subdirectory(grammar)
@@ -30,4 +53,7 @@ option(BELTC_BUILD_TESTS "Build the test suite" ON)
 if(BELTC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(BELTC_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

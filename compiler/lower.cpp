@@ -66,13 +66,15 @@ class Lowering {
  private:
   // An explicit integrator's step is bounded by the fastest motion, whatever
   // the tolerance: |lambda| h below about 3.3 for Dormand-Prince, 2.5 with its
-  // step-size control (tests/errors/stiff-pulley.belt with a 1e-7 kg*m^2
-  // pulley, |lambda| = 5.7e5 /s over 3.3 s: 837 976 steps, the estimate
-  // 7.55e5; Bulirsch-Stoer takes fewer, longer steps, 349 744). A pulley of
+  // step-size control (the drive of tests/errors/stiff-pulley.belt with a
+  // 1e-7 kg*m^2 pulley, |lambda| = 5.7e5 /s over 22 cycles, 3.3 s: 837 976
+  // steps, the estimate 7.55e5; Bulirsch-Stoer takes fewer, longer steps,
+  // 349 744). A pulley of
   // inertia J between spans of lengths l_a, l_b turns against the stiffness
   // r^2 EA (1/l_a + 1/l_b) and the damping r^2 DA (1/l_a + 1/l_b): |lambda|
   // is about the larger of sqrt(k/J) and c/J. An analysis that would need
-  // more than a million such steps per operating point gets a warning.
+  // more than a million such steps per operating point gets a warning, one
+  // that would need more than the run's step limit an error.
   void checkStiffness() {
     const std::size_t n = m_.route.size();
     double fastest = 0;

@@ -25,7 +25,10 @@ std::string_view SourceFile::lineText(int line) const {
 }
 
 namespace {
-// The first byte that is not part of valid UTF-8, or npos.
+// The first byte that is not part of valid UTF-8, or npos: well-formed
+// sequences only (Unicode's table 3-7), so no overlong form (E0 8F 8A, which
+// the fuzzer found ANTLR's decoder to throw on), no surrogate and nothing
+// above U+10FFFF.
 std::size_t invalidUtf8(const std::string& text) {
   std::size_t i = 0;
   while (i < text.size()) {
@@ -36,10 +39,13 @@ std::size_t invalidUtf8(const std::string& text) {
                 : (c >> 3) == 0x1E ? 3
                                    : -1;
     if (extra < 0 || (c >= 0x80 && c < 0xC2) || c > 0xF4) return i;
+    // The second byte's range, narrower after E0, ED, F0 and F4.
+    const unsigned char low = c == 0xE0 ? 0xA0 : c == 0xF0 ? 0x90 : 0x80;
+    const unsigned char high = c == 0xED ? 0x9F : c == 0xF4 ? 0x8F : 0xBF;
     for (int k = 1; k <= extra; ++k) {
-      if (i + static_cast<std::size_t>(k) >= text.size() ||
-          (static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]) & 0xC0) != 0x80)
-        return i;
+      if (i + static_cast<std::size_t>(k) >= text.size()) return i;
+      const unsigned char next = static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]);
+      if (k == 1 ? (next < low || next > high) : (next & 0xC0) != 0x80) return i;
     }
     i += static_cast<std::size_t>(extra) + 1;
   }

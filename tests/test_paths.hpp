@@ -2,7 +2,10 @@
 // how they read them.
 #pragma once
 
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -35,8 +38,23 @@ inline std::vector<std::vector<std::string>> readCsv(const std::string& path) {
   }
   return rows;
 }
+// Every file of a directory, by name, with its contents.
+inline std::map<std::string, std::string> filesIn(const std::filesystem::path& directory) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(directory))
+    files[entry.path().filename().string()] = readFile(entry.path().string());
+  return files;
+}
 inline std::string readExample(const std::string& name) {
   return readFile(sourcePath("examples/" + name));
+}
+// Adds flags for the generated programs the tests build (BELTC_EXTRA_CXXFLAGS),
+// keeping the ones set already (a sanitizer's, say).
+inline void addProgramFlags(const std::string& flags) {
+  const char* before = std::getenv("BELTC_EXTRA_CXXFLAGS");
+  std::string all = before ? before : "";
+  if (all.find(flags) == std::string::npos) all += (all.empty() ? "" : " ") + flags;
+  setenv("BELTC_EXTRA_CXXFLAGS", all.c_str(), 1);
 }
 
 }  // namespace beltc::testing

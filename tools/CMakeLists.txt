@@ -15,7 +15,8 @@ endif()
 # built with exactly these flags (GCC uses a .gch only when they match).
 # -Winvalid-pch: a precompiled header GCC cannot use is a warning (an error in
 # the tests, which add -Werror), not a silently slower build.
-set(BELTC_PROGRAM_FLAGS -std=c++20 -O2 -DNDEBUG -Wall -Wextra -Winvalid-pch -I${BELTC_RUNTIME_INCLUDE})
+set(BELTC_PROGRAM_FLAGS -std=c++20 -O2 -DNDEBUG -Wall -Wextra -Winvalid-pch ${BELTC_SANITIZE_FLAGS}
+    -I${BELTC_RUNTIME_INCLUDE})
 foreach(dir ${BELTC_EIGEN_INCLUDE} ${BELTC_SUNDIALS_INCLUDE})
   if(NOT dir STREQUAL "/usr/include" AND NOT dir STREQUAL "/usr/local/include")
     list(APPEND BELTC_PROGRAM_FLAGS -isystem${dir})

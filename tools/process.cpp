@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <system_error>
 
+#include "beltc/runtime/interrupt.hpp"
+
 namespace beltc {
 
 namespace {
@@ -33,15 +35,7 @@ void installPassOn() {
   static bool installed = false;
   if (installed) return;
   installed = true;
-  for (const int s : kStopSignals) {
-    struct sigaction old {};
-    sigaction(s, nullptr, &old);
-    if (old.sa_handler == SIG_IGN) continue;
-    struct sigaction action {};
-    action.sa_handler = passOn;
-    sigemptyset(&action.sa_mask);
-    sigaction(s, &action, nullptr);
-  }
+  rt::handleStopSignals(passOn);
 }
 
 sigset_t stopSignals() {

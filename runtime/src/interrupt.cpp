@@ -16,20 +16,24 @@ extern "C" void askToStop(int signal) {
 }
 }  // namespace
 
-void installStopHandlers() {
-  static bool installed = false;
-  if (installed) return;
-  installed = true;
+void handleStopSignals(void (*handler)(int)) {
   for (const int s : {SIGINT, SIGTERM, SIGHUP}) {
     struct sigaction old {};
     sigaction(s, nullptr, &old);
     if (old.sa_handler == SIG_IGN) continue;
     struct sigaction action {};
-    action.sa_handler = askToStop;
+    action.sa_handler = handler;
     sigemptyset(&action.sa_mask);
     action.sa_flags = SA_RESTART;
     sigaction(s, &action, nullptr);
   }
+}
+
+void installStopHandlers() {
+  static bool installed = false;
+  if (installed) return;
+  installed = true;
+  handleStopSignals(askToStop);
   std::signal(SIGXFSZ, SIG_IGN);
 }
 

@@ -48,12 +48,7 @@ fs::path workDirectory() {
   return dir;
 }
 
-std::map<std::string, std::string> filesIn(const fs::path& directory) {
-  std::map<std::string, std::string> files;
-  for (const auto& entry : fs::directory_iterator(directory))
-    files[entry.path().filename().string()] = testing::readFile(entry.path().string());
-  return files;
-}
+using testing::filesIn;
 
 int countLines(const std::string& text, const std::string& start) {
   int n = 0;

@@ -71,7 +71,7 @@ TEST_P(Differential, GeneratedProgramAgreesWithTheInterpreter) {
   fs::create_directories(work);
   const std::string drive = testing::sourcePath(GetParam());
   const std::string program = (work / name).string();
-  setenv("BELTC_EXTRA_CXXFLAGS", "-Werror", 1);
+  testing::addProgramFlags("-Werror");
   setenv("BELTC_CACHE_DIR", (work / "cache").c_str(), 1);
   const ProcessResult build = runProcess({beltcPath(), "build", drive, "-o", program}, true);
   ASSERT_EQ(build.exitCode, 0) << build.output;
@@ -101,13 +101,7 @@ INSTANTIATE_TEST_SUITE_P(Drives, Differential, ::testing::ValuesIn(drives()), []
   return name;
 });
 
-// Every file of a results directory, by name.
-std::map<std::string, std::string> filesIn(const fs::path& directory) {
-  std::map<std::string, std::string> files;
-  for (const auto& entry : fs::directory_iterator(directory))
-    files[entry.path().filename().string()] = testing::readFile(entry.path().string());
-  return files;
-}
+using testing::filesIn;
 
 // Operating points are independent runs, each from its own static
 // equilibrium: simulated on several threads (--jobs) they give the same files
@@ -232,7 +226,7 @@ TEST(CommandLine, AnyDriveFileNameBuilds) {
   fs::create_directories(dir);
   const fs::path drive = dir / "new\nline \\ \"quoted\".belt";
   fs::copy_file(testing::sourcePath("examples/two-pulley.belt"), drive);
-  setenv("BELTC_EXTRA_CXXFLAGS", "-Werror", 1);
+  testing::addProgramFlags("-Werror");
   setenv("BELTC_CACHE_DIR", (dir / "cache").c_str(), 1);
   const ProcessResult build = runProcess(
       {beltcPath(), "build", drive.string(), "-o", (dir / "program").string()}, true);

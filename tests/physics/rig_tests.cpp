@@ -10,6 +10,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "beltc/runtime/program.hpp"
 #include "beltc/runtime/rig.hpp"
 #include "compiler/frontend.hpp"
 #include "compiler/results.hpp"
@@ -157,6 +158,43 @@ TEST(Rig, MechanicalLoopIsTheFrictionBand) {
   EXPECT_NEAR(std::stod(loop.summary[7]), work, 2e-6 * work);
   std::cout << "friction loop work " << loop.summary[7] << " J, closed form " << work
             << " J, relative difference " << std::stod(loop.summary[7]) / work - 1 << "\n";
+}
+
+}  // namespace
+}  // namespace beltc
+
+namespace beltc {
+namespace {
+
+// A rig condition that fails is reported as the operating points are, after
+// the drive's name ("error: <drive>: rig ..."), and its row says why; the
+// others run. (Here the oil's stiffness is made NaN at run time, which no
+// drive file can give: the damper's integration fails.)
+TEST(Rig, AFailedConditionIsReportedWithTheDrivesName) {
+  const auto model = testing::compileOrFail(testing::readExample("rig-hydraulic.belt"));
+  ASSERT_TRUE(model);
+  std::vector<rt::RigSpec> rigs = runtimeRigs(*model);
+  ASSERT_FALSE(rigs.empty());
+  rigs[0].amplitudes.resize(1);
+  rigs[0].frequencies.resize(1);
+  rigs.push_back(rigs[0]);
+  rigs[1].name = "Broken";
+  rigs[1].tensioner.strut.oilStiffness = std::nan("");
+  rt::RunOptions options;
+  options.outputDirectory = testing::buildPath("tests/physics/rig-failed-condition");
+  options.quiet = true;
+  std::filesystem::remove_all(options.outputDirectory);
+  std::ostringstream errors;
+  std::streambuf* before = std::cerr.rdbuf(errors.rdbuf());
+  const int status = rt::runProgram({"RigDrive", "rig", "identity", "0"}, {}, rigs, options,
+                                    [](rt::ResultsDirectory&) { return 0; });
+  std::cerr.rdbuf(before);
+  EXPECT_EQ(status, 2);
+  EXPECT_EQ(errors.str().rfind("error: RigDrive: rig Broken at ", 0), 0u) << errors.str();
+  const auto rows = testing::readCsv(options.outputDirectory + "/rigs.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1][4], "ok");
+  EXPECT_EQ(rows[2][4].rfind("failed: ", 0), 0u) << rows[2][4];
 }
 
 }  // namespace

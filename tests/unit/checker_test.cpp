@@ -327,3 +327,26 @@ TEST(Diagnostics, AtMostFiftyArePrinted) {
 
 }  // namespace
 }  // namespace beltc
+
+namespace beltc {
+namespace {
+
+// Found by the fuzzer: an overlong UTF-8 sequence (E0 8F 8A) passed the
+// check and ANTLR's decoder threw on it. Only well-formed UTF-8 is text:
+// no overlong forms, no surrogates, nothing beyond U+10FFFF.
+TEST(Checker, OnlyWellFormedUtf8IsText) {
+  for (const char* bad : {"\xE0\x8F\x8A", "\xED\xA0\x80", "\xF4\x90\x80\x80", "\xF0\x8F\xBF\xBF",
+                          "\xC0\xAF", "\xE2\x82"}) {
+    const auto c = testing::compile(testing::twoPulley("  // " + std::string(bad) + "\n"));
+    EXPECT_FALSE(c->model);
+    ASSERT_EQ(c->diagnostics.all().size(), 1u) << c->messages();
+    EXPECT_EQ(c->diagnostics.all()[0].code, Code::StrayCharacter) << c->messages();
+  }
+  for (const char* good : {"\xE2\x82\xAC", "\xF0\x9F\x98\x80", "\xED\x9F\xBF", "\xF4\x8F\xBF\xBF"}) {
+    const auto c = testing::compile(testing::twoPulley("  // " + std::string(good) + "\n"));
+    EXPECT_TRUE(c->model) << c->messages();
+  }
+}
+
+}  // namespace
+}  // namespace beltc

@@ -19,6 +19,11 @@ extern volatile std::sig_atomic_t stopSignal;
 // with ignored stays ignored).
 void installStopHandlers();
 
+// Makes `handler` the handler of SIGINT, SIGTERM and SIGHUP, but of those
+// the process was started with ignored (nohup): the one way both a program
+// and beltc (which passes them on to its child) take the stop signals.
+void handleStopSignals(void (*handler)(int));
+
 // The signal that asked the run to stop, or 0: a read of one variable,
 // cheap enough for every integrator step.
 inline int stopSignal() {
