@@ -100,11 +100,10 @@ int main(int argc, char** argv) {
   if (argc > 1 && argv[1][0] != '-' &&
       std::none_of(commands.begin(), commands.end(),
                    [&](const CLI::App* c) { return c->get_name() == std::string_view(argv[1]); })) {
-    std::string names;
-    for (std::size_t i = 0; i < commands.size(); ++i)
-      names += (i == 0 ? "" : i + 1 == commands.size() ? " and " : ", ") + commands[i]->get_name();
-    std::cerr << "error: unknown command `" << argv[1] << "`; the commands are " << names
-              << " (beltc --help)\n";
+    std::vector<std::string> names;
+    for (const CLI::App* c : commands) names.push_back(c->get_name());
+    std::cerr << "error: unknown command `" << argv[1] << "`"
+              << beltc::rt::meantOrListed(argv[1], names, "the commands are") << " (beltc --help)\n";
     return 1;
   }
   try {

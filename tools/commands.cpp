@@ -44,12 +44,8 @@ bool analysisNamed(const ir::Model& model, const std::string& file, const std::s
   for (const ir::Analysis& a : model.analyses) names.push_back(a.name);
   for (const ir::Rig& r : model.rigs) names.push_back(r.name);
   if (std::find(names.begin(), names.end(), name) != names.end()) return true;
-  std::string list;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    list += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
-  const std::string suggestion = rt::didYouMean(name, names);
   std::cerr << "error: " << file << " has no analysis or rig named `" << name << "`"
-            << (!suggestion.empty() ? suggestion : names.empty() ? "" : "; it has " + list) << "\n";
+            << rt::meantOrListed(name, names, "it has") << "\n";
   return false;
 }
 

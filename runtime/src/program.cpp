@@ -13,13 +13,6 @@ namespace {
 const std::vector<std::string> kOptions = {"--out",   "--analysis", "--no-series", "--quiet",
                                            "--jobs",  "--resume",   "--help",      "--version"};
 
-// "A, B and C"
-std::string listed(const std::vector<std::string>& names) {
-  std::string text;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    text += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
-  return text;
-}
 }  // namespace
 
 OptionsResult parseRunOptions(int argc, const char* const* argv, RunOptions& options,
@@ -133,7 +126,7 @@ int runProgram(const ProgramInfo& info, const std::vector<AnalysisSpec>& analyse
     for (const AnalysisSpec& a : analyses) names.push_back(a.name);
     for (const RigSpec& r : rigs) names.push_back(r.name);
     std::cerr << "error: " << info.drive << " has no analysis or rig named `" << only << "`"
-              << (names.empty() ? "" : "; it has " + listed(names)) << "\n";
+              << meantOrListed(only, names, "it has") << "\n";
     return 1;
   }
   const bool runAnalyses = !analyses.empty() && (only.empty() || analysisNamed);

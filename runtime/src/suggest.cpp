@@ -51,4 +51,18 @@ std::string didYouMean(std::string_view word, const std::vector<std::string>& ca
   return match.empty() ? std::string() : "; did you mean `" + match + "`?";
 }
 
+std::string listed(const std::vector<std::string>& names) {
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return text;
+}
+
+std::string meantOrListed(std::string_view word, const std::vector<std::string>& names,
+                          std::string_view what) {
+  const std::string meant = didYouMean(word, names);
+  if (!meant.empty()) return meant;
+  return names.empty() ? std::string() : "; " + std::string(what) + " " + listed(names);
+}
+
 }  // namespace beltc::rt
