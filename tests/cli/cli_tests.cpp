@@ -218,7 +218,14 @@ TEST_F(Cache, ADamagedProgramIsCompiledAgain) {
                             " is damaged"),
               std::string::npos)
         << what << ": " << r.output;
-    EXPECT_EQ(testing::readFile(program.string()), intact) << what;
+    // Compiled again (not necessarily to the same bytes: a sanitizer build
+    // records the temporary's path), and intact by the cache's record.
+    const std::string rebuilt = testing::readFile(program.string());
+    EXPECT_TRUE(rebuilt != contents && !rebuilt.empty()) << what;
+    EXPECT_NE(testing::readFile((program.parent_path() / "entry").string())
+                  .find("size " + std::to_string(rebuilt.size()) + "\n"),
+              std::string::npos)
+        << what;
   }
 }
 
@@ -260,7 +267,8 @@ TEST_F(Cache, BuildUsesTheCache) {
   std::this_thread::sleep_for(20ms);
   ASSERT_EQ(runProcess(build, true).exitCode, 0);
   EXPECT_EQ(fs::last_write_time(cached), compiled);
-  EXPECT_EQ(testing::readFile(cached.string()), testing::readFile((work_ / "program").string()));
+  // (EXPECT_TRUE: a failing EXPECT_EQ would diff two programs line by line.)
+  EXPECT_TRUE(testing::readFile(cached.string()) == testing::readFile((work_ / "program").string()));
   const ProcessResult list = runProcess({beltc(), "cache"}, true);
   EXPECT_NE(list.output.find(": 1 program, "), std::string::npos) << list.output;
   EXPECT_NE(list.output.find(cached.parent_path().filename().string()), std::string::npos);
