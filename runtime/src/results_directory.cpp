@@ -182,14 +182,22 @@ bool ResultsDirectory::open(const std::string& directory, const std::string& ide
       if (!row.seriesFile.empty()) keep.insert(row.seriesFile);
     }
   }
+  // The previous run's files go; those this run does not write again are
+  // said to have gone (they were stale series beside a new summary).
+  const std::set<std::string> written(files.begin(), files.end());
+  int stale = 0;
   for (const std::string& f : previous.files) {
     if (keep.count(f)) continue;
-    fs::remove(fs::path(directory) / f, e);
+    const bool existed = fs::remove(fs::path(directory) / f, e);
     if (e) {
       error = "cannot remove " + path(f) + " of the previous run: " + e.message();
       return false;
     }
+    stale += existed && !written.count(f);
   }
+  if (stale > 0 && note_.empty())
+    note_ = "removed " + std::to_string(stale) + (stale == 1 ? " file" : " files") +
+            " of the previous run in " + directory + " that this run does not write";
 
   std::string header = std::string(kManifestHeader) + "\n" +
                        manifestLine({"program", identity}) + manifestLine({"settings", settings});

@@ -384,11 +384,13 @@ TEST(Results, ARunRemovesThePreviousRunsFiles) {
   ASSERT_EQ(runProcess({beltc(), "sim", drive, "--quiet", "--out", out.string()}, true).exitCode, 0);
   EXPECT_EQ(filesIn(out).size(), 8u);
   std::ofstream(out / "notes.txt") << "the user's own file\n";
-  ASSERT_EQ(runProcess({beltc(), "sim", drive, "--quiet", "--analysis", "Idle", "--out",
-                        out.string()},
-                       true)
-                .exitCode,
-            0);
+  const ProcessResult r = runProcess(
+      {beltc(), "sim", drive, "--quiet", "--analysis", "Idle", "--out", out.string()}, true);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("note: removed 5 files of the previous run in " + out.string() +
+                          " that this run does not write"),
+            std::string::npos)
+      << r.output;
   std::vector<std::string> names;
   for (const auto& [name, text] : filesIn(out)) names.push_back(name);
   EXPECT_EQ(names, (std::vector<std::string>{"Idle-800rpm.csv", "manifest.txt", "notes.txt",

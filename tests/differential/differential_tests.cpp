@@ -126,7 +126,9 @@ TEST(Parallel, OperatingPointsOnSeveralThreadsWriteTheSameFiles) {
     std::map<bool, int> referenceStatus;
     for (const std::string jobs : {"1", "2", "4"}) {
       for (const bool generated : {true, false}) {
-        const fs::path out = work / ((generated ? "generated-" : "interpreted-") + jobs);
+        // A directory per drive: a run into another drive's results says so.
+        const fs::path out = work / fs::path(file).stem() /
+                             ((generated ? "generated-" : "interpreted-") + jobs);
         std::vector<std::string> command =
             generated ? std::vector<std::string>{program}
                       : std::vector<std::string>{beltcPath(), "sim", drive};
