@@ -10,6 +10,10 @@ add_library(beltc_compiler STATIC
   lower.cpp
   ir_print.cpp
   results.cpp
+  kernels.cpp
+  equations.cpp
+  equation_builder.cpp
+  drive_equations.cpp
   hash.cpp
   frontend.cpp)
 target_include_directories(beltc_compiler PUBLIC ${PROJECT_SOURCE_DIR})

@@ -6,32 +6,6 @@
 
 namespace beltc {
 
-std::vector<rt::OutputColumn> outputColumns(const ir::Model& model) {
-  constexpr double degrees = 180 / std::numbers::pi;
-  constexpr double rpm = 30 / std::numbers::pi;
-  std::vector<rt::OutputColumn> columns;
-  const ir::Pulley& crank = model.pulleys[static_cast<std::size_t>(model.crank)];
-  columns.push_back({crank.name + ".angle", "deg", degrees, rt::Statistic::None});
-  for (const ir::Pulley& p : model.pulleys)
-    columns.push_back({p.name + ".speed", "rpm", rpm, rt::Statistic::Irregularity});
-  for (const ir::Span& s : model.spans)
-    columns.push_back({s.name + ".force", "N", 1.0, rt::Statistic::MinMeanMax,
-                       "the span " + s.name + " is slack throughout the recording"});
-  for (const ir::Pulley& p : model.pulleys)
-    columns.push_back({p.name + ".hub_load", "N", 1.0, rt::Statistic::MinMax,
-                       "the hub of " + p.name + " is unloaded throughout the recording"});
-  for (const ir::Tensioner& t : model.tensioners) {
-    columns.push_back({t.name + ".angle", "deg", degrees, rt::Statistic::MeanAmplitude});
-    columns.push_back({t.name + ".displacement", "mm", 1e3, rt::Statistic::Amplitude});
-    columns.push_back({t.name + ".belt_torque", "N*m", 1.0, rt::Statistic::MinMax});
-    if (t.kind == ir::Tensioner::Kind::Hydraulic)
-      columns.push_back({t.name + ".strut_force", "N", 1.0, rt::Statistic::MinMax});
-    else
-      columns.push_back({t.name + ".locked", "1", 1.0, rt::Statistic::Fraction});
-  }
-  return columns;
-}
-
 std::vector<std::string> coordinateNames(const ir::Model& model) {
   std::vector<std::string> names(static_cast<std::size_t>(model.coordinateCount));
   for (const ir::Pulley& p : model.pulleys)

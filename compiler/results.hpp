@@ -1,6 +1,6 @@
 // What a simulation reports, derived from the IR once for both the code
-// generator and the interpreter: the output columns (docs/results.md) and the
-// analyses in the runtime's terms.
+// generator and the interpreter: the analyses and rigs in the runtime's
+// terms. (The output columns are the equation IR's: drive_equations.cpp.)
 #pragma once
 
 #include <vector>
@@ -12,12 +12,6 @@
 
 namespace beltc {
 
-// Columns, in this order: the crank angle; each pulley's speed (declaration
-// order); each span's force (route order); each pulley's hub load; each
-// tensioner's arm angle, pulley displacement, the belt's torque on the arm and
-// the locked indicator (mechanical)
-// or strut force (hydraulic).
-std::vector<rt::OutputColumn> outputColumns(const ir::Model& model);
 // What each coordinate's equation balances, by coordinate: "pulley `Alt`",
 // "the arm of tensioner `T`" (for messages of the static equilibrium).
 std::vector<std::string> coordinateNames(const ir::Model& model);

@@ -57,6 +57,9 @@ int main(int argc, char** argv) {
 
   auto* check = app.add_subcommand("check", "check a drive file; exit status 1 if it has errors");
   auto* ir = app.add_subcommand("ir", "print the model IR of a drive file");
+  bool equations = false;
+  ir->add_flag("--equations", equations,
+               "print the equation IR instead: the model's functions as the back ends take them");
   auto* emit = app.add_subcommand("emit", "write the generated C++ (to stdout without -o)");
   auto* build = app.add_subcommand("build", "emit the C++ and compile it to an executable");
   auto* run = app.add_subcommand("run", "build (cached by content hash) and run the analyses");
@@ -127,7 +130,7 @@ int main(int argc, char** argv) {
   // on a huge drive file.
   try {
     if (*check) return beltc::checkCommand(file);
-    if (*ir) return beltc::irCommand(file);
+    if (*ir) return beltc::irCommand(file, equations);
     if (*emit) return beltc::emitCommand(file, output);
     if (*build) return beltc::buildCommand(file, output);
     if (*run) return beltc::runCommand(file, options);

@@ -14,6 +14,7 @@
 #include "beltc/runtime/output.hpp"
 #include "beltc/runtime/suggest.hpp"
 #include "codegen/emit.hpp"
+#include "compiler/equation_builder.hpp"
 #include "compiler/frontend.hpp"
 #include "compiler/hash.hpp"
 #include "interpreter/simulate.hpp"
@@ -77,10 +78,15 @@ int checkCommand(const std::string& file) {
   return frontEnd(file) ? 0 : 1;
 }
 
-int irCommand(const std::string& file) {
+int irCommand(const std::string& file, bool equations) {
   const auto model = frontEnd(file);
   if (!model) return 1;
-  std::cout << ir::print(*model);
+  if (!equations)
+    std::cout << ir::print(*model);
+  else if (model->rigOnly)
+    std::cout << model->name << " holds test rigs only: it has no equations of motion\n";
+  else
+    std::cout << eq::print(eq::buildEquations(*model));
   return 0;
 }
 

@@ -10,7 +10,8 @@
 namespace beltc {
 
 int checkCommand(const std::string& file);
-int irCommand(const std::string& file);
+// The model IR, or with `equations` the equation IR.
+int irCommand(const std::string& file, bool equations);
 int emitCommand(const std::string& file, const std::string& output);
 int buildCommand(const std::string& file, const std::string& executable);
 int runCommand(const std::string& file, const rt::RunOptions& options);

@@ -1,4 +1,4 @@
-# Golden tests: the emitted C++ and the IR of every example, under version
+# Golden tests: the emitted C++, the IR and the equation IR of every example, under version
 # control so that reviewers see model changes as diffs. Regenerate with
 # scripts/update-golden.
 file(GLOB examples RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/examples/*.belt)
@@ -7,6 +7,11 @@ foreach(drive ${examples})
   add_test(NAME golden.cpp.${name}
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:beltc>;emit;${drive}"
             -DEXPECTED=${PROJECT_SOURCE_DIR}/tests/golden/${name}.cpp -DEXIT_CODE=0
+            -DWORKING_DIRECTORY=${PROJECT_SOURCE_DIR}
+            -P ${PROJECT_SOURCE_DIR}/tests/compare_output.cmake)
+  add_test(NAME golden.eq.${name}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:beltc>;ir;--equations;${drive}"
+            -DEXPECTED=${PROJECT_SOURCE_DIR}/tests/golden/${name}.eq -DEXIT_CODE=0
             -DWORKING_DIRECTORY=${PROJECT_SOURCE_DIR}
             -P ${PROJECT_SOURCE_DIR}/tests/compare_output.cmake)
   add_test(NAME golden.ir.${name}

@@ -3,24 +3,8 @@
 //
 // Drive ReferenceHydraulic: 7 pulleys, 7 spans, belt PK6 (1889.3 mm), the belt circulates clockwise.
 // Angles are deviations from the nominal rotation, positive in each pulley's
-// sense of rotation; all numbers are SI.
-//
-// State layout (15 entries; the state is [q, dq/dt]):
-//   [0]   TensionerPulley  rotation        rad
-//   [1]   WaterPump        rotation        rad
-//   [2]   Alternator       rotation        rad
-//   [3]   Idler            rotation        rad
-//   [4]   SteeringPump     rotation        rad
-//   [5]   AC               rotation        rad
-//   [6]   Tensioner        arm angle       rad
-//   [7]   TensionerPulley  rotation rate   rad/s
-//   [8]   WaterPump        rotation rate   rad/s
-//   [9]   Alternator       rotation rate   rad/s
-//   [10]  Idler            rotation rate   rad/s
-//   [11]  SteeringPump     rotation rate   rad/s
-//   [12]  AC               rotation rate   rad/s
-//   [13]  Tensioner        arm angle rate  rad/s
-//   [14]  Tensioner        damper force    N
+// sense of rotation; all numbers are SI. The state's layout is Drive::StateSlot:
+// [q, dq/dt], then the dampers' forces.
 
 #include <beltc/runtime/drive.hpp>
 
@@ -36,102 +20,135 @@ namespace rt = beltc::rt;
 
 constexpr rt::ProgramInfo kProgram = {"ReferenceHydraulic", "reference-hydraulic", "80ff4ce2f2662091", "0.1.0"};
 
-// Belt PK6 (reference-hydraulic.belt:8)
+// belt PK6
 constexpr double kMassPerLength = 0.1;  // kg/m
-constexpr double kCycleAngle = 12.566370614359172;  // crank rotation per engine cycle, rad
+// crank rotation per engine cycle
+constexpr double kCycleAngle = 12.566370614359172;  // rad
 
-// Spans in route order: F_0 [N], EA [N], DA [N*s], l_0 [m]; unit vectors of
-// belt travel for the hub loads (the reference direction where an end moves).
-// Crank->TensionerPulley (reference-hydraulic.belt:77)
+// span Crank->TensionerPulley: F_0 [N], EA [N], DA [N*s], l_0 [m]
 constexpr rt::SpanParameters kParameters_Crank__TensionerPulley =
     rt::spanParameters(300.0, 120000.0, 15.0, 0.06062177826491071);
-constexpr rt::SpanReference kReference_Crank__TensionerPulley = {kParameters_Crank__TensionerPulley.length, 0.8799188678907321,
-    {0.6372136737724535, 0.7706871829461115}};  // nominal
-// TensionerPulley->WaterPump (reference-hydraulic.belt:77)
+// its nominal geometry (an end moves)
+constexpr rt::SpanReference kReference_Crank__TensionerPulley = rt::SpanReference{
+    kParameters_Crank__TensionerPulley.length,
+    0.8799188678907321,
+    rt::Point{0.6372136737724535, 0.7706871829461115}};
+
+// span TensionerPulley->WaterPump: F_0 [N], EA [N], DA [N*s], l_0 [m]
 constexpr rt::SpanParameters kParameters_TensionerPulley__WaterPump =
     rt::spanParameters(300.0, 120000.0, 15.0, 0.13994284547628724);
-constexpr rt::SpanReference kReference_TensionerPulley__WaterPump = {kParameters_TensionerPulley__WaterPump.length, 2.5898395360605155,
-    {-0.8516068803024375, 0.5241810006300782}};  // nominal
-// WaterPump->Alternator (reference-hydraulic.belt:77)
+// its nominal geometry (an end moves)
+constexpr rt::SpanReference kReference_TensionerPulley__WaterPump = rt::SpanReference{
+    kParameters_TensionerPulley__WaterPump.length,
+    2.5898395360605155,
+    rt::Point{-0.8516068803024375, 0.5241810006300782}};
+
+// span WaterPump->Alternator: F_0 [N], EA [N], DA [N*s], l_0 [m]
 constexpr rt::SpanParameters kParameters_WaterPump__Alternator =
     rt::spanParameters(300.0, 120000.0, 15.0, 0.13955912725436484);
+// its unit vector of belt travel
 constexpr double kDirectionX_WaterPump__Alternator = 0.5449826394741923;
 constexpr double kDirectionY_WaterPump__Alternator = 0.8384473285017625;
-// Alternator->Idler (reference-hydraulic.belt:77)
+
+// span Alternator->Idler: F_0 [N], EA [N], DA [N*s], l_0 [m]
 constexpr rt::SpanParameters kParameters_Alternator__Idler =
     rt::spanParameters(300.0, 120000.0, 15.0, 0.11110243021644486);
+// its unit vector of belt travel
 constexpr double kDirectionX_Alternator__Idler = 0.5456661301205089;
 constexpr double kDirectionY_Alternator__Idler = -0.8380026697089382;
-// Idler->SteeringPump (reference-hydraulic.belt:77)
+
+// span Idler->SteeringPump: F_0 [N], EA [N], DA [N*s], l_0 [m]
 constexpr rt::SpanParameters kParameters_Idler__SteeringPump =
     rt::spanParameters(300.0, 120000.0, 15.0, 0.15102979838429234);
+// its unit vector of belt travel
 constexpr double kDirectionX_Idler__SteeringPump = 0.8545075741407167;
 constexpr double kDirectionY_Idler__SteeringPump = 0.5194389335967678;
-// SteeringPump->AC (reference-hydraulic.belt:77)
+
+// span SteeringPump->AC: F_0 [N], EA [N], DA [N*s], l_0 [m]
 constexpr rt::SpanParameters kParameters_SteeringPump__AC =
     rt::spanParameters(300.0, 120000.0, 15.0, 0.28901384049903217);
+// its unit vector of belt travel
 constexpr double kDirectionX_SteeringPump__AC = 0.31226889014778525;
 constexpr double kDirectionY_SteeringPump__AC = -0.9499937580036357;
-// AC->Crank (reference-hydraulic.belt:77)
+
+// span AC->Crank: F_0 [N], EA [N], DA [N*s], l_0 [m]
 constexpr rt::SpanParameters kParameters_AC__Crank =
     rt::spanParameters(300.0, 120000.0, 15.0, 0.3255288005691662);
+// its unit vector of belt travel
 constexpr double kDirectionX_AC__Crank = -0.9674737581638747;
 constexpr double kDirectionY_AC__Crank = -0.2529713961385128;
 
-// Pulleys in declaration order.
-// Crank (reference-hydraulic.belt:15): inner side, turns clockwise, driven
+// pulley Crank: inner side, turns clockwise, driven
 constexpr double kRadius_Crank = 0.08;  // m
-constexpr double kSignedRadius_Crank = -0.08;  // m, sense of rotation times radius
-constexpr rt::Point kCenter_Crank{0.0, 0.0};  // m
-// TensionerPulley (reference-hydraulic.belt:38): back side, turns counter-clockwise, on the arm of Tensioner
-constexpr double kRadius_TensionerPulley = 0.035;  // m
-constexpr double kSignedRadius_TensionerPulley = 0.035;  // m, sense of rotation times radius
-constexpr double kInertia_TensionerPulley = 4e-05;  // kg*m^2
-constexpr rt::LoadTorque kLoad_TensionerPulley{rt::LoadKind::Constant, 0.05, {}, {}};  // N*m
-// WaterPump (reference-hydraulic.belt:45): inner side, turns clockwise
-constexpr double kRadius_WaterPump = 0.055;  // m
-constexpr double kSignedRadius_WaterPump = -0.055;  // m, sense of rotation times radius
-constexpr rt::Point kCenter_WaterPump{-0.122, 0.27};  // m
-constexpr double kInertia_WaterPump = 2e-04;  // kg*m^2
-constexpr rt::LoadTorque kLoad_WaterPump{rt::LoadKind::Constant, 1.5, {}, {}};  // N*m
-// Alternator (reference-hydraulic.belt:51): inner side, turns clockwise
-constexpr double kRadius_Alternator = 0.0275;  // m
-constexpr rt::Point kCenter_Alternator{-0.069, 0.402};  // m
-constexpr double kInertia_Alternator = 0.0028;  // kg*m^2
-constexpr rt::LoadTorque kLoad_Alternator{rt::LoadKind::Constant, 3.0, {}, {}};  // N*m
-// Idler (reference-hydraulic.belt:57): back side, turns counter-clockwise
-constexpr double kRadius_Idler = 0.035;  // m
-constexpr rt::Point kCenter_Idler{0.044, 0.343};  // m
-constexpr double kInertia_Idler = 4e-05;  // kg*m^2
-constexpr rt::LoadTorque kLoad_Idler{rt::LoadKind::Constant, 0.05, {}, {}};  // N*m
-// SteeringPump (reference-hydraulic.belt:64): inner side, turns clockwise
-constexpr double kRadius_SteeringPump = 0.065;  // m
-constexpr rt::Point kCenter_SteeringPump{0.225, 0.336};  // m
-constexpr double kInertia_SteeringPump = 3e-04;  // kg*m^2
-constexpr rt::LoadTorque kLoad_SteeringPump{rt::LoadKind::Constant, 3.0, {}, {}};  // N*m
-// AC (reference-hydraulic.belt:70): inner side, turns clockwise
-constexpr double kRadius_AC = 0.06;  // m
-constexpr rt::Point kCenter_AC{0.32, 0.063};  // m
-constexpr double kInertia_AC = 0.0012;  // kg*m^2
-constexpr rt::LoadTorque kLoad_AC{rt::LoadKind::Constant, 5.0, {}, {}};  // N*m
+// sense of rotation times radius
+constexpr double kSignedRadius_Crank = -0.08;  // m
+constexpr rt::Point kCenter_Crank = rt::Point{0.0, 0.0};  // m
 
-// Tensioner Tensioner (reference-hydraulic.belt:23): hydraulic, carries TensionerPulley; a counter-clockwise turn presses it into the belt
-constexpr rt::Point kPivot_Tensioner{-0.05, 0.2};  // m
+// pulley TensionerPulley: back side, turns counter-clockwise, on the arm of Tensioner
+constexpr double kRadius_TensionerPulley = 0.035;  // m
+// sense of rotation times radius
+constexpr double kSignedRadius_TensionerPulley = 0.035;  // m
+constexpr double kInertia_TensionerPulley = 4e-05;  // kg*m^2
+// its load torque
+constexpr rt::LoadTorque kLoad_TensionerPulley =
+    rt::LoadTorque{rt::LoadKind::Constant, 0.05, {}, {}};
+
+// pulley WaterPump: inner side, turns clockwise
+constexpr double kRadius_WaterPump = 0.055;  // m
+// sense of rotation times radius
+constexpr double kSignedRadius_WaterPump = -0.055;  // m
+constexpr rt::Point kCenter_WaterPump = rt::Point{-0.122, 0.27};  // m
+constexpr double kInertia_WaterPump = 2e-04;  // kg*m^2
+// its load torque
+constexpr rt::LoadTorque kLoad_WaterPump = rt::LoadTorque{rt::LoadKind::Constant, 1.5, {}, {}};
+
+// pulley Alternator: inner side, turns clockwise
+constexpr double kRadius_Alternator = 0.0275;  // m
+constexpr rt::Point kCenter_Alternator = rt::Point{-0.069, 0.402};  // m
+constexpr double kInertia_Alternator = 0.0028;  // kg*m^2
+// its load torque
+constexpr rt::LoadTorque kLoad_Alternator = rt::LoadTorque{rt::LoadKind::Constant, 3.0, {}, {}};
+
+// pulley Idler: back side, turns counter-clockwise
+constexpr double kRadius_Idler = 0.035;  // m
+constexpr rt::Point kCenter_Idler = rt::Point{0.044, 0.343};  // m
+constexpr double kInertia_Idler = 4e-05;  // kg*m^2
+// its load torque
+constexpr rt::LoadTorque kLoad_Idler = rt::LoadTorque{rt::LoadKind::Constant, 0.05, {}, {}};  // N*m
+
+// pulley SteeringPump: inner side, turns clockwise
+constexpr double kRadius_SteeringPump = 0.065;  // m
+constexpr rt::Point kCenter_SteeringPump = rt::Point{0.225, 0.336};  // m
+constexpr double kInertia_SteeringPump = 3e-04;  // kg*m^2
+// its load torque
+constexpr rt::LoadTorque kLoad_SteeringPump = rt::LoadTorque{rt::LoadKind::Constant, 3.0, {}, {}};
+
+// pulley AC: inner side, turns clockwise
+constexpr double kRadius_AC = 0.06;  // m
+constexpr rt::Point kCenter_AC = rt::Point{0.32, 0.063};  // m
+constexpr double kInertia_AC = 0.0012;  // kg*m^2
+// its load torque
+constexpr rt::LoadTorque kLoad_AC = rt::LoadTorque{rt::LoadKind::Constant, 5.0, {}, {}};  // N*m
+
+// tensioner Tensioner): hydraulic, carries TensionerPulley; a counter-clockwise turn presses it
+// into the belt
+constexpr rt::Point kPivot_Tensioner = rt::Point{-0.05, 0.2};  // m
 constexpr double kArmLength_Tensioner = 0.08;  // m
 constexpr double kNominalAngle_Tensioner = -1.5707963267948966;  // rad
-constexpr rt::Direction kNominalDirection_Tensioner{6.123233995736766e-17, -1.0};  // its cos, sin
+// its cos, sin
+constexpr rt::Direction kNominalDirection_Tensioner = rt::Direction{6.123233995736766e-17, -1.0};
 // arm and pulley about the pivot: J_arm + m L^2 = 0.00015 + 0.15 L^2
 constexpr double kInertia_Tensioner = 0.00111;  // kg*m^2
 constexpr int kIntoBelt_Tensioner = 1;
-constexpr double kStrutAttachment_Tensioner = 0.06;  // m along the arm
-constexpr rt::Point kStrutAnchor_Tensioner{-0.15, 0.14};  // m
+// along the arm
+constexpr double kStrutAttachment_Tensioner = 0.06;  // m
+constexpr rt::Point kStrutAnchor_Tensioner = rt::Point{-0.15, 0.14};  // m
 // preload [N], rate [N/m], nominal length [m], c [N/m], d [N*s/m]
-constexpr rt::StrutParameters kStrut_Tensioner{400.0, 15000.0, 0.1, 2e+06, 8000.0};
-// stops: lower and upper angle [rad], stiffness [N*m/rad], damping [N*m*s/rad^2]
-constexpr rt::StopParameters kStops_Tensioner{-2.0943951023931953, -1.0471975511965976, 10000.0, 300.0};
-
-// Excitation CrankMotion (reference-hydraulic.belt:81)
-// order 2 (reference-hydraulic.belt:82)
+constexpr rt::StrutParameters kStrut_Tensioner =
+    rt::StrutParameters{400.0, 15000.0, 0.1, 2e+06, 8000.0};
+// lower and upper angle [rad], stiffness [N*m/rad], damping [N*m*s/rad^2]
+constexpr rt::StopParameters kStops_Tensioner =
+    rt::StopParameters{-2.0943951023931953, -1.0471975511965976, 10000.0, 300.0};
 constexpr std::array<double, 7> kOrder2AmplitudeSpeeds = {
     65.97344572538566, 73.30382858376184, 83.7758040957278, 104.71975511965977,
     125.66370614359172, 146.60765716752368, 178.0235837034216};  // rad/s
@@ -139,7 +156,6 @@ constexpr std::array<double, 7> kOrder2AmplitudeValues = {
     0.024434609527920613, 0.020245819323134222, 0.016057029118347832, 0.010821041362364843,
     0.00767944870877505, 0.005759586531581287, 0.004014257279586958};  // rad
 constexpr double kOrder2Phase = 0.0;  // rad
-// order 4 (reference-hydraulic.belt:94)
 constexpr std::array<double, 7> kOrder4AmplitudeSpeeds = {
     65.97344572538566, 73.30382858376184, 83.7758040957278, 104.71975511965977,
     125.66370614359172, 146.60765716752368, 178.0235837034216};  // rad/s
@@ -156,34 +172,6 @@ class Drive {
   // The integrators the analyses use; only these are compiled in.
   static constexpr rt::IntegratorSet kIntegrators{true, false, false};
 
-  // Pulleys in declaration order, spans in route order, tensioner arms.
-  enum Pulley : int {
-    kPulley_Crank,
-    kPulley_TensionerPulley,
-    kPulley_WaterPump,
-    kPulley_Alternator,
-    kPulley_Idler,
-    kPulley_SteeringPump,
-    kPulley_AC,
-    kPulleyCount
-  };
-  enum Span : int {
-    kSpan_Crank__TensionerPulley,
-    kSpan_TensionerPulley__WaterPump,
-    kSpan_WaterPump__Alternator,
-    kSpan_Alternator__Idler,
-    kSpan_Idler__SteeringPump,
-    kSpan_SteeringPump__AC,
-    kSpan_AC__Crank,
-    kSpanCount
-  };
-  enum Arm : int {
-    kArm_Tensioner,
-    kArmCount
-  };
-
-  Drive() {}
-
   std::string_view name() const { return "ReferenceHydraulic"; }
   int stateSize() const { return kStateSize; }
   int coordinateCount() const { return kCoordinates; }
@@ -191,6 +179,70 @@ class Drive {
   static const std::vector<rt::AnalysisSpec>& analyses();
   static const std::vector<rt::RigSpec>& rigs();
   const std::vector<rt::OutputColumn>& outputColumns() const;
+
+  // The state: [q, dq/dt] and the dampers' forces.
+  enum StateSlot : int {
+    kAngle_TensionerPulley,  // rad
+    kAngle_WaterPump,  // rad
+    kAngle_Alternator,  // rad
+    kAngle_Idler,  // rad
+    kAngle_SteeringPump,  // rad
+    kAngle_AC,  // rad
+    kArmAngle_Tensioner,  // rad
+    kRate_TensionerPulley,  // rad/s
+    kRate_WaterPump,  // rad/s
+    kRate_Alternator,  // rad/s
+    kRate_Idler,  // rad/s
+    kRate_SteeringPump,  // rad/s
+    kRate_AC,  // rad/s
+    kArmRate_Tensioner,  // rad/s
+    kDamperForce_Tensioner,  // N
+  };
+  enum GuardSlot : int {
+    kGuard_Crank__TensionerPulley,
+    kGuard_TensionerPulley__WaterPump,
+    kGuard_WaterPump__Alternator,
+    kGuard_Alternator__Idler,
+    kGuard_Idler__SteeringPump,
+    kGuard_SteeringPump__AC,
+    kGuard_AC__Crank,
+    kGuard_Tensioner_Valve,
+    kGuard_Tensioner_Stop0,
+    kGuard_Tensioner_Stop1,
+    kGuard_TensionerPulley_Touches_WaterPump,
+    kGuardCount
+  };
+  enum OutputSlot : int {  // in the order of outputColumns()
+    kOutput_Crank_angle,
+    kOutput_Crank_speed,
+    kOutput_TensionerPulley_speed,
+    kOutput_WaterPump_speed,
+    kOutput_Alternator_speed,
+    kOutput_Idler_speed,
+    kOutput_SteeringPump_speed,
+    kOutput_AC_speed,
+    kOutput_Crank__TensionerPulley_force,
+    kOutput_TensionerPulley__WaterPump_force,
+    kOutput_WaterPump__Alternator_force,
+    kOutput_Alternator__Idler_force,
+    kOutput_Idler__SteeringPump_force,
+    kOutput_SteeringPump__AC_force,
+    kOutput_AC__Crank_force,
+    kOutput_Crank_hub_load,
+    kOutput_TensionerPulley_hub_load,
+    kOutput_WaterPump_hub_load,
+    kOutput_Alternator_hub_load,
+    kOutput_Idler_hub_load,
+    kOutput_SteeringPump_hub_load,
+    kOutput_AC_hub_load,
+    kOutput_Tensioner_angle,
+    kOutput_Tensioner_displacement,
+    kOutput_Tensioner_belt_torque,
+    kOutput_Tensioner_strut_force,
+  };
+
+  Drive() {}
+
   std::string_view coordinateName(int i) const {
     static constexpr std::array<std::string_view, kCoordinates> names = {
         "pulley `TensionerPulley`",
@@ -206,390 +258,638 @@ class Drive {
 
   void setOperatingPoint(double crankSpeed) {
     crankSpeed_ = crankSpeed;
-    beltSpeed_ = kRadius_Crank * crankSpeed;
-    nominalSpeed_[kPulley_Crank] = beltSpeed_ / kRadius_Crank;
-    nominalSpeed_[kPulley_TensionerPulley] = beltSpeed_ / kRadius_TensionerPulley;
-    nominalSpeed_[kPulley_WaterPump] = beltSpeed_ / kRadius_WaterPump;
-    nominalSpeed_[kPulley_Alternator] = beltSpeed_ / kRadius_Alternator;
-    nominalSpeed_[kPulley_Idler] = beltSpeed_ / kRadius_Idler;
-    nominalSpeed_[kPulley_SteeringPump] = beltSpeed_ / kRadius_SteeringPump;
-    nominalSpeed_[kPulley_AC] = beltSpeed_ / kRadius_AC;
-    harmonics_[0] = rt::harmonic(
-        2.0,
-        rt::interpolateClamped(kOrder2AmplitudeSpeeds, kOrder2AmplitudeValues, crankSpeed),
-        kOrder2Phase);
-    harmonics_[1] = rt::harmonic(
-        4.0,
-        rt::interpolateClamped(kOrder4AmplitudeSpeeds, kOrder4AmplitudeValues, crankSpeed),
-        kOrder4Phase);
+    beltSpeed_ = kRadius_Crank * crankSpeed_;
+    nominalSpeed_Crank = beltSpeed_ / kRadius_Crank;
+    nominalSpeed_TensionerPulley = beltSpeed_ / kRadius_TensionerPulley;
+    nominalSpeed_WaterPump = beltSpeed_ / kRadius_WaterPump;
+    nominalSpeed_Alternator = beltSpeed_ / kRadius_Alternator;
+    nominalSpeed_Idler = beltSpeed_ / kRadius_Idler;
+    nominalSpeed_SteeringPump = beltSpeed_ / kRadius_SteeringPump;
+    nominalSpeed_AC = beltSpeed_ / kRadius_AC;
+    harmonics_ = std::array<rt::HarmonicCoefficients, 2>{
+        rt::harmonic(
+            2.0,
+            rt::interpolateClamped(kOrder2AmplitudeSpeeds, kOrder2AmplitudeValues, crankSpeed_),
+            kOrder2Phase),
+        rt::harmonic(
+            4.0,
+            rt::interpolateClamped(kOrder4AmplitudeSpeeds, kOrder4AmplitudeValues, crankSpeed_),
+            kOrder4Phase)};
   }
   // Static equilibrium: mean loads, crank frozen at its position at t = 0,
   // no friction on the arms, check valves open.
   void setStaticMode(bool on) { static_ = on; }
 
-  // Equations of motion. The belt torque on each pulley is the virtual work of
-  // its two spans; d(stretch)/du is -1 for the leaving span and +1 for the
-  // arriving one (eq. 3).
+  // Equations of motion.
   void rhs(double t, const State& y, State& dy) const {
     const Kinematics k = kinematics(t, y);
-    const rt::ArmState& arm_Tensioner = k.arms[kArm_Tensioner];
-    // TensionerPulley (reference-hydraulic.belt:38): J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
-    dy[0] = y[7];
-    dy[7] = rt::coordinateAcceleration(
+    // TensionerPulley: J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
+    dy[kAngle_TensionerPulley] = y[kRate_TensionerPulley];
+    dy[kRate_TensionerPulley] = rt::coordinateAcceleration(
         kInertia_TensionerPulley,
-        rt::beltTorque(kRadius_TensionerPulley,
-                       force(k, kSpan_TensionerPulley__WaterPump), -1.0,
-                       force(k, kSpan_Crank__TensionerPulley), 1.0),
-        static_ ? kLoad_TensionerPulley.mean()
-                : kLoad_TensionerPulley.at(t, nominalSpeed_[kPulley_TensionerPulley] * t + y[0]));
-    // WaterPump (reference-hydraulic.belt:45): J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
-    dy[1] = y[8];
-    dy[8] = rt::coordinateAcceleration(
+        rt::beltTorque(
+            kRadius_TensionerPulley,
+            rt::spanForce(mode_TensionerPulley__WaterPump, k.tension_TensionerPulley__WaterPump),
+            -1.0,
+            rt::spanForce(mode_Crank__TensionerPulley, k.tension_Crank__TensionerPulley),
+            1.0),
+        static_
+            ? kLoad_TensionerPulley.mean()
+            : kLoad_TensionerPulley.at(
+                t, nominalSpeed_TensionerPulley * t + y[kAngle_TensionerPulley]));
+    // WaterPump: J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
+    dy[kAngle_WaterPump] = y[kRate_WaterPump];
+    dy[kRate_WaterPump] = rt::coordinateAcceleration(
         kInertia_WaterPump,
-        rt::beltTorque(kRadius_WaterPump,
-                       force(k, kSpan_WaterPump__Alternator), -1.0,
-                       force(k, kSpan_TensionerPulley__WaterPump), 1.0),
-        static_ ? kLoad_WaterPump.mean()
-                : kLoad_WaterPump.at(t, nominalSpeed_[kPulley_WaterPump] * t + y[1]));
-    // Alternator (reference-hydraulic.belt:51): J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
-    dy[2] = y[9];
-    dy[9] = rt::coordinateAcceleration(
+        rt::beltTorque(
+            kRadius_WaterPump,
+            rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
+            -1.0,
+            rt::spanForce(mode_TensionerPulley__WaterPump, k.tension_TensionerPulley__WaterPump),
+            1.0),
+        static_
+            ? kLoad_WaterPump.mean()
+            : kLoad_WaterPump.at(t, nominalSpeed_WaterPump * t + y[kAngle_WaterPump]));
+    // Alternator: J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
+    dy[kAngle_Alternator] = y[kRate_Alternator];
+    dy[kRate_Alternator] = rt::coordinateAcceleration(
         kInertia_Alternator,
-        rt::beltTorque(kRadius_Alternator,
-                       force(k, kSpan_Alternator__Idler), -1.0,
-                       force(k, kSpan_WaterPump__Alternator), 1.0),
-        static_ ? kLoad_Alternator.mean()
-                : kLoad_Alternator.at(t, nominalSpeed_[kPulley_Alternator] * t + y[2]));
-    // Idler (reference-hydraulic.belt:57): J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
-    dy[3] = y[10];
-    dy[10] = rt::coordinateAcceleration(
+        rt::beltTorque(
+            kRadius_Alternator,
+            rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
+            -1.0,
+            rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
+            1.0),
+        static_
+            ? kLoad_Alternator.mean()
+            : kLoad_Alternator.at(t, nominalSpeed_Alternator * t + y[kAngle_Alternator]));
+    // Idler: J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
+    dy[kAngle_Idler] = y[kRate_Idler];
+    dy[kRate_Idler] = rt::coordinateAcceleration(
         kInertia_Idler,
-        rt::beltTorque(kRadius_Idler,
-                       force(k, kSpan_Idler__SteeringPump), -1.0,
-                       force(k, kSpan_Alternator__Idler), 1.0),
-        static_ ? kLoad_Idler.mean()
-                : kLoad_Idler.at(t, nominalSpeed_[kPulley_Idler] * t + y[3]));
-    // SteeringPump (reference-hydraulic.belt:64): J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
-    dy[4] = y[11];
-    dy[11] = rt::coordinateAcceleration(
+        rt::beltTorque(
+            kRadius_Idler,
+            rt::spanForce(mode_Idler__SteeringPump, k.tension_Idler__SteeringPump),
+            -1.0,
+            rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
+            1.0),
+        static_ ? kLoad_Idler.mean() : kLoad_Idler.at(t, nominalSpeed_Idler * t + y[kAngle_Idler]));
+    // SteeringPump: J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
+    dy[kAngle_SteeringPump] = y[kRate_SteeringPump];
+    dy[kRate_SteeringPump] = rt::coordinateAcceleration(
         kInertia_SteeringPump,
-        rt::beltTorque(kRadius_SteeringPump,
-                       force(k, kSpan_SteeringPump__AC), -1.0,
-                       force(k, kSpan_Idler__SteeringPump), 1.0),
-        static_ ? kLoad_SteeringPump.mean()
-                : kLoad_SteeringPump.at(t, nominalSpeed_[kPulley_SteeringPump] * t + y[4]));
-    // AC (reference-hydraulic.belt:70): J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
-    dy[5] = y[12];
-    dy[12] = rt::coordinateAcceleration(
+        rt::beltTorque(
+            kRadius_SteeringPump,
+            rt::spanForce(mode_SteeringPump__AC, k.tension_SteeringPump__AC),
+            -1.0,
+            rt::spanForce(mode_Idler__SteeringPump, k.tension_Idler__SteeringPump),
+            1.0),
+        static_
+            ? kLoad_SteeringPump.mean()
+            : kLoad_SteeringPump.at(t, nominalSpeed_SteeringPump * t + y[kAngle_SteeringPump]));
+    // AC: J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
+    dy[kAngle_AC] = y[kRate_AC];
+    dy[kRate_AC] = rt::coordinateAcceleration(
         kInertia_AC,
-        rt::beltTorque(kRadius_AC,
-                       force(k, kSpan_AC__Crank), -1.0,
-                       force(k, kSpan_SteeringPump__AC), 1.0),
-        static_ ? kLoad_AC.mean()
-                : kLoad_AC.at(t, nominalSpeed_[kPulley_AC] * t + y[5]));
-    // Tensioner (reference-hydraulic.belt:23): J d2(angle)/dt2 = belt + strut + stop
-    dy[6] = y[13];
-    dy[13] = rt::coordinateAcceleration(kInertia_Tensioner, arm_Tensioner.other, 0.0);
+        rt::beltTorque(
+            kRadius_AC,
+            rt::spanForce(mode_AC__Crank, k.tension_AC__Crank),
+            -1.0,
+            rt::spanForce(mode_SteeringPump__AC, k.tension_SteeringPump__AC),
+            1.0),
+        static_ ? kLoad_AC.mean() : kLoad_AC.at(t, nominalSpeed_AC * t + y[kAngle_AC]));
+    // Tensioner: J d2(angle)/dt2 = belt + strut + stop
+    dy[kArmAngle_Tensioner] = y[kArmRate_Tensioner];
+    dy[kArmRate_Tensioner] = rt::coordinateAcceleration(kInertia_Tensioner, k.other_Tensioner, 0.0);
     // eqs (11)-(12): the damper force through the check valve
-    dy[14] = static_ ? 0.0
-                      : rt::hydraulicForceRate(kStrut_Tensioner, valveModes_[kArm_Tensioner], arm_Tensioner.hydraulicForce,
-                                               arm_Tensioner.strut.lengthPerAngle * arm_Tensioner.rate);
+    dy[kDamperForce_Tensioner] = static_
+        ? 0.0
+        : rt::hydraulicForceRate(
+            kStrut_Tensioner,
+            valveMode_Tensioner,
+            k.hydraulicForce_Tensioner,
+            k.strut_Tensioner.lengthPerAngle * k.rate_Tensioner);
   }
 
-  // Events: each span goes slack when its tension falls through zero and
-  // becomes taut again when it rises through zero (eq. 6); arms stick and break loose,
-  // reach and leave their stops, check valves open and close;
-  // a pulley on an arm touching another pulley ends the simulation.
-  int guardCount() const { return 11; }
+  // Events: each guard is >= 0 while its mode holds.
+  int guardCount() const { return kGuardCount; }
   void guards(double t, const State& y, double* g) const {
     const Kinematics k = kinematics(t, y);
-    const rt::ArmState& arm_Tensioner = k.arms[kArm_Tensioner];
-    for (int s = 0; s < kSpanCount; ++s) g[s] = rt::spanGuard(modes_[s], k.tension[s]);
-    g[7] = rt::valveGuard(valveModes_[kArm_Tensioner], arm_Tensioner.hydraulicForce, arm_Tensioner.strut.lengthPerAngle * arm_Tensioner.rate);
-    g[8] = rt::stopGuard(kStops_Tensioner, stopModes_[kArm_Tensioner], 0, arm_Tensioner.angle);
-    g[9] = rt::stopGuard(kStops_Tensioner, stopModes_[kArm_Tensioner], 1, arm_Tensioner.angle);
-    g[10] = rt::contactGuard(arm_Tensioner.position.center, kCenter_WaterPump, kRadius_TensionerPulley + kRadius_WaterPump);
+    g[kGuard_Crank__TensionerPulley] =
+        rt::spanGuard(mode_Crank__TensionerPulley, k.tension_Crank__TensionerPulley);
+    g[kGuard_TensionerPulley__WaterPump] =
+        rt::spanGuard(mode_TensionerPulley__WaterPump, k.tension_TensionerPulley__WaterPump);
+    g[kGuard_WaterPump__Alternator] =
+        rt::spanGuard(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator);
+    g[kGuard_Alternator__Idler] =
+        rt::spanGuard(mode_Alternator__Idler, k.tension_Alternator__Idler);
+    g[kGuard_Idler__SteeringPump] =
+        rt::spanGuard(mode_Idler__SteeringPump, k.tension_Idler__SteeringPump);
+    g[kGuard_SteeringPump__AC] = rt::spanGuard(mode_SteeringPump__AC, k.tension_SteeringPump__AC);
+    g[kGuard_AC__Crank] = rt::spanGuard(mode_AC__Crank, k.tension_AC__Crank);
+    g[kGuard_Tensioner_Valve] = rt::valveGuard(
+        valveMode_Tensioner,
+        k.hydraulicForce_Tensioner,
+        k.strut_Tensioner.lengthPerAngle * k.rate_Tensioner);
+    g[kGuard_Tensioner_Stop0] =
+        rt::stopGuard(kStops_Tensioner, stopMode_Tensioner, 0, k.angle_Tensioner);
+    g[kGuard_Tensioner_Stop1] =
+        rt::stopGuard(kStops_Tensioner, stopMode_Tensioner, 1, k.angle_Tensioner);
+    g[kGuard_TensionerPulley_Touches_WaterPump] = rt::contactGuard(
+        k.position_Tensioner.center,
+        kCenter_WaterPump,
+        kRadius_TensionerPulley + kRadius_WaterPump);
   }
   std::string guardName(int g) const {
-    if (g < kSpanCount) return rt::spanGuardName(kSpanNames[g], modes_[g]);
     switch (g) {
-      case 7: return rt::valveGuardName("Tensioner", valveModes_[kArm_Tensioner]);
-      case 8: return rt::stopGuardName("Tensioner", stopModes_[kArm_Tensioner], 0);
-      case 9: return rt::stopGuardName("Tensioner", stopModes_[kArm_Tensioner], 1);
-      case 10: return rt::contactGuardName("TensionerPulley", "WaterPump");
+      case kGuard_Crank__TensionerPulley:
+        return rt::spanGuardName("Crank->TensionerPulley", mode_Crank__TensionerPulley);
+      case kGuard_TensionerPulley__WaterPump:
+        return rt::spanGuardName("TensionerPulley->WaterPump", mode_TensionerPulley__WaterPump);
+      case kGuard_WaterPump__Alternator:
+        return rt::spanGuardName("WaterPump->Alternator", mode_WaterPump__Alternator);
+      case kGuard_Alternator__Idler:
+        return rt::spanGuardName("Alternator->Idler", mode_Alternator__Idler);
+      case kGuard_Idler__SteeringPump:
+        return rt::spanGuardName("Idler->SteeringPump", mode_Idler__SteeringPump);
+      case kGuard_SteeringPump__AC:
+        return rt::spanGuardName("SteeringPump->AC", mode_SteeringPump__AC);
+      case kGuard_AC__Crank:
+        return rt::spanGuardName("AC->Crank", mode_AC__Crank);
+      case kGuard_Tensioner_Valve:
+        return rt::valveGuardName("Tensioner", valveMode_Tensioner);
+      case kGuard_Tensioner_Stop0:
+        return rt::stopGuardName("Tensioner", stopMode_Tensioner, 0);
+      case kGuard_Tensioner_Stop1:
+        return rt::stopGuardName("Tensioner", stopMode_Tensioner, 1);
+      case kGuard_TensionerPulley_Touches_WaterPump:
+        return rt::contactGuardName("TensionerPulley", "WaterPump");
     }
     return "guard " + std::to_string(g);
   }
-  void switchModes(const std::vector<int>& fired, double t, State& y) {
-    halt_.clear();  // says whether this switch ends the simulation
+  void switchModes(const std::vector<int>& fired, [[maybe_unused]] double t,
+                   [[maybe_unused]] State& y) {
+    halt_.clear();  // says whether a switch ends the run
     for (const int g : fired) {
-      if (g < kSpanCount) {
-        modes_[g] = rt::otherSpanMode(modes_[g]);
-        continue;
-      }
       switch (g) {
-        case 7:  // Tensioner's check valve
-          valveModes_[kArm_Tensioner] = rt::switchValve(valveModes_[kArm_Tensioner]);
-          if (valveModes_[kArm_Tensioner] == rt::ValveMode::Open) y[14] = 0.0;
+        case kGuard_Crank__TensionerPulley:
+          mode_Crank__TensionerPulley = rt::otherSpanMode(mode_Crank__TensionerPulley);
           break;
-        case 8:
-        case 9:  // Tensioner's stops
-          stopModes_[kArm_Tensioner] = rt::switchStop(stopModes_[kArm_Tensioner], g - 8);
+        case kGuard_TensionerPulley__WaterPump:
+          mode_TensionerPulley__WaterPump = rt::otherSpanMode(mode_TensionerPulley__WaterPump);
           break;
-        case 10:  // TensionerPulley touches WaterPump: the simulation ends
-          halt_ = rt::contactMessage("Tensioner", "TensionerPulley", "WaterPump", kNominalAngle_Tensioner + y[6], t);
+        case kGuard_WaterPump__Alternator:
+          mode_WaterPump__Alternator = rt::otherSpanMode(mode_WaterPump__Alternator);
+          break;
+        case kGuard_Alternator__Idler:
+          mode_Alternator__Idler = rt::otherSpanMode(mode_Alternator__Idler);
+          break;
+        case kGuard_Idler__SteeringPump:
+          mode_Idler__SteeringPump = rt::otherSpanMode(mode_Idler__SteeringPump);
+          break;
+        case kGuard_SteeringPump__AC:
+          mode_SteeringPump__AC = rt::otherSpanMode(mode_SteeringPump__AC);
+          break;
+        case kGuard_AC__Crank:
+          mode_AC__Crank = rt::otherSpanMode(mode_AC__Crank);
+          break;
+        case kGuard_Tensioner_Valve:
+          valveMode_Tensioner = rt::switchValve(valveMode_Tensioner);
+          y[kDamperForce_Tensioner] =
+              rt::damperForceAfterSwitch(valveMode_Tensioner, y[kDamperForce_Tensioner]);
+          break;
+        case kGuard_Tensioner_Stop0:
+          stopMode_Tensioner = rt::switchStop(stopMode_Tensioner, 0);
+          break;
+        case kGuard_Tensioner_Stop1:
+          stopMode_Tensioner = rt::switchStop(stopMode_Tensioner, 1);
+          break;
+        case kGuard_TensionerPulley_Touches_WaterPump:  // the simulation ends
+          halt_ = rt::contactMessage(
+              "Tensioner",
+              "TensionerPulley",
+              "WaterPump",
+              kNominalAngle_Tensioner + y[kArmAngle_Tensioner],
+              t);
           break;
       }
     }
   }
-  void resetModes(double t, const State& y) {
-    halt_.clear();
-    stopModes_[kArm_Tensioner] = rt::stopModeOf(kStops_Tensioner, kNominalAngle_Tensioner + y[6]);
+  void resetModes([[maybe_unused]] double t, [[maybe_unused]] const State& y) {
+    halt_ = "";
+    stopMode_Tensioner =
+        rt::stopModeOf(kStops_Tensioner, kNominalAngle_Tensioner + y[kArmAngle_Tensioner]);
+    const Kinematics k = kinematics(t, y);
+    mode_Crank__TensionerPulley = rt::spanModeOf(k.tension_Crank__TensionerPulley);
+    mode_TensionerPulley__WaterPump = rt::spanModeOf(k.tension_TensionerPulley__WaterPump);
+    mode_WaterPump__Alternator = rt::spanModeOf(k.tension_WaterPump__Alternator);
+    mode_Alternator__Idler = rt::spanModeOf(k.tension_Alternator__Idler);
+    mode_Idler__SteeringPump = rt::spanModeOf(k.tension_Idler__SteeringPump);
+    mode_SteeringPump__AC = rt::spanModeOf(k.tension_SteeringPump__AC);
+    mode_AC__Crank = rt::spanModeOf(k.tension_AC__Crank);
     {
       const Kinematics k = kinematics(t, y);
-      for (int s = 0; s < kSpanCount; ++s) modes_[s] = rt::spanModeOf(k.tension[s]);
+      valveMode_Tensioner = rt::valveModeOf(
+          k.hydraulicForce_Tensioner, k.strut_Tensioner.lengthPerAngle * k.rate_Tensioner);
     }
-    // The arm torques with the span modes just set.
-    const Kinematics k = kinematics(t, y);
-    const rt::ArmState& arm_Tensioner = k.arms[kArm_Tensioner];
-    valveModes_[kArm_Tensioner] = rt::valveModeOf(arm_Tensioner.hydraulicForce, arm_Tensioner.strut.lengthPerAngle * arm_Tensioner.rate);
   }
-
-  // Set when a pulley on an arm touching another pulley ends the simulation (hybrid.hpp).
+  // Set when a guard ends the simulation (hybrid.hpp).
   std::string haltReason() const { return halt_; }
 
   // Outputs, in the order of outputColumns() (SI units).
   void outputs(double t, const State& y, double* out) const {
     const Kinematics k = kinematics(t, y);
-    const rt::ArmState& arm_Tensioner = k.arms[kArm_Tensioner];
-    out[0] = crankSpeed_ * t + k.crank.angle;
-    out[1] = nominalSpeed_[kPulley_Crank] + k.crank.rate;
-    out[2] = nominalSpeed_[kPulley_TensionerPulley] + y[7];
-    out[3] = nominalSpeed_[kPulley_WaterPump] + y[8];
-    out[4] = nominalSpeed_[kPulley_Alternator] + y[9];
-    out[5] = nominalSpeed_[kPulley_Idler] + y[10];
-    out[6] = nominalSpeed_[kPulley_SteeringPump] + y[11];
-    out[7] = nominalSpeed_[kPulley_AC] + y[12];
-    out[8] = force(k, kSpan_Crank__TensionerPulley);
-    out[9] = force(k, kSpan_TensionerPulley__WaterPump);
-    out[10] = force(k, kSpan_WaterPump__Alternator);
-    out[11] = force(k, kSpan_Alternator__Idler);
-    out[12] = force(k, kSpan_Idler__SteeringPump);
-    out[13] = force(k, kSpan_SteeringPump__AC);
-    out[14] = force(k, kSpan_AC__Crank);
+    out[kOutput_Crank_angle] = crankSpeed_ * t + k.crank.angle;
+    out[kOutput_Crank_speed] = nominalSpeed_Crank + k.crank.rate;
+    out[kOutput_TensionerPulley_speed] = nominalSpeed_TensionerPulley + y[kRate_TensionerPulley];
+    out[kOutput_WaterPump_speed] = nominalSpeed_WaterPump + y[kRate_WaterPump];
+    out[kOutput_Alternator_speed] = nominalSpeed_Alternator + y[kRate_Alternator];
+    out[kOutput_Idler_speed] = nominalSpeed_Idler + y[kRate_Idler];
+    out[kOutput_SteeringPump_speed] = nominalSpeed_SteeringPump + y[kRate_SteeringPump];
+    out[kOutput_AC_speed] = nominalSpeed_AC + y[kRate_AC];
+    out[kOutput_Crank__TensionerPulley_force] =
+        rt::spanForce(mode_Crank__TensionerPulley, k.tension_Crank__TensionerPulley);
+    out[kOutput_TensionerPulley__WaterPump_force] =
+        rt::spanForce(mode_TensionerPulley__WaterPump, k.tension_TensionerPulley__WaterPump);
+    out[kOutput_WaterPump__Alternator_force] =
+        rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator);
+    out[kOutput_Alternator__Idler_force] =
+        rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler);
+    out[kOutput_Idler__SteeringPump_force] =
+        rt::spanForce(mode_Idler__SteeringPump, k.tension_Idler__SteeringPump);
+    out[kOutput_SteeringPump__AC_force] =
+        rt::spanForce(mode_SteeringPump__AC, k.tension_SteeringPump__AC);
+    out[kOutput_AC__Crank_force] = rt::spanForce(mode_AC__Crank, k.tension_AC__Crank);
     const double centrifugal = kMassPerLength * beltSpeed_ * beltSpeed_;
-    out[15] = rt::hubLoad(
-        force(k, kSpan_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank,
-        force(k, kSpan_Crank__TensionerPulley), k.partials[kSpan_Crank__TensionerPulley].unit.x, k.partials[kSpan_Crank__TensionerPulley].unit.y,
+    out[kOutput_Crank_hub_load] = rt::hubLoad(
+        rt::spanForce(mode_AC__Crank, k.tension_AC__Crank),
+        kDirectionX_AC__Crank,
+        kDirectionY_AC__Crank,
+        rt::spanForce(mode_Crank__TensionerPulley, k.tension_Crank__TensionerPulley),
+        k.partials_Crank__TensionerPulley.unit.x,
+        k.partials_Crank__TensionerPulley.unit.y,
         centrifugal);
-    out[16] = rt::hubLoad(
-        force(k, kSpan_Crank__TensionerPulley), k.partials[kSpan_Crank__TensionerPulley].unit.x, k.partials[kSpan_Crank__TensionerPulley].unit.y,
-        force(k, kSpan_TensionerPulley__WaterPump), k.partials[kSpan_TensionerPulley__WaterPump].unit.x, k.partials[kSpan_TensionerPulley__WaterPump].unit.y,
+    out[kOutput_TensionerPulley_hub_load] = rt::hubLoad(
+        rt::spanForce(mode_Crank__TensionerPulley, k.tension_Crank__TensionerPulley),
+        k.partials_Crank__TensionerPulley.unit.x,
+        k.partials_Crank__TensionerPulley.unit.y,
+        rt::spanForce(mode_TensionerPulley__WaterPump, k.tension_TensionerPulley__WaterPump),
+        k.partials_TensionerPulley__WaterPump.unit.x,
+        k.partials_TensionerPulley__WaterPump.unit.y,
         centrifugal);
-    out[17] = rt::hubLoad(
-        force(k, kSpan_TensionerPulley__WaterPump), k.partials[kSpan_TensionerPulley__WaterPump].unit.x, k.partials[kSpan_TensionerPulley__WaterPump].unit.y,
-        force(k, kSpan_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator,
+    out[kOutput_WaterPump_hub_load] = rt::hubLoad(
+        rt::spanForce(mode_TensionerPulley__WaterPump, k.tension_TensionerPulley__WaterPump),
+        k.partials_TensionerPulley__WaterPump.unit.x,
+        k.partials_TensionerPulley__WaterPump.unit.y,
+        rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
+        kDirectionX_WaterPump__Alternator,
+        kDirectionY_WaterPump__Alternator,
         centrifugal);
-    out[18] = rt::hubLoad(
-        force(k, kSpan_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator,
-        force(k, kSpan_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler,
+    out[kOutput_Alternator_hub_load] = rt::hubLoad(
+        rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
+        kDirectionX_WaterPump__Alternator,
+        kDirectionY_WaterPump__Alternator,
+        rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
+        kDirectionX_Alternator__Idler,
+        kDirectionY_Alternator__Idler,
         centrifugal);
-    out[19] = rt::hubLoad(
-        force(k, kSpan_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler,
-        force(k, kSpan_Idler__SteeringPump), kDirectionX_Idler__SteeringPump, kDirectionY_Idler__SteeringPump,
+    out[kOutput_Idler_hub_load] = rt::hubLoad(
+        rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
+        kDirectionX_Alternator__Idler,
+        kDirectionY_Alternator__Idler,
+        rt::spanForce(mode_Idler__SteeringPump, k.tension_Idler__SteeringPump),
+        kDirectionX_Idler__SteeringPump,
+        kDirectionY_Idler__SteeringPump,
         centrifugal);
-    out[20] = rt::hubLoad(
-        force(k, kSpan_Idler__SteeringPump), kDirectionX_Idler__SteeringPump, kDirectionY_Idler__SteeringPump,
-        force(k, kSpan_SteeringPump__AC), kDirectionX_SteeringPump__AC, kDirectionY_SteeringPump__AC,
+    out[kOutput_SteeringPump_hub_load] = rt::hubLoad(
+        rt::spanForce(mode_Idler__SteeringPump, k.tension_Idler__SteeringPump),
+        kDirectionX_Idler__SteeringPump,
+        kDirectionY_Idler__SteeringPump,
+        rt::spanForce(mode_SteeringPump__AC, k.tension_SteeringPump__AC),
+        kDirectionX_SteeringPump__AC,
+        kDirectionY_SteeringPump__AC,
         centrifugal);
-    out[21] = rt::hubLoad(
-        force(k, kSpan_SteeringPump__AC), kDirectionX_SteeringPump__AC, kDirectionY_SteeringPump__AC,
-        force(k, kSpan_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank,
+    out[kOutput_AC_hub_load] = rt::hubLoad(
+        rt::spanForce(mode_SteeringPump__AC, k.tension_SteeringPump__AC),
+        kDirectionX_SteeringPump__AC,
+        kDirectionY_SteeringPump__AC,
+        rt::spanForce(mode_AC__Crank, k.tension_AC__Crank),
+        kDirectionX_AC__Crank,
+        kDirectionY_AC__Crank,
         centrifugal);
-    out[22] = arm_Tensioner.angle;
-    out[23] = rt::armDisplacement(kArmLength_Tensioner, kIntoBelt_Tensioner, arm_Tensioner.angle, kNominalAngle_Tensioner);
-    out[24] = arm_Tensioner.belt;
-    out[25] = arm_Tensioner.strutForce + arm_Tensioner.hydraulicForce;
+    out[kOutput_Tensioner_angle] = k.angle_Tensioner;
+    out[kOutput_Tensioner_displacement] = rt::armDisplacement(
+        kArmLength_Tensioner, kIntoBelt_Tensioner, k.angle_Tensioner, kNominalAngle_Tensioner);
+    out[kOutput_Tensioner_belt_torque] = k.belt_Tensioner;
+    out[kOutput_Tensioner_strut_force] = k.strutForce_Tensioner + k.hydraulicForce_Tensioner;
   }
 
-  // Energy of the deviation motion: kinetic energy plus the energy stored in
-  // spans, springs, stops and struts.
+  // Energy of the deviation motion, and the power taken and not stored.
   double energy(double t, const State& y) const {
     const Kinematics k = kinematics(t, y);
-    const rt::ArmState& arm_Tensioner = k.arms[kArm_Tensioner];
-    double e = 0;
-    e += 0.5 * kInertia_TensionerPulley * y[7] * y[7];
-    e += 0.5 * kInertia_WaterPump * y[8] * y[8];
-    e += 0.5 * kInertia_Alternator * y[9] * y[9];
-    e += 0.5 * kInertia_Idler * y[10] * y[10];
-    e += 0.5 * kInertia_SteeringPump * y[11] * y[11];
-    e += 0.5 * kInertia_AC * y[12] * y[12];
-    e += rt::spanStrainEnergy(kParameters_Crank__TensionerPulley, k.stretch[kSpan_Crank__TensionerPulley]);
-    e += rt::spanStrainEnergy(kParameters_TensionerPulley__WaterPump, k.stretch[kSpan_TensionerPulley__WaterPump]);
-    e += rt::spanStrainEnergy(kParameters_WaterPump__Alternator, k.stretch[kSpan_WaterPump__Alternator]);
-    e += rt::spanStrainEnergy(kParameters_Alternator__Idler, k.stretch[kSpan_Alternator__Idler]);
-    e += rt::spanStrainEnergy(kParameters_Idler__SteeringPump, k.stretch[kSpan_Idler__SteeringPump]);
-    e += rt::spanStrainEnergy(kParameters_SteeringPump__AC, k.stretch[kSpan_SteeringPump__AC]);
-    e += rt::spanStrainEnergy(kParameters_AC__Crank, k.stretch[kSpan_AC__Crank]);
-    e += 0.5 * kInertia_Tensioner * arm_Tensioner.rate * arm_Tensioner.rate;
-    e += rt::stopEnergy(kStops_Tensioner, stopModes_[kArm_Tensioner], arm_Tensioner.angle);
-    e += rt::strutSpringEnergy(kStrut_Tensioner, arm_Tensioner.strut.length) +
-         rt::hydraulicEnergy(kStrut_Tensioner, valveModes_[kArm_Tensioner], arm_Tensioner.hydraulicForce);
+    double e = 0.0;
+    e += 0.5 * kInertia_TensionerPulley * y[kRate_TensionerPulley] * y[kRate_TensionerPulley];
+    e += 0.5 * kInertia_WaterPump * y[kRate_WaterPump] * y[kRate_WaterPump];
+    e += 0.5 * kInertia_Alternator * y[kRate_Alternator] * y[kRate_Alternator];
+    e += 0.5 * kInertia_Idler * y[kRate_Idler] * y[kRate_Idler];
+    e += 0.5 * kInertia_SteeringPump * y[kRate_SteeringPump] * y[kRate_SteeringPump];
+    e += 0.5 * kInertia_AC * y[kRate_AC] * y[kRate_AC];
+    e += rt::spanStrainEnergy(kParameters_Crank__TensionerPulley, k.stretch_Crank__TensionerPulley);
+    e += rt::spanStrainEnergy(
+        kParameters_TensionerPulley__WaterPump, k.stretch_TensionerPulley__WaterPump);
+    e += rt::spanStrainEnergy(kParameters_WaterPump__Alternator, k.stretch_WaterPump__Alternator);
+    e += rt::spanStrainEnergy(kParameters_Alternator__Idler, k.stretch_Alternator__Idler);
+    e += rt::spanStrainEnergy(kParameters_Idler__SteeringPump, k.stretch_Idler__SteeringPump);
+    e += rt::spanStrainEnergy(kParameters_SteeringPump__AC, k.stretch_SteeringPump__AC);
+    e += rt::spanStrainEnergy(kParameters_AC__Crank, k.stretch_AC__Crank);
+    e += 0.5 * kInertia_Tensioner * k.rate_Tensioner * k.rate_Tensioner;
+    e += rt::stopEnergy(kStops_Tensioner, stopMode_Tensioner, k.angle_Tensioner);
+    e += rt::strutSpringEnergy(kStrut_Tensioner, k.strut_Tensioner.length) +
+        rt::hydraulicEnergy(kStrut_Tensioner, valveMode_Tensioner, k.hydraulicForce_Tensioner);
     return e;
   }
-
-  // Power taken and not stored: span damping (span.hpp, spanDissipation),
-  // stops, friction and dampers.
   double dissipatedPower(double t, const State& y) const {
     const Kinematics k = kinematics(t, y);
-    const rt::ArmState& arm_Tensioner = k.arms[kArm_Tensioner];
-    double p = 0;
-    p += rt::spanDissipation(kParameters_Crank__TensionerPulley, modes_[kSpan_Crank__TensionerPulley], k.stretch[kSpan_Crank__TensionerPulley], k.stretchRate[kSpan_Crank__TensionerPulley]);
-    p += rt::spanDissipation(kParameters_TensionerPulley__WaterPump, modes_[kSpan_TensionerPulley__WaterPump], k.stretch[kSpan_TensionerPulley__WaterPump], k.stretchRate[kSpan_TensionerPulley__WaterPump]);
-    p += rt::spanDissipation(kParameters_WaterPump__Alternator, modes_[kSpan_WaterPump__Alternator], k.stretch[kSpan_WaterPump__Alternator], k.stretchRate[kSpan_WaterPump__Alternator]);
-    p += rt::spanDissipation(kParameters_Alternator__Idler, modes_[kSpan_Alternator__Idler], k.stretch[kSpan_Alternator__Idler], k.stretchRate[kSpan_Alternator__Idler]);
-    p += rt::spanDissipation(kParameters_Idler__SteeringPump, modes_[kSpan_Idler__SteeringPump], k.stretch[kSpan_Idler__SteeringPump], k.stretchRate[kSpan_Idler__SteeringPump]);
-    p += rt::spanDissipation(kParameters_SteeringPump__AC, modes_[kSpan_SteeringPump__AC], k.stretch[kSpan_SteeringPump__AC], k.stretchRate[kSpan_SteeringPump__AC]);
-    p += rt::spanDissipation(kParameters_AC__Crank, modes_[kSpan_AC__Crank], k.stretch[kSpan_AC__Crank], k.stretchRate[kSpan_AC__Crank]);
-    p += rt::stopDissipation(kStops_Tensioner, stopModes_[kArm_Tensioner], arm_Tensioner.angle, arm_Tensioner.rate);
-    p += rt::hydraulicDissipation(kStrut_Tensioner, valveModes_[kArm_Tensioner], arm_Tensioner.hydraulicForce);
+    double p = 0.0;
+    p += rt::spanDissipation(
+        kParameters_Crank__TensionerPulley,
+        mode_Crank__TensionerPulley,
+        k.stretch_Crank__TensionerPulley,
+        k.stretchRate_Crank__TensionerPulley);
+    p += rt::spanDissipation(
+        kParameters_TensionerPulley__WaterPump,
+        mode_TensionerPulley__WaterPump,
+        k.stretch_TensionerPulley__WaterPump,
+        k.stretchRate_TensionerPulley__WaterPump);
+    p += rt::spanDissipation(
+        kParameters_WaterPump__Alternator,
+        mode_WaterPump__Alternator,
+        k.stretch_WaterPump__Alternator,
+        k.stretchRate_WaterPump__Alternator);
+    p += rt::spanDissipation(
+        kParameters_Alternator__Idler,
+        mode_Alternator__Idler,
+        k.stretch_Alternator__Idler,
+        k.stretchRate_Alternator__Idler);
+    p += rt::spanDissipation(
+        kParameters_Idler__SteeringPump,
+        mode_Idler__SteeringPump,
+        k.stretch_Idler__SteeringPump,
+        k.stretchRate_Idler__SteeringPump);
+    p += rt::spanDissipation(
+        kParameters_SteeringPump__AC,
+        mode_SteeringPump__AC,
+        k.stretch_SteeringPump__AC,
+        k.stretchRate_SteeringPump__AC);
+    p += rt::spanDissipation(
+        kParameters_AC__Crank, mode_AC__Crank, k.stretch_AC__Crank, k.stretchRate_AC__Crank);
+    p += rt::stopDissipation(
+        kStops_Tensioner, stopMode_Tensioner, k.angle_Tensioner, k.rate_Tensioner);
+    p +=
+        rt::hydraulicDissipation(kStrut_Tensioner, valveMode_Tensioner, k.hydraulicForce_Tensioner);
     return p;
   }
 
   // Why the state is not a position the drive can take (tensioner.hpp).
-  std::string infeasibility(double t, const State& y) const {
+  std::string infeasibility([[maybe_unused]] double t,
+                            [[maybe_unused]] const State& y) const {
     const Kinematics k = kinematics(t, y);
-    const rt::ArmState& arm_Tensioner = k.arms[kArm_Tensioner];
-    {
-      const std::array<rt::PulleyDisc, 6> others = {{
-          {"Crank", kCenter_Crank, kRadius_Crank},
-          {"WaterPump", kCenter_WaterPump, kRadius_WaterPump},
-          {"Alternator", kCenter_Alternator, kRadius_Alternator},
-          {"Idler", kCenter_Idler, kRadius_Idler},
-          {"SteeringPump", kCenter_SteeringPump, kRadius_SteeringPump},
-          {"AC", kCenter_AC, kRadius_AC},
-      }};
-      const std::string why = rt::armInfeasibility(
-          "Tensioner", &kStops_Tensioner, arm_Tensioner.angle,
-          {"TensionerPulley", arm_Tensioner.position.center, kRadius_TensionerPulley}, others);
-      if (!why.empty()) return why;
-    }
+    if (const std::string why =
+            rt::armInfeasibility(
+                "Tensioner",
+                kStops_Tensioner,
+                k.angle_Tensioner,
+                rt::PulleyDisc{
+                    "TensionerPulley", k.position_Tensioner.center, kRadius_TensionerPulley},
+                std::array<rt::PulleyDisc, 6>{
+                    rt::PulleyDisc{"Crank", kCenter_Crank, kRadius_Crank},
+                    rt::PulleyDisc{"WaterPump", kCenter_WaterPump, kRadius_WaterPump},
+                    rt::PulleyDisc{"Alternator", kCenter_Alternator, kRadius_Alternator},
+                    rt::PulleyDisc{"Idler", kCenter_Idler, kRadius_Idler},
+                    rt::PulleyDisc{"SteeringPump", kCenter_SteeringPump, kRadius_SteeringPump},
+                    rt::PulleyDisc{"AC", kCenter_AC, kRadius_AC}});
+            !why.empty())
+      return why;
     return {};
   }
 
  private:
-  static constexpr std::array<const char*, kSpanCount> kSpanNames = {
-      "Crank->TensionerPulley",
-      "TensionerPulley->WaterPump",
-      "WaterPump->Alternator",
-      "Alternator->Idler",
-      "Idler->SteeringPump",
-      "SteeringPump->AC",
-      "AC->Crank",
-  };
-
   struct Kinematics {
-    rt::CrankMotion crank;
-    std::array<double, kPulleyCount> u, du;  // belt displacement at each pulley, m, m/s
-    std::array<double, kSpanCount> stretch, stretchRate;  // eq. (3) and its rate
-    std::array<double, kSpanCount> tension;  // eq. (6) without the max
-    std::array<rt::SpanStretchPartials, kSpanCount> partials;  // where an end moves
-    std::array<rt::ArmState, kArmCount> arms;
+    rt::CrankMotion crank;  // rad, rad/s
+    double u_Crank;  // m
+    double du_Crank;  // m/s
+    double u_TensionerPulley;  // m
+    double du_TensionerPulley;  // m/s
+    double u_WaterPump;  // m
+    double du_WaterPump;  // m/s
+    double u_Alternator;  // m
+    double du_Alternator;  // m/s
+    double u_Idler;  // m
+    double du_Idler;  // m/s
+    double u_SteeringPump;  // m
+    double du_SteeringPump;  // m/s
+    double u_AC;  // m
+    double du_AC;  // m/s
+    double angle_Tensioner;  // rad
+    double rate_Tensioner;  // rad/s
+    rt::Direction direction_Tensioner;
+    rt::ArmPosition position_Tensioner;
+    rt::SpanStretchPartials partials_Crank__TensionerPulley;
+    double stretch_Crank__TensionerPulley;  // m
+    double stretchRate_Crank__TensionerPulley;  // m/s
+    double tension_Crank__TensionerPulley;  // N
+    rt::SpanStretchPartials partials_TensionerPulley__WaterPump;
+    double stretch_TensionerPulley__WaterPump;  // m
+    double stretchRate_TensionerPulley__WaterPump;  // m/s
+    double tension_TensionerPulley__WaterPump;  // N
+    double stretch_WaterPump__Alternator;  // m
+    double stretchRate_WaterPump__Alternator;  // m/s
+    double tension_WaterPump__Alternator;  // N
+    double stretch_Alternator__Idler;  // m
+    double stretchRate_Alternator__Idler;  // m/s
+    double tension_Alternator__Idler;  // N
+    double stretch_Idler__SteeringPump;  // m
+    double stretchRate_Idler__SteeringPump;  // m/s
+    double tension_Idler__SteeringPump;  // N
+    double stretch_SteeringPump__AC;  // m
+    double stretchRate_SteeringPump__AC;  // m/s
+    double tension_SteeringPump__AC;  // N
+    double stretch_AC__Crank;  // m
+    double stretchRate_AC__Crank;  // m/s
+    double tension_AC__Crank;  // N
+    double belt_Tensioner;  // N*m
+    double stop_Tensioner;  // N*m
+    rt::StrutGeometry strut_Tensioner;
+    double strutForce_Tensioner;  // N
+    double hydraulicForce_Tensioner;  // N
+    double spring_Tensioner;  // N*m
+    double other_Tensioner;  // N*m
   };
 
-  rt::CrankMotion crankMotion(double t) const {
-    if (static_) return {rt::orderExcitation(harmonics_, crankSpeed_, 0.0).angle, 0.0};
-    return rt::orderExcitation(harmonics_, crankSpeed_, t);
-  }
-
-  Kinematics kinematics(double t, const State& y) const {
+  Kinematics kinematics([[maybe_unused]] double t, const State& y) const {
     Kinematics k;
-    k.crank = crankMotion(t);
-    // u = r * rotation deviation
-    rt::ArmState& arm_Tensioner = k.arms[kArm_Tensioner];
-    k.u[kPulley_Crank] = kRadius_Crank * k.crank.angle;
-    k.du[kPulley_Crank] = kRadius_Crank * k.crank.rate;
-    k.u[kPulley_TensionerPulley] = kRadius_TensionerPulley * y[0];
-    k.du[kPulley_TensionerPulley] = kRadius_TensionerPulley * y[7];
-    k.u[kPulley_WaterPump] = kRadius_WaterPump * y[1];
-    k.du[kPulley_WaterPump] = kRadius_WaterPump * y[8];
-    k.u[kPulley_Alternator] = kRadius_Alternator * y[2];
-    k.du[kPulley_Alternator] = kRadius_Alternator * y[9];
-    k.u[kPulley_Idler] = kRadius_Idler * y[3];
-    k.du[kPulley_Idler] = kRadius_Idler * y[10];
-    k.u[kPulley_SteeringPump] = kRadius_SteeringPump * y[4];
-    k.du[kPulley_SteeringPump] = kRadius_SteeringPump * y[11];
-    k.u[kPulley_AC] = kRadius_AC * y[5];
-    k.du[kPulley_AC] = kRadius_AC * y[12];
+    // the crank's deviation from uniform rotation
+    k.crank = static_
+        ? rt::CrankMotion{rt::orderExcitation(harmonics_, crankSpeed_, 0.0).angle}
+        : rt::orderExcitation(harmonics_, crankSpeed_, t);
+    // belt displacement at Crank: u = r * rotation deviation
+    k.u_Crank = kRadius_Crank * k.crank.angle;
+    k.du_Crank = kRadius_Crank * k.crank.rate;
+    // belt displacement at TensionerPulley: u = r * rotation deviation
+    k.u_TensionerPulley = kRadius_TensionerPulley * y[kAngle_TensionerPulley];
+    k.du_TensionerPulley = kRadius_TensionerPulley * y[kRate_TensionerPulley];
+    // belt displacement at WaterPump: u = r * rotation deviation
+    k.u_WaterPump = kRadius_WaterPump * y[kAngle_WaterPump];
+    k.du_WaterPump = kRadius_WaterPump * y[kRate_WaterPump];
+    // belt displacement at Alternator: u = r * rotation deviation
+    k.u_Alternator = kRadius_Alternator * y[kAngle_Alternator];
+    k.du_Alternator = kRadius_Alternator * y[kRate_Alternator];
+    // belt displacement at Idler: u = r * rotation deviation
+    k.u_Idler = kRadius_Idler * y[kAngle_Idler];
+    k.du_Idler = kRadius_Idler * y[kRate_Idler];
+    // belt displacement at SteeringPump: u = r * rotation deviation
+    k.u_SteeringPump = kRadius_SteeringPump * y[kAngle_SteeringPump];
+    k.du_SteeringPump = kRadius_SteeringPump * y[kRate_SteeringPump];
+    // belt displacement at AC: u = r * rotation deviation
+    k.u_AC = kRadius_AC * y[kAngle_AC];
+    k.du_AC = kRadius_AC * y[kRate_AC];
     // Tensioner: the arm places TensionerPulley
-    arm_Tensioner.angle = kNominalAngle_Tensioner + y[6];
-    arm_Tensioner.rate = y[13];
-    arm_Tensioner.direction = rt::rotated(kNominalDirection_Tensioner, y[6]);
-    arm_Tensioner.position = rt::armPosition(kPivot_Tensioner, kArmLength_Tensioner, arm_Tensioner.direction);
-    // Spans, eqs (3) and (6). Between fixed centres eq. (3) reduces to
-    // stretch = u_arrive - u_leave; where an end moves with an arm, the geometry
-    // and its derivatives are evaluated (geometry.hpp).
-    k.partials[kSpan_Crank__TensionerPulley] = rt::spanStretchPartials(
-        kCenter_Crank, arm_Tensioner.position.center, kSignedRadius_Crank, kSignedRadius_TensionerPulley,
-        kReference_Crank__TensionerPulley, k.u[kPulley_Crank], k.u[kPulley_TensionerPulley]);
-    k.stretch[kSpan_Crank__TensionerPulley] = k.partials[kSpan_Crank__TensionerPulley].stretch;
-    k.stretchRate[kSpan_Crank__TensionerPulley] = k.partials[kSpan_Crank__TensionerPulley].byLeaving * k.du[kPulley_Crank] + k.partials[kSpan_Crank__TensionerPulley].byArriving * k.du[kPulley_TensionerPulley] +
-        k.partials[kSpan_Crank__TensionerPulley].byArrivingCenter.x * (arm_Tensioner.position.perAngle.x * arm_Tensioner.rate) +
-        k.partials[kSpan_Crank__TensionerPulley].byArrivingCenter.y * (arm_Tensioner.position.perAngle.y * arm_Tensioner.rate);
-    k.tension[kSpan_Crank__TensionerPulley] =
-        rt::spanTension(kParameters_Crank__TensionerPulley, k.stretch[kSpan_Crank__TensionerPulley], k.stretchRate[kSpan_Crank__TensionerPulley]);
-    k.partials[kSpan_TensionerPulley__WaterPump] = rt::spanStretchPartials(
-        arm_Tensioner.position.center, kCenter_WaterPump, kSignedRadius_TensionerPulley, kSignedRadius_WaterPump,
-        kReference_TensionerPulley__WaterPump, k.u[kPulley_TensionerPulley], k.u[kPulley_WaterPump]);
-    k.stretch[kSpan_TensionerPulley__WaterPump] = k.partials[kSpan_TensionerPulley__WaterPump].stretch;
-    k.stretchRate[kSpan_TensionerPulley__WaterPump] = k.partials[kSpan_TensionerPulley__WaterPump].byLeaving * k.du[kPulley_TensionerPulley] + k.partials[kSpan_TensionerPulley__WaterPump].byArriving * k.du[kPulley_WaterPump] +
-        k.partials[kSpan_TensionerPulley__WaterPump].byLeavingCenter.x * (arm_Tensioner.position.perAngle.x * arm_Tensioner.rate) +
-        k.partials[kSpan_TensionerPulley__WaterPump].byLeavingCenter.y * (arm_Tensioner.position.perAngle.y * arm_Tensioner.rate);
-    k.tension[kSpan_TensionerPulley__WaterPump] =
-        rt::spanTension(kParameters_TensionerPulley__WaterPump, k.stretch[kSpan_TensionerPulley__WaterPump], k.stretchRate[kSpan_TensionerPulley__WaterPump]);
-    k.stretch[kSpan_WaterPump__Alternator] = k.u[kPulley_Alternator] - k.u[kPulley_WaterPump];
-    k.stretchRate[kSpan_WaterPump__Alternator] = k.du[kPulley_Alternator] - k.du[kPulley_WaterPump];
-    k.tension[kSpan_WaterPump__Alternator] =
-        rt::spanTension(kParameters_WaterPump__Alternator, k.stretch[kSpan_WaterPump__Alternator], k.stretchRate[kSpan_WaterPump__Alternator]);
-    k.stretch[kSpan_Alternator__Idler] = k.u[kPulley_Idler] - k.u[kPulley_Alternator];
-    k.stretchRate[kSpan_Alternator__Idler] = k.du[kPulley_Idler] - k.du[kPulley_Alternator];
-    k.tension[kSpan_Alternator__Idler] =
-        rt::spanTension(kParameters_Alternator__Idler, k.stretch[kSpan_Alternator__Idler], k.stretchRate[kSpan_Alternator__Idler]);
-    k.stretch[kSpan_Idler__SteeringPump] = k.u[kPulley_SteeringPump] - k.u[kPulley_Idler];
-    k.stretchRate[kSpan_Idler__SteeringPump] = k.du[kPulley_SteeringPump] - k.du[kPulley_Idler];
-    k.tension[kSpan_Idler__SteeringPump] =
-        rt::spanTension(kParameters_Idler__SteeringPump, k.stretch[kSpan_Idler__SteeringPump], k.stretchRate[kSpan_Idler__SteeringPump]);
-    k.stretch[kSpan_SteeringPump__AC] = k.u[kPulley_AC] - k.u[kPulley_SteeringPump];
-    k.stretchRate[kSpan_SteeringPump__AC] = k.du[kPulley_AC] - k.du[kPulley_SteeringPump];
-    k.tension[kSpan_SteeringPump__AC] =
-        rt::spanTension(kParameters_SteeringPump__AC, k.stretch[kSpan_SteeringPump__AC], k.stretchRate[kSpan_SteeringPump__AC]);
-    k.stretch[kSpan_AC__Crank] = k.u[kPulley_Crank] - k.u[kPulley_AC];
-    k.stretchRate[kSpan_AC__Crank] = k.du[kPulley_Crank] - k.du[kPulley_AC];
-    k.tension[kSpan_AC__Crank] =
-        rt::spanTension(kParameters_AC__Crank, k.stretch[kSpan_AC__Crank], k.stretchRate[kSpan_AC__Crank]);
-    // Tensioner: torques on the arm (reference-hydraulic.belt:23)
-    arm_Tensioner.belt = rt::armBeltTorque(arm_Tensioner.position.perAngle,
-                                  force(k, kSpan_TensionerPulley__WaterPump), k.partials[kSpan_TensionerPulley__WaterPump].byLeavingCenter,
-                                  force(k, kSpan_Crank__TensionerPulley), k.partials[kSpan_Crank__TensionerPulley].byArrivingCenter);
-    arm_Tensioner.stop = static_ ? 0.0 : rt::stopTorque(kStops_Tensioner, stopModes_[kArm_Tensioner], arm_Tensioner.angle, arm_Tensioner.rate);
-    arm_Tensioner.strut = rt::strutGeometry(kPivot_Tensioner, kStrutAttachment_Tensioner, arm_Tensioner.direction, kStrutAnchor_Tensioner);
-    arm_Tensioner.strutForce = rt::strutSpringForce(kStrut_Tensioner, arm_Tensioner.strut.length);
-    arm_Tensioner.hydraulicForce = y[14];
-    arm_Tensioner.spring = rt::strutTorque(arm_Tensioner.strutForce, arm_Tensioner.hydraulicForce, arm_Tensioner.strut.lengthPerAngle);
-    arm_Tensioner.other = rt::armOtherTorque(arm_Tensioner.belt, arm_Tensioner.spring, arm_Tensioner.stop);
+    k.angle_Tensioner = kNominalAngle_Tensioner + y[kArmAngle_Tensioner];
+    k.rate_Tensioner = y[kArmRate_Tensioner];
+    k.direction_Tensioner = rt::rotated(kNominalDirection_Tensioner, y[kArmAngle_Tensioner]);
+    k.position_Tensioner =
+        rt::armPosition(kPivot_Tensioner, kArmLength_Tensioner, k.direction_Tensioner);
+    // Crank->TensionerPulley: stretch (eq. 3), its rate and the tension (eq. 6); an end moves with
+    // an arm
+    k.partials_Crank__TensionerPulley = rt::spanStretchPartials(
+        kCenter_Crank,
+        k.position_Tensioner.center,
+        kSignedRadius_Crank,
+        kSignedRadius_TensionerPulley,
+        kReference_Crank__TensionerPulley,
+        k.u_Crank,
+        k.u_TensionerPulley);
+    k.stretch_Crank__TensionerPulley = k.partials_Crank__TensionerPulley.stretch;
+    k.stretchRate_Crank__TensionerPulley = k.partials_Crank__TensionerPulley.byLeaving *
+                    k.du_Crank +
+                k.partials_Crank__TensionerPulley.byArriving * k.du_TensionerPulley +
+            k.partials_Crank__TensionerPulley.byArrivingCenter.x *
+                (k.position_Tensioner.perAngle.x * k.rate_Tensioner) +
+        k.partials_Crank__TensionerPulley.byArrivingCenter.y *
+            (k.position_Tensioner.perAngle.y * k.rate_Tensioner);
+    k.tension_Crank__TensionerPulley = rt::spanTension(
+        kParameters_Crank__TensionerPulley,
+        k.stretch_Crank__TensionerPulley,
+        k.stretchRate_Crank__TensionerPulley);
+    // TensionerPulley->WaterPump: stretch (eq. 3), its rate and the tension (eq. 6); an end moves
+    // with an arm
+    k.partials_TensionerPulley__WaterPump = rt::spanStretchPartials(
+        k.position_Tensioner.center,
+        kCenter_WaterPump,
+        kSignedRadius_TensionerPulley,
+        kSignedRadius_WaterPump,
+        kReference_TensionerPulley__WaterPump,
+        k.u_TensionerPulley,
+        k.u_WaterPump);
+    k.stretch_TensionerPulley__WaterPump = k.partials_TensionerPulley__WaterPump.stretch;
+    k.stretchRate_TensionerPulley__WaterPump = k.partials_TensionerPulley__WaterPump.byLeaving *
+                    k.du_TensionerPulley +
+                k.partials_TensionerPulley__WaterPump.byArriving * k.du_WaterPump +
+            k.partials_TensionerPulley__WaterPump.byLeavingCenter.x *
+                (k.position_Tensioner.perAngle.x * k.rate_Tensioner) +
+        k.partials_TensionerPulley__WaterPump.byLeavingCenter.y *
+            (k.position_Tensioner.perAngle.y * k.rate_Tensioner);
+    k.tension_TensionerPulley__WaterPump = rt::spanTension(
+        kParameters_TensionerPulley__WaterPump,
+        k.stretch_TensionerPulley__WaterPump,
+        k.stretchRate_TensionerPulley__WaterPump);
+    // WaterPump->Alternator: stretch (eq. 3), its rate and the tension (eq. 6)
+    k.stretch_WaterPump__Alternator = k.u_Alternator - k.u_WaterPump;
+    k.stretchRate_WaterPump__Alternator = k.du_Alternator - k.du_WaterPump;
+    k.tension_WaterPump__Alternator = rt::spanTension(
+        kParameters_WaterPump__Alternator,
+        k.stretch_WaterPump__Alternator,
+        k.stretchRate_WaterPump__Alternator);
+    // Alternator->Idler: stretch (eq. 3), its rate and the tension (eq. 6)
+    k.stretch_Alternator__Idler = k.u_Idler - k.u_Alternator;
+    k.stretchRate_Alternator__Idler = k.du_Idler - k.du_Alternator;
+    k.tension_Alternator__Idler = rt::spanTension(
+        kParameters_Alternator__Idler,
+        k.stretch_Alternator__Idler,
+        k.stretchRate_Alternator__Idler);
+    // Idler->SteeringPump: stretch (eq. 3), its rate and the tension (eq. 6)
+    k.stretch_Idler__SteeringPump = k.u_SteeringPump - k.u_Idler;
+    k.stretchRate_Idler__SteeringPump = k.du_SteeringPump - k.du_Idler;
+    k.tension_Idler__SteeringPump = rt::spanTension(
+        kParameters_Idler__SteeringPump,
+        k.stretch_Idler__SteeringPump,
+        k.stretchRate_Idler__SteeringPump);
+    // SteeringPump->AC: stretch (eq. 3), its rate and the tension (eq. 6)
+    k.stretch_SteeringPump__AC = k.u_AC - k.u_SteeringPump;
+    k.stretchRate_SteeringPump__AC = k.du_AC - k.du_SteeringPump;
+    k.tension_SteeringPump__AC = rt::spanTension(
+        kParameters_SteeringPump__AC, k.stretch_SteeringPump__AC, k.stretchRate_SteeringPump__AC);
+    // AC->Crank: stretch (eq. 3), its rate and the tension (eq. 6)
+    k.stretch_AC__Crank = k.u_Crank - k.u_AC;
+    k.stretchRate_AC__Crank = k.du_Crank - k.du_AC;
+    k.tension_AC__Crank =
+        rt::spanTension(kParameters_AC__Crank, k.stretch_AC__Crank, k.stretchRate_AC__Crank);
+    // Tensioner: torques on the arm
+    k.belt_Tensioner = rt::armBeltTorque(
+        k.position_Tensioner.perAngle,
+        rt::spanForce(mode_TensionerPulley__WaterPump, k.tension_TensionerPulley__WaterPump),
+        k.partials_TensionerPulley__WaterPump.byLeavingCenter,
+        rt::spanForce(mode_Crank__TensionerPulley, k.tension_Crank__TensionerPulley),
+        k.partials_Crank__TensionerPulley.byArrivingCenter);
+    k.stop_Tensioner = static_
+        ? 0.0
+        : rt::stopTorque(kStops_Tensioner, stopMode_Tensioner, k.angle_Tensioner, k.rate_Tensioner);
+    k.strut_Tensioner = rt::strutGeometry(
+        kPivot_Tensioner,
+        kStrutAttachment_Tensioner,
+        k.direction_Tensioner,
+        kStrutAnchor_Tensioner);
+    k.strutForce_Tensioner = rt::strutSpringForce(kStrut_Tensioner, k.strut_Tensioner.length);
+    k.hydraulicForce_Tensioner = y[kDamperForce_Tensioner];
+    k.spring_Tensioner = rt::strutTorque(
+        k.strutForce_Tensioner, k.hydraulicForce_Tensioner, k.strut_Tensioner.lengthPerAngle);
+    // all torques on the arm but friction
+    k.other_Tensioner = rt::armOtherTorque(k.belt_Tensioner, k.spring_Tensioner, k.stop_Tensioner);
     return k;
   }
 
-  double force(const Kinematics& k, Span s) const { return rt::spanForce(modes_[s], k.tension[s]); }
-
-  double crankSpeed_ = 0, beltSpeed_ = 0;
-  std::array<double, kPulleyCount> nominalSpeed_{};
-  std::array<rt::SpanMode, kSpanCount> modes_{};
-  std::array<rt::ArmMode, kArmCount> armModes_{};      // mechanical arms
-  std::array<rt::StopMode, kArmCount> stopModes_{};    // arms with end stops
-  std::array<rt::ValveMode, kArmCount> valveModes_{};  // hydraulic struts
+  // the analysis' engine speed
+  double crankSpeed_{};
+  // static equilibrium: mean loads, crank frozen at its t = 0 position, no friction on the arms,
+  // check valves open, no stops
   bool static_ = false;
-  std::string halt_;  // set by a contact or clearance guard: the run ends there
+  std::string halt_;
+  rt::SpanMode mode_Crank__TensionerPulley = rt::SpanMode::Taut;
+  rt::SpanMode mode_TensionerPulley__WaterPump = rt::SpanMode::Taut;
+  rt::SpanMode mode_WaterPump__Alternator = rt::SpanMode::Taut;
+  rt::SpanMode mode_Alternator__Idler = rt::SpanMode::Taut;
+  rt::SpanMode mode_Idler__SteeringPump = rt::SpanMode::Taut;
+  rt::SpanMode mode_SteeringPump__AC = rt::SpanMode::Taut;
+  rt::SpanMode mode_AC__Crank = rt::SpanMode::Taut;
+  rt::StopMode stopMode_Tensioner = rt::StopMode::Free;
+  rt::ValveMode valveMode_Tensioner = rt::ValveMode::Open;
+  // belt speed
+  double beltSpeed_{};
+  // nominal speed of Crank
+  double nominalSpeed_Crank{};
+  // nominal speed of TensionerPulley
+  double nominalSpeed_TensionerPulley{};
+  // nominal speed of WaterPump
+  double nominalSpeed_WaterPump{};
+  // nominal speed of Alternator
+  double nominalSpeed_Alternator{};
+  // nominal speed of Idler
+  double nominalSpeed_Idler{};
+  // nominal speed of SteeringPump
+  double nominalSpeed_SteeringPump{};
+  // nominal speed of AC
+  double nominalSpeed_AC{};
+  // the engine orders at this speed
   std::array<rt::HarmonicCoefficients, 2> harmonics_{};
 };
 
@@ -597,7 +897,7 @@ static_assert(rt::DriveModel<Drive>);
 
 const std::vector<rt::AnalysisSpec>& Drive::analyses() {
   static const std::vector<rt::AnalysisSpec> list = {
-      // Idle (reference-hydraulic.belt:108)
+      // analysis Idle
       {.name = "Idle",
        .speeds = {83.7758040957278},  // rad/s
        .settle = 20.0,
@@ -608,7 +908,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .integrator = rt::IntegratorKind::DormandPrince,
        .relativeTolerance = 1e-07,
        .absoluteTolerance = 1e-09},
-      // Sweep (reference-hydraulic.belt:118)
+      // analysis Sweep
       {.name = "Sweep",
        .speeds = {73.30382858376184, 125.66370614359172, 178.0235837034216},  // rad/s
        .settle = 20.0,

@@ -15,7 +15,7 @@ constexpr rt::ProgramInfo kProgram = {"TensionerRigHydraulic", "rig-hydraulic", 
 
 const std::vector<rt::RigSpec>& rigs() {
   static const std::vector<rt::RigSpec> list = {
-      // Mapping (rig-hydraulic.belt:23)
+      // rig Mapping
       {.name = "Mapping",
        .tensioner = {.name = "Tensioner",
                      .hydraulic = true,

@@ -15,7 +15,7 @@ constexpr rt::ProgramInfo kProgram = {"TensionerRigMechanical", "rig-mechanical"
 
 const std::vector<rt::RigSpec>& rigs() {
   static const std::vector<rt::RigSpec> list = {
-      // Mapping (rig-mechanical.belt:18)
+      // rig Mapping
       {.name = "Mapping",
        .tensioner = {.name = "Tensioner",
                      .hydraulic = false,

@@ -3,13 +3,8 @@
 //
 // Drive ThreePulley: 3 pulleys, 3 spans, belt PK6 (1095.6 mm), the belt circulates clockwise.
 // Angles are deviations from the nominal rotation, positive in each pulley's
-// sense of rotation; all numbers are SI.
-//
-// State layout (4 entries; the state is [q, dq/dt]):
-//   [0]   Compressor       rotation        rad
-//   [1]   Idler            rotation        rad
-//   [2]   Compressor       rotation rate   rad/s
-//   [3]   Idler            rotation rate   rad/s
+// sense of rotation; all numbers are SI. The state's layout is Drive::StateSlot:
+// [q, dq/dt], then the dampers' forces.
 
 #include <beltc/runtime/drive.hpp>
 
@@ -25,32 +20,36 @@ namespace rt = beltc::rt;
 
 constexpr rt::ProgramInfo kProgram = {"ThreePulley", "three-pulley", "192178b67af31808", "0.1.0"};
 
-// Belt PK6 (three-pulley.belt:5)
+// belt PK6
 constexpr double kMassPerLength = 0.1;  // kg/m
-constexpr double kCycleAngle = 12.566370614359172;  // crank rotation per engine cycle, rad
+// crank rotation per engine cycle
+constexpr double kCycleAngle = 12.566370614359172;  // rad
 
-// Spans in route order: F_0 [N], EA [N], DA [N*s], l_0 [m]; unit vectors of
-// belt travel for the hub loads (the reference direction where an end moves).
-// Crank->Idler (three-pulley.belt:40)
+// span Crank->Idler: F_0 [N], EA [N], DA [N*s], l_0 [m]
 constexpr rt::SpanParameters kParameters_Crank__Idler =
     rt::spanParameters(350.0, 120000.0, 15.0, 0.17342145196024628);
+// its unit vector of belt travel
 constexpr double kDirectionX_Crank__Idler = 0.9995761393358399;
 constexpr double kDirectionY_Crank__Idler = 0.029112568942945758;
-// Idler->Compressor (three-pulley.belt:40)
+
+// span Idler->Compressor: F_0 [N], EA [N], DA [N*s], l_0 [m]
 constexpr rt::SpanParameters kParameters_Idler__Compressor =
     rt::spanParameters(350.0, 120000.0, 15.0, 0.12932130528261768);
+// its unit vector of belt travel
 constexpr double kDirectionX_Idler__Compressor = 0.9636566776337976;
 constexpr double kDirectionY_Idler__Compressor = 0.2671437958324903;
-// Compressor->Crank (three-pulley.belt:40)
+
+// span Compressor->Crank: F_0 [N], EA [N], DA [N*s], l_0 [m]
 constexpr rt::SpanParameters kParameters_Compressor__Crank =
     rt::spanParameters(350.0, 120000.0, 15.0, 0.3255288005691662);
+// its unit vector of belt travel
 constexpr double kDirectionX_Compressor__Crank = -0.9674737581638747;
 constexpr double kDirectionY_Compressor__Crank = -0.2529713961385128;
 
-// Pulleys in declaration order.
-// Crank (three-pulley.belt:12): inner side, turns clockwise, driven
+// pulley Crank: inner side, turns clockwise, driven
 constexpr double kRadius_Crank = 0.08;  // m
-// Compressor (three-pulley.belt:17): inner side, turns clockwise
+
+// pulley Compressor: inner side, turns clockwise
 constexpr double kRadius_Compressor = 0.06;  // m
 constexpr double kInertia_Compressor = 0.0012;  // kg*m^2
 constexpr std::array<double, 6> kLoadKeys_Compressor = {
@@ -59,20 +58,20 @@ constexpr std::array<double, 6> kLoadKeys_Compressor = {
 constexpr std::array<double, 6> kLoadValues_Compressor = {
     2.0, 7.5, 3.0, 2.0,
     7.5, 3.0};  // N*m
-constexpr rt::LoadTorque kLoad_Compressor{rt::LoadKind::OverAngle, 0.0, kLoadKeys_Compressor, kLoadValues_Compressor};
-// Idler (three-pulley.belt:32): back side, turns counter-clockwise
+// its load torque
+constexpr rt::LoadTorque kLoad_Compressor =
+    rt::LoadTorque{rt::LoadKind::OverAngle, 0.0, kLoadKeys_Compressor, kLoadValues_Compressor};
+
+// pulley Idler: back side, turns counter-clockwise
 constexpr double kRadius_Idler = 0.035;  // m
 constexpr double kInertia_Idler = 4e-05;  // kg*m^2
-constexpr rt::LoadTorque kLoad_Idler{rt::LoadKind::Constant, 0.05, {}, {}};  // N*m
-
-// Excitation Engine (three-pulley.belt:42)
-// order 2 (three-pulley.belt:43)
+// its load torque
+constexpr rt::LoadTorque kLoad_Idler = rt::LoadTorque{rt::LoadKind::Constant, 0.05, {}, {}};  // N*m
 constexpr std::array<double, 4> kOrder2AmplitudeSpeeds = {
     65.97344572538566, 83.7758040957278, 125.66370614359172, 178.0235837034216};  // rad/s
 constexpr std::array<double, 4> kOrder2AmplitudeValues = {
     0.024434609527920613, 0.016057029118347832, 0.00767944870877505, 0.004014257279586958};  // rad
 constexpr double kOrder2Phase = 0.0;  // rad
-// order 4 (three-pulley.belt:51)
 constexpr std::array<double, 4> kOrder4AmplitudeSpeeds = {
     65.97344572538566, 83.7758040957278, 125.66370614359172, 178.0235837034216};  // rad/s
 constexpr std::array<double, 4> kOrder4AmplitudeValues = {
@@ -87,22 +86,6 @@ class Drive {
   // The integrators the analyses use; only these are compiled in.
   static constexpr rt::IntegratorSet kIntegrators{false, true, false};
 
-  // Pulleys in declaration order, spans in route order, tensioner arms.
-  enum Pulley : int {
-    kPulley_Crank,
-    kPulley_Compressor,
-    kPulley_Idler,
-    kPulleyCount
-  };
-  enum Span : int {
-    kSpan_Crank__Idler,
-    kSpan_Idler__Compressor,
-    kSpan_Compressor__Crank,
-    kSpanCount
-  };
-
-  Drive() {}
-
   std::string_view name() const { return "ThreePulley"; }
   int stateSize() const { return kStateSize; }
   int coordinateCount() const { return kCoordinates; }
@@ -110,6 +93,35 @@ class Drive {
   static const std::vector<rt::AnalysisSpec>& analyses();
   static const std::vector<rt::RigSpec>& rigs();
   const std::vector<rt::OutputColumn>& outputColumns() const;
+
+  // The state: [q, dq/dt] and the dampers' forces.
+  enum StateSlot : int {
+    kAngle_Compressor,  // rad
+    kAngle_Idler,  // rad
+    kRate_Compressor,  // rad/s
+    kRate_Idler,  // rad/s
+  };
+  enum GuardSlot : int {
+    kGuard_Crank__Idler,
+    kGuard_Idler__Compressor,
+    kGuard_Compressor__Crank,
+    kGuardCount
+  };
+  enum OutputSlot : int {  // in the order of outputColumns()
+    kOutput_Crank_angle,
+    kOutput_Crank_speed,
+    kOutput_Compressor_speed,
+    kOutput_Idler_speed,
+    kOutput_Crank__Idler_force,
+    kOutput_Idler__Compressor_force,
+    kOutput_Compressor__Crank_force,
+    kOutput_Crank_hub_load,
+    kOutput_Compressor_hub_load,
+    kOutput_Idler_hub_load,
+  };
+
+  Drive() {}
+
   std::string_view coordinateName(int i) const {
     static constexpr std::array<std::string_view, kCoordinates> names = {
         "pulley `Compressor`",
@@ -120,181 +132,248 @@ class Drive {
 
   void setOperatingPoint(double crankSpeed) {
     crankSpeed_ = crankSpeed;
-    beltSpeed_ = kRadius_Crank * crankSpeed;
-    nominalSpeed_[kPulley_Crank] = beltSpeed_ / kRadius_Crank;
-    nominalSpeed_[kPulley_Compressor] = beltSpeed_ / kRadius_Compressor;
-    nominalSpeed_[kPulley_Idler] = beltSpeed_ / kRadius_Idler;
-    harmonics_[0] = rt::harmonic(
-        2.0,
-        rt::interpolateClamped(kOrder2AmplitudeSpeeds, kOrder2AmplitudeValues, crankSpeed),
-        kOrder2Phase);
-    harmonics_[1] = rt::harmonic(
-        4.0,
-        rt::interpolateClamped(kOrder4AmplitudeSpeeds, kOrder4AmplitudeValues, crankSpeed),
-        kOrder4Phase);
+    beltSpeed_ = kRadius_Crank * crankSpeed_;
+    nominalSpeed_Crank = beltSpeed_ / kRadius_Crank;
+    nominalSpeed_Compressor = beltSpeed_ / kRadius_Compressor;
+    nominalSpeed_Idler = beltSpeed_ / kRadius_Idler;
+    harmonics_ = std::array<rt::HarmonicCoefficients, 2>{
+        rt::harmonic(
+            2.0,
+            rt::interpolateClamped(kOrder2AmplitudeSpeeds, kOrder2AmplitudeValues, crankSpeed_),
+            kOrder2Phase),
+        rt::harmonic(
+            4.0,
+            rt::interpolateClamped(kOrder4AmplitudeSpeeds, kOrder4AmplitudeValues, crankSpeed_),
+            kOrder4Phase)};
   }
   // Static equilibrium: mean loads, crank frozen at its position at t = 0,
   // no friction on the arms, check valves open.
   void setStaticMode(bool on) { static_ = on; }
 
-  // Equations of motion. The belt torque on each pulley is the virtual work of
-  // its two spans; d(stretch)/du is -1 for the leaving span and +1 for the
-  // arriving one (eq. 3).
+  // Equations of motion.
   void rhs(double t, const State& y, State& dy) const {
     const Kinematics k = kinematics(t, y);
-    // Compressor (three-pulley.belt:17): J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
-    dy[0] = y[2];
-    dy[2] = rt::coordinateAcceleration(
+    // Compressor: J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
+    dy[kAngle_Compressor] = y[kRate_Compressor];
+    dy[kRate_Compressor] = rt::coordinateAcceleration(
         kInertia_Compressor,
-        rt::beltTorque(kRadius_Compressor,
-                       force(k, kSpan_Compressor__Crank), -1.0,
-                       force(k, kSpan_Idler__Compressor), 1.0),
-        static_ ? kLoad_Compressor.mean()
-                : kLoad_Compressor.at(t, nominalSpeed_[kPulley_Compressor] * t + y[0]));
-    // Idler (three-pulley.belt:32): J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
-    dy[1] = y[3];
-    dy[3] = rt::coordinateAcceleration(
+        rt::beltTorque(
+            kRadius_Compressor,
+            rt::spanForce(mode_Compressor__Crank, k.tension_Compressor__Crank),
+            -1.0,
+            rt::spanForce(mode_Idler__Compressor, k.tension_Idler__Compressor),
+            1.0),
+        static_
+            ? kLoad_Compressor.mean()
+            : kLoad_Compressor.at(t, nominalSpeed_Compressor * t + y[kAngle_Compressor]));
+    // Idler: J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
+    dy[kAngle_Idler] = y[kRate_Idler];
+    dy[kRate_Idler] = rt::coordinateAcceleration(
         kInertia_Idler,
-        rt::beltTorque(kRadius_Idler,
-                       force(k, kSpan_Idler__Compressor), -1.0,
-                       force(k, kSpan_Crank__Idler), 1.0),
-        static_ ? kLoad_Idler.mean()
-                : kLoad_Idler.at(t, nominalSpeed_[kPulley_Idler] * t + y[1]));
+        rt::beltTorque(
+            kRadius_Idler,
+            rt::spanForce(mode_Idler__Compressor, k.tension_Idler__Compressor),
+            -1.0,
+            rt::spanForce(mode_Crank__Idler, k.tension_Crank__Idler),
+            1.0),
+        static_ ? kLoad_Idler.mean() : kLoad_Idler.at(t, nominalSpeed_Idler * t + y[kAngle_Idler]));
   }
 
-  // Events: each span goes slack when its tension falls through zero and
-  // becomes taut again when it rises through zero (eq. 6).
-  int guardCount() const { return 3; }
+  // Events: each guard is >= 0 while its mode holds.
+  int guardCount() const { return kGuardCount; }
   void guards(double t, const State& y, double* g) const {
     const Kinematics k = kinematics(t, y);
-    for (int s = 0; s < kSpanCount; ++s) g[s] = rt::spanGuard(modes_[s], k.tension[s]);
+    g[kGuard_Crank__Idler] = rt::spanGuard(mode_Crank__Idler, k.tension_Crank__Idler);
+    g[kGuard_Idler__Compressor] =
+        rt::spanGuard(mode_Idler__Compressor, k.tension_Idler__Compressor);
+    g[kGuard_Compressor__Crank] =
+        rt::spanGuard(mode_Compressor__Crank, k.tension_Compressor__Crank);
   }
   std::string guardName(int g) const {
-    if (g < kSpanCount) return rt::spanGuardName(kSpanNames[g], modes_[g]);
+    switch (g) {
+      case kGuard_Crank__Idler:
+        return rt::spanGuardName("Crank->Idler", mode_Crank__Idler);
+      case kGuard_Idler__Compressor:
+        return rt::spanGuardName("Idler->Compressor", mode_Idler__Compressor);
+      case kGuard_Compressor__Crank:
+        return rt::spanGuardName("Compressor->Crank", mode_Compressor__Crank);
+    }
     return "guard " + std::to_string(g);
   }
-  void switchModes(const std::vector<int>& fired, double , State& ) {
+  void switchModes(const std::vector<int>& fired, [[maybe_unused]] double t,
+                   [[maybe_unused]] State& y) {
     for (const int g : fired) {
-      if (g < kSpanCount) {
-        modes_[g] = rt::otherSpanMode(modes_[g]);
-        continue;
+      switch (g) {
+        case kGuard_Crank__Idler:
+          mode_Crank__Idler = rt::otherSpanMode(mode_Crank__Idler);
+          break;
+        case kGuard_Idler__Compressor:
+          mode_Idler__Compressor = rt::otherSpanMode(mode_Idler__Compressor);
+          break;
+        case kGuard_Compressor__Crank:
+          mode_Compressor__Crank = rt::otherSpanMode(mode_Compressor__Crank);
+          break;
       }
     }
   }
-  void resetModes(double t, const State& y) {
-    {
-      const Kinematics k = kinematics(t, y);
-      for (int s = 0; s < kSpanCount; ++s) modes_[s] = rt::spanModeOf(k.tension[s]);
-    }
+  void resetModes([[maybe_unused]] double t, [[maybe_unused]] const State& y) {
+    const Kinematics k = kinematics(t, y);
+    mode_Crank__Idler = rt::spanModeOf(k.tension_Crank__Idler);
+    mode_Idler__Compressor = rt::spanModeOf(k.tension_Idler__Compressor);
+    mode_Compressor__Crank = rt::spanModeOf(k.tension_Compressor__Crank);
   }
 
   // Outputs, in the order of outputColumns() (SI units).
   void outputs(double t, const State& y, double* out) const {
     const Kinematics k = kinematics(t, y);
-    out[0] = crankSpeed_ * t + k.crank.angle;
-    out[1] = nominalSpeed_[kPulley_Crank] + k.crank.rate;
-    out[2] = nominalSpeed_[kPulley_Compressor] + y[2];
-    out[3] = nominalSpeed_[kPulley_Idler] + y[3];
-    out[4] = force(k, kSpan_Crank__Idler);
-    out[5] = force(k, kSpan_Idler__Compressor);
-    out[6] = force(k, kSpan_Compressor__Crank);
+    out[kOutput_Crank_angle] = crankSpeed_ * t + k.crank.angle;
+    out[kOutput_Crank_speed] = nominalSpeed_Crank + k.crank.rate;
+    out[kOutput_Compressor_speed] = nominalSpeed_Compressor + y[kRate_Compressor];
+    out[kOutput_Idler_speed] = nominalSpeed_Idler + y[kRate_Idler];
+    out[kOutput_Crank__Idler_force] = rt::spanForce(mode_Crank__Idler, k.tension_Crank__Idler);
+    out[kOutput_Idler__Compressor_force] =
+        rt::spanForce(mode_Idler__Compressor, k.tension_Idler__Compressor);
+    out[kOutput_Compressor__Crank_force] =
+        rt::spanForce(mode_Compressor__Crank, k.tension_Compressor__Crank);
     const double centrifugal = kMassPerLength * beltSpeed_ * beltSpeed_;
-    out[7] = rt::hubLoad(
-        force(k, kSpan_Compressor__Crank), kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank,
-        force(k, kSpan_Crank__Idler), kDirectionX_Crank__Idler, kDirectionY_Crank__Idler,
+    out[kOutput_Crank_hub_load] = rt::hubLoad(
+        rt::spanForce(mode_Compressor__Crank, k.tension_Compressor__Crank),
+        kDirectionX_Compressor__Crank,
+        kDirectionY_Compressor__Crank,
+        rt::spanForce(mode_Crank__Idler, k.tension_Crank__Idler),
+        kDirectionX_Crank__Idler,
+        kDirectionY_Crank__Idler,
         centrifugal);
-    out[8] = rt::hubLoad(
-        force(k, kSpan_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor,
-        force(k, kSpan_Compressor__Crank), kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank,
+    out[kOutput_Compressor_hub_load] = rt::hubLoad(
+        rt::spanForce(mode_Idler__Compressor, k.tension_Idler__Compressor),
+        kDirectionX_Idler__Compressor,
+        kDirectionY_Idler__Compressor,
+        rt::spanForce(mode_Compressor__Crank, k.tension_Compressor__Crank),
+        kDirectionX_Compressor__Crank,
+        kDirectionY_Compressor__Crank,
         centrifugal);
-    out[9] = rt::hubLoad(
-        force(k, kSpan_Crank__Idler), kDirectionX_Crank__Idler, kDirectionY_Crank__Idler,
-        force(k, kSpan_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor,
+    out[kOutput_Idler_hub_load] = rt::hubLoad(
+        rt::spanForce(mode_Crank__Idler, k.tension_Crank__Idler),
+        kDirectionX_Crank__Idler,
+        kDirectionY_Crank__Idler,
+        rt::spanForce(mode_Idler__Compressor, k.tension_Idler__Compressor),
+        kDirectionX_Idler__Compressor,
+        kDirectionY_Idler__Compressor,
         centrifugal);
   }
 
-  // Energy of the deviation motion: kinetic energy plus the energy stored in
-  // spans, springs, stops and struts.
+  // Energy of the deviation motion, and the power taken and not stored.
   double energy(double t, const State& y) const {
     const Kinematics k = kinematics(t, y);
-    double e = 0;
-    e += 0.5 * kInertia_Compressor * y[2] * y[2];
-    e += 0.5 * kInertia_Idler * y[3] * y[3];
-    e += rt::spanStrainEnergy(kParameters_Crank__Idler, k.stretch[kSpan_Crank__Idler]);
-    e += rt::spanStrainEnergy(kParameters_Idler__Compressor, k.stretch[kSpan_Idler__Compressor]);
-    e += rt::spanStrainEnergy(kParameters_Compressor__Crank, k.stretch[kSpan_Compressor__Crank]);
+    double e = 0.0;
+    e += 0.5 * kInertia_Compressor * y[kRate_Compressor] * y[kRate_Compressor];
+    e += 0.5 * kInertia_Idler * y[kRate_Idler] * y[kRate_Idler];
+    e += rt::spanStrainEnergy(kParameters_Crank__Idler, k.stretch_Crank__Idler);
+    e += rt::spanStrainEnergy(kParameters_Idler__Compressor, k.stretch_Idler__Compressor);
+    e += rt::spanStrainEnergy(kParameters_Compressor__Crank, k.stretch_Compressor__Crank);
     return e;
   }
-
-  // Power taken and not stored: span damping (span.hpp, spanDissipation),
-  // stops, friction and dampers.
   double dissipatedPower(double t, const State& y) const {
     const Kinematics k = kinematics(t, y);
-    double p = 0;
-    p += rt::spanDissipation(kParameters_Crank__Idler, modes_[kSpan_Crank__Idler], k.stretch[kSpan_Crank__Idler], k.stretchRate[kSpan_Crank__Idler]);
-    p += rt::spanDissipation(kParameters_Idler__Compressor, modes_[kSpan_Idler__Compressor], k.stretch[kSpan_Idler__Compressor], k.stretchRate[kSpan_Idler__Compressor]);
-    p += rt::spanDissipation(kParameters_Compressor__Crank, modes_[kSpan_Compressor__Crank], k.stretch[kSpan_Compressor__Crank], k.stretchRate[kSpan_Compressor__Crank]);
+    double p = 0.0;
+    p += rt::spanDissipation(
+        kParameters_Crank__Idler,
+        mode_Crank__Idler,
+        k.stretch_Crank__Idler,
+        k.stretchRate_Crank__Idler);
+    p += rt::spanDissipation(
+        kParameters_Idler__Compressor,
+        mode_Idler__Compressor,
+        k.stretch_Idler__Compressor,
+        k.stretchRate_Idler__Compressor);
+    p += rt::spanDissipation(
+        kParameters_Compressor__Crank,
+        mode_Compressor__Crank,
+        k.stretch_Compressor__Crank,
+        k.stretchRate_Compressor__Crank);
     return p;
   }
 
   // Why the state is not a position the drive can take (tensioner.hpp).
-  std::string infeasibility(double , const State& ) const {
+  std::string infeasibility([[maybe_unused]] double t,
+                            [[maybe_unused]] const State& y) const {
     return {};
   }
 
  private:
-  static constexpr std::array<const char*, kSpanCount> kSpanNames = {
-      "Crank->Idler",
-      "Idler->Compressor",
-      "Compressor->Crank",
-  };
-
   struct Kinematics {
-    rt::CrankMotion crank;
-    std::array<double, kPulleyCount> u, du;  // belt displacement at each pulley, m, m/s
-    std::array<double, kSpanCount> stretch, stretchRate;  // eq. (3) and its rate
-    std::array<double, kSpanCount> tension;  // eq. (6) without the max
+    rt::CrankMotion crank;  // rad, rad/s
+    double u_Crank;  // m
+    double du_Crank;  // m/s
+    double u_Compressor;  // m
+    double du_Compressor;  // m/s
+    double u_Idler;  // m
+    double du_Idler;  // m/s
+    double stretch_Crank__Idler;  // m
+    double stretchRate_Crank__Idler;  // m/s
+    double tension_Crank__Idler;  // N
+    double stretch_Idler__Compressor;  // m
+    double stretchRate_Idler__Compressor;  // m/s
+    double tension_Idler__Compressor;  // N
+    double stretch_Compressor__Crank;  // m
+    double stretchRate_Compressor__Crank;  // m/s
+    double tension_Compressor__Crank;  // N
   };
 
-  rt::CrankMotion crankMotion(double t) const {
-    if (static_) return {rt::orderExcitation(harmonics_, crankSpeed_, 0.0).angle, 0.0};
-    return rt::orderExcitation(harmonics_, crankSpeed_, t);
-  }
-
-  Kinematics kinematics(double t, const State& y) const {
+  Kinematics kinematics([[maybe_unused]] double t, const State& y) const {
     Kinematics k;
-    k.crank = crankMotion(t);
-    // u = r * rotation deviation
-    k.u[kPulley_Crank] = kRadius_Crank * k.crank.angle;
-    k.du[kPulley_Crank] = kRadius_Crank * k.crank.rate;
-    k.u[kPulley_Compressor] = kRadius_Compressor * y[0];
-    k.du[kPulley_Compressor] = kRadius_Compressor * y[2];
-    k.u[kPulley_Idler] = kRadius_Idler * y[1];
-    k.du[kPulley_Idler] = kRadius_Idler * y[3];
-    // Spans, eqs (3) and (6). Between fixed centres eq. (3) reduces to
-    // stretch = u_arrive - u_leave; where an end moves with an arm, the geometry
-    // and its derivatives are evaluated (geometry.hpp).
-    k.stretch[kSpan_Crank__Idler] = k.u[kPulley_Idler] - k.u[kPulley_Crank];
-    k.stretchRate[kSpan_Crank__Idler] = k.du[kPulley_Idler] - k.du[kPulley_Crank];
-    k.tension[kSpan_Crank__Idler] =
-        rt::spanTension(kParameters_Crank__Idler, k.stretch[kSpan_Crank__Idler], k.stretchRate[kSpan_Crank__Idler]);
-    k.stretch[kSpan_Idler__Compressor] = k.u[kPulley_Compressor] - k.u[kPulley_Idler];
-    k.stretchRate[kSpan_Idler__Compressor] = k.du[kPulley_Compressor] - k.du[kPulley_Idler];
-    k.tension[kSpan_Idler__Compressor] =
-        rt::spanTension(kParameters_Idler__Compressor, k.stretch[kSpan_Idler__Compressor], k.stretchRate[kSpan_Idler__Compressor]);
-    k.stretch[kSpan_Compressor__Crank] = k.u[kPulley_Crank] - k.u[kPulley_Compressor];
-    k.stretchRate[kSpan_Compressor__Crank] = k.du[kPulley_Crank] - k.du[kPulley_Compressor];
-    k.tension[kSpan_Compressor__Crank] =
-        rt::spanTension(kParameters_Compressor__Crank, k.stretch[kSpan_Compressor__Crank], k.stretchRate[kSpan_Compressor__Crank]);
+    // the crank's deviation from uniform rotation
+    k.crank = static_
+        ? rt::CrankMotion{rt::orderExcitation(harmonics_, crankSpeed_, 0.0).angle}
+        : rt::orderExcitation(harmonics_, crankSpeed_, t);
+    // belt displacement at Crank: u = r * rotation deviation
+    k.u_Crank = kRadius_Crank * k.crank.angle;
+    k.du_Crank = kRadius_Crank * k.crank.rate;
+    // belt displacement at Compressor: u = r * rotation deviation
+    k.u_Compressor = kRadius_Compressor * y[kAngle_Compressor];
+    k.du_Compressor = kRadius_Compressor * y[kRate_Compressor];
+    // belt displacement at Idler: u = r * rotation deviation
+    k.u_Idler = kRadius_Idler * y[kAngle_Idler];
+    k.du_Idler = kRadius_Idler * y[kRate_Idler];
+    // Crank->Idler: stretch (eq. 3), its rate and the tension (eq. 6)
+    k.stretch_Crank__Idler = k.u_Idler - k.u_Crank;
+    k.stretchRate_Crank__Idler = k.du_Idler - k.du_Crank;
+    k.tension_Crank__Idler = rt::spanTension(
+        kParameters_Crank__Idler, k.stretch_Crank__Idler, k.stretchRate_Crank__Idler);
+    // Idler->Compressor: stretch (eq. 3), its rate and the tension (eq. 6)
+    k.stretch_Idler__Compressor = k.u_Compressor - k.u_Idler;
+    k.stretchRate_Idler__Compressor = k.du_Compressor - k.du_Idler;
+    k.tension_Idler__Compressor = rt::spanTension(
+        kParameters_Idler__Compressor,
+        k.stretch_Idler__Compressor,
+        k.stretchRate_Idler__Compressor);
+    // Compressor->Crank: stretch (eq. 3), its rate and the tension (eq. 6)
+    k.stretch_Compressor__Crank = k.u_Crank - k.u_Compressor;
+    k.stretchRate_Compressor__Crank = k.du_Crank - k.du_Compressor;
+    k.tension_Compressor__Crank = rt::spanTension(
+        kParameters_Compressor__Crank,
+        k.stretch_Compressor__Crank,
+        k.stretchRate_Compressor__Crank);
     return k;
   }
 
-  double force(const Kinematics& k, Span s) const { return rt::spanForce(modes_[s], k.tension[s]); }
-
-  double crankSpeed_ = 0, beltSpeed_ = 0;
-  std::array<double, kPulleyCount> nominalSpeed_{};
-  std::array<rt::SpanMode, kSpanCount> modes_{};
+  // the analysis' engine speed
+  double crankSpeed_{};
+  // static equilibrium: mean loads, crank frozen at its t = 0 position, no friction on the arms,
+  // check valves open, no stops
   bool static_ = false;
+  rt::SpanMode mode_Crank__Idler = rt::SpanMode::Taut;
+  rt::SpanMode mode_Idler__Compressor = rt::SpanMode::Taut;
+  rt::SpanMode mode_Compressor__Crank = rt::SpanMode::Taut;
+  // belt speed
+  double beltSpeed_{};
+  // nominal speed of Crank
+  double nominalSpeed_Crank{};
+  // nominal speed of Compressor
+  double nominalSpeed_Compressor{};
+  // nominal speed of Idler
+  double nominalSpeed_Idler{};
+  // the engine orders at this speed
   std::array<rt::HarmonicCoefficients, 2> harmonics_{};
 };
 
@@ -302,7 +381,7 @@ static_assert(rt::DriveModel<Drive>);
 
 const std::vector<rt::AnalysisSpec>& Drive::analyses() {
   static const std::vector<rt::AnalysisSpec> list = {
-      // Sweep (three-pulley.belt:61)
+      // analysis Sweep
       {.name = "Sweep",
        .speeds = {73.30382858376184, 125.66370614359172, 178.0235837034216},  // rad/s
        .settle = 20.0,

@@ -3,11 +3,8 @@
 //
 // Drive TwoPulley: 2 pulleys, 2 spans, belt PK6 (1144.6 mm), the belt circulates clockwise.
 // Angles are deviations from the nominal rotation, positive in each pulley's
-// sense of rotation; all numbers are SI.
-//
-// State layout (2 entries; the state is [q, dq/dt]):
-//   [0]   Alternator       rotation        rad
-//   [1]   Alternator       rotation rate   rad/s
+// sense of rotation; all numbers are SI. The state's layout is Drive::StateSlot:
+// [q, dq/dt], then the dampers' forces.
 
 #include <beltc/runtime/drive.hpp>
 
@@ -23,33 +20,33 @@ namespace rt = beltc::rt;
 
 constexpr rt::ProgramInfo kProgram = {"TwoPulley", "two-pulley", "b8ea190b1f815625", "0.1.0"};
 
-// Belt PK6 (two-pulley.belt:3)
+// belt PK6
 constexpr double kMassPerLength = 0.1;  // kg/m
-constexpr double kCycleAngle = 12.566370614359172;  // crank rotation per engine cycle, rad
+// crank rotation per engine cycle
+constexpr double kCycleAngle = 12.566370614359172;  // rad
 
-// Spans in route order: F_0 [N], EA [N], DA [N*s], l_0 [m]; unit vectors of
-// belt travel for the hub loads (the reference direction where an end moves).
-// Crank->Alternator (two-pulley.belt:22)
+// span Crank->Alternator: F_0 [N], EA [N], DA [N*s], l_0 [m]
 constexpr rt::SpanParameters kParameters_Crank__Alternator =
     rt::spanParameters(300.0, 120000.0, 15.0, 0.39653972058294495);
+// its unit vector of belt travel
 constexpr double kDirectionX_Crank__Alternator = 0.13125;
 constexpr double kDirectionY_Crank__Alternator = 0.9913493014573622;
-// Alternator->Crank (two-pulley.belt:22)
+
+// span Alternator->Crank: F_0 [N], EA [N], DA [N*s], l_0 [m]
 constexpr rt::SpanParameters kParameters_Alternator__Crank =
     rt::spanParameters(300.0, 120000.0, 15.0, 0.39653972058294495);
+// its unit vector of belt travel
 constexpr double kDirectionX_Alternator__Crank = 0.13125;
 constexpr double kDirectionY_Alternator__Crank = -0.9913493014573622;
 
-// Pulleys in declaration order.
-// Crank (two-pulley.belt:10): inner side, turns clockwise, driven
+// pulley Crank: inner side, turns clockwise, driven
 constexpr double kRadius_Crank = 0.08;  // m
-// Alternator (two-pulley.belt:15): inner side, turns clockwise
+
+// pulley Alternator: inner side, turns clockwise
 constexpr double kRadius_Alternator = 0.0275;  // m
 constexpr double kInertia_Alternator = 0.0028;  // kg*m^2
-constexpr rt::LoadTorque kLoad_Alternator{rt::LoadKind::Constant, 3.0, {}, {}};  // N*m
-
-// Excitation Engine (two-pulley.belt:24)
-// order 2 (two-pulley.belt:25)
+// its load torque
+constexpr rt::LoadTorque kLoad_Alternator = rt::LoadTorque{rt::LoadKind::Constant, 3.0, {}, {}};
 constexpr double kOrder2Amplitude = 0.016057029118347832;  // rad
 constexpr double kOrder2Phase = 0.0;  // rad
 
@@ -61,20 +58,6 @@ class Drive {
   // The integrators the analyses use; only these are compiled in.
   static constexpr rt::IntegratorSet kIntegrators{true, false, false};
 
-  // Pulleys in declaration order, spans in route order, tensioner arms.
-  enum Pulley : int {
-    kPulley_Crank,
-    kPulley_Alternator,
-    kPulleyCount
-  };
-  enum Span : int {
-    kSpan_Crank__Alternator,
-    kSpan_Alternator__Crank,
-    kSpanCount
-  };
-
-  Drive() {}
-
   std::string_view name() const { return "TwoPulley"; }
   int stateSize() const { return kStateSize; }
   int coordinateCount() const { return kCoordinates; }
@@ -82,6 +65,29 @@ class Drive {
   static const std::vector<rt::AnalysisSpec>& analyses();
   static const std::vector<rt::RigSpec>& rigs();
   const std::vector<rt::OutputColumn>& outputColumns() const;
+
+  // The state: [q, dq/dt] and the dampers' forces.
+  enum StateSlot : int {
+    kAngle_Alternator,  // rad
+    kRate_Alternator,  // rad/s
+  };
+  enum GuardSlot : int {
+    kGuard_Crank__Alternator,
+    kGuard_Alternator__Crank,
+    kGuardCount
+  };
+  enum OutputSlot : int {  // in the order of outputColumns()
+    kOutput_Crank_angle,
+    kOutput_Crank_speed,
+    kOutput_Alternator_speed,
+    kOutput_Crank__Alternator_force,
+    kOutput_Alternator__Crank_force,
+    kOutput_Crank_hub_load,
+    kOutput_Alternator_hub_load,
+  };
+
+  Drive() {}
+
   std::string_view coordinateName(int i) const {
     static constexpr std::array<std::string_view, kCoordinates> names = {
         "pulley `Alternator`",
@@ -91,151 +97,189 @@ class Drive {
 
   void setOperatingPoint(double crankSpeed) {
     crankSpeed_ = crankSpeed;
-    beltSpeed_ = kRadius_Crank * crankSpeed;
-    nominalSpeed_[kPulley_Crank] = beltSpeed_ / kRadius_Crank;
-    nominalSpeed_[kPulley_Alternator] = beltSpeed_ / kRadius_Alternator;
-    harmonics_[0] = rt::harmonic(
-        2.0,
-        kOrder2Amplitude,
-        kOrder2Phase);
+    beltSpeed_ = kRadius_Crank * crankSpeed_;
+    nominalSpeed_Crank = beltSpeed_ / kRadius_Crank;
+    nominalSpeed_Alternator = beltSpeed_ / kRadius_Alternator;
+    harmonics_ =
+        std::array<rt::HarmonicCoefficients, 1>{rt::harmonic(2.0, kOrder2Amplitude, kOrder2Phase)};
   }
   // Static equilibrium: mean loads, crank frozen at its position at t = 0,
   // no friction on the arms, check valves open.
   void setStaticMode(bool on) { static_ = on; }
 
-  // Equations of motion. The belt torque on each pulley is the virtual work of
-  // its two spans; d(stretch)/du is -1 for the leaving span and +1 for the
-  // arriving one (eq. 3).
+  // Equations of motion.
   void rhs(double t, const State& y, State& dy) const {
     const Kinematics k = kinematics(t, y);
-    // Alternator (two-pulley.belt:15): J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
-    dy[0] = y[1];
-    dy[1] = rt::coordinateAcceleration(
+    // Alternator: J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)
+    dy[kAngle_Alternator] = y[kRate_Alternator];
+    dy[kRate_Alternator] = rt::coordinateAcceleration(
         kInertia_Alternator,
-        rt::beltTorque(kRadius_Alternator,
-                       force(k, kSpan_Alternator__Crank), -1.0,
-                       force(k, kSpan_Crank__Alternator), 1.0),
-        static_ ? kLoad_Alternator.mean()
-                : kLoad_Alternator.at(t, nominalSpeed_[kPulley_Alternator] * t + y[0]));
+        rt::beltTorque(
+            kRadius_Alternator,
+            rt::spanForce(mode_Alternator__Crank, k.tension_Alternator__Crank),
+            -1.0,
+            rt::spanForce(mode_Crank__Alternator, k.tension_Crank__Alternator),
+            1.0),
+        static_
+            ? kLoad_Alternator.mean()
+            : kLoad_Alternator.at(t, nominalSpeed_Alternator * t + y[kAngle_Alternator]));
   }
 
-  // Events: each span goes slack when its tension falls through zero and
-  // becomes taut again when it rises through zero (eq. 6).
-  int guardCount() const { return 2; }
+  // Events: each guard is >= 0 while its mode holds.
+  int guardCount() const { return kGuardCount; }
   void guards(double t, const State& y, double* g) const {
     const Kinematics k = kinematics(t, y);
-    for (int s = 0; s < kSpanCount; ++s) g[s] = rt::spanGuard(modes_[s], k.tension[s]);
+    g[kGuard_Crank__Alternator] =
+        rt::spanGuard(mode_Crank__Alternator, k.tension_Crank__Alternator);
+    g[kGuard_Alternator__Crank] =
+        rt::spanGuard(mode_Alternator__Crank, k.tension_Alternator__Crank);
   }
   std::string guardName(int g) const {
-    if (g < kSpanCount) return rt::spanGuardName(kSpanNames[g], modes_[g]);
+    switch (g) {
+      case kGuard_Crank__Alternator:
+        return rt::spanGuardName("Crank->Alternator", mode_Crank__Alternator);
+      case kGuard_Alternator__Crank:
+        return rt::spanGuardName("Alternator->Crank", mode_Alternator__Crank);
+    }
     return "guard " + std::to_string(g);
   }
-  void switchModes(const std::vector<int>& fired, double , State& ) {
+  void switchModes(const std::vector<int>& fired, [[maybe_unused]] double t,
+                   [[maybe_unused]] State& y) {
     for (const int g : fired) {
-      if (g < kSpanCount) {
-        modes_[g] = rt::otherSpanMode(modes_[g]);
-        continue;
+      switch (g) {
+        case kGuard_Crank__Alternator:
+          mode_Crank__Alternator = rt::otherSpanMode(mode_Crank__Alternator);
+          break;
+        case kGuard_Alternator__Crank:
+          mode_Alternator__Crank = rt::otherSpanMode(mode_Alternator__Crank);
+          break;
       }
     }
   }
-  void resetModes(double t, const State& y) {
-    {
-      const Kinematics k = kinematics(t, y);
-      for (int s = 0; s < kSpanCount; ++s) modes_[s] = rt::spanModeOf(k.tension[s]);
-    }
+  void resetModes([[maybe_unused]] double t, [[maybe_unused]] const State& y) {
+    const Kinematics k = kinematics(t, y);
+    mode_Crank__Alternator = rt::spanModeOf(k.tension_Crank__Alternator);
+    mode_Alternator__Crank = rt::spanModeOf(k.tension_Alternator__Crank);
   }
 
   // Outputs, in the order of outputColumns() (SI units).
   void outputs(double t, const State& y, double* out) const {
     const Kinematics k = kinematics(t, y);
-    out[0] = crankSpeed_ * t + k.crank.angle;
-    out[1] = nominalSpeed_[kPulley_Crank] + k.crank.rate;
-    out[2] = nominalSpeed_[kPulley_Alternator] + y[1];
-    out[3] = force(k, kSpan_Crank__Alternator);
-    out[4] = force(k, kSpan_Alternator__Crank);
+    out[kOutput_Crank_angle] = crankSpeed_ * t + k.crank.angle;
+    out[kOutput_Crank_speed] = nominalSpeed_Crank + k.crank.rate;
+    out[kOutput_Alternator_speed] = nominalSpeed_Alternator + y[kRate_Alternator];
+    out[kOutput_Crank__Alternator_force] =
+        rt::spanForce(mode_Crank__Alternator, k.tension_Crank__Alternator);
+    out[kOutput_Alternator__Crank_force] =
+        rt::spanForce(mode_Alternator__Crank, k.tension_Alternator__Crank);
     const double centrifugal = kMassPerLength * beltSpeed_ * beltSpeed_;
-    out[5] = rt::hubLoad(
-        force(k, kSpan_Alternator__Crank), kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank,
-        force(k, kSpan_Crank__Alternator), kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator,
+    out[kOutput_Crank_hub_load] = rt::hubLoad(
+        rt::spanForce(mode_Alternator__Crank, k.tension_Alternator__Crank),
+        kDirectionX_Alternator__Crank,
+        kDirectionY_Alternator__Crank,
+        rt::spanForce(mode_Crank__Alternator, k.tension_Crank__Alternator),
+        kDirectionX_Crank__Alternator,
+        kDirectionY_Crank__Alternator,
         centrifugal);
-    out[6] = rt::hubLoad(
-        force(k, kSpan_Crank__Alternator), kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator,
-        force(k, kSpan_Alternator__Crank), kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank,
+    out[kOutput_Alternator_hub_load] = rt::hubLoad(
+        rt::spanForce(mode_Crank__Alternator, k.tension_Crank__Alternator),
+        kDirectionX_Crank__Alternator,
+        kDirectionY_Crank__Alternator,
+        rt::spanForce(mode_Alternator__Crank, k.tension_Alternator__Crank),
+        kDirectionX_Alternator__Crank,
+        kDirectionY_Alternator__Crank,
         centrifugal);
   }
 
-  // Energy of the deviation motion: kinetic energy plus the energy stored in
-  // spans, springs, stops and struts.
+  // Energy of the deviation motion, and the power taken and not stored.
   double energy(double t, const State& y) const {
     const Kinematics k = kinematics(t, y);
-    double e = 0;
-    e += 0.5 * kInertia_Alternator * y[1] * y[1];
-    e += rt::spanStrainEnergy(kParameters_Crank__Alternator, k.stretch[kSpan_Crank__Alternator]);
-    e += rt::spanStrainEnergy(kParameters_Alternator__Crank, k.stretch[kSpan_Alternator__Crank]);
+    double e = 0.0;
+    e += 0.5 * kInertia_Alternator * y[kRate_Alternator] * y[kRate_Alternator];
+    e += rt::spanStrainEnergy(kParameters_Crank__Alternator, k.stretch_Crank__Alternator);
+    e += rt::spanStrainEnergy(kParameters_Alternator__Crank, k.stretch_Alternator__Crank);
     return e;
   }
-
-  // Power taken and not stored: span damping (span.hpp, spanDissipation),
-  // stops, friction and dampers.
   double dissipatedPower(double t, const State& y) const {
     const Kinematics k = kinematics(t, y);
-    double p = 0;
-    p += rt::spanDissipation(kParameters_Crank__Alternator, modes_[kSpan_Crank__Alternator], k.stretch[kSpan_Crank__Alternator], k.stretchRate[kSpan_Crank__Alternator]);
-    p += rt::spanDissipation(kParameters_Alternator__Crank, modes_[kSpan_Alternator__Crank], k.stretch[kSpan_Alternator__Crank], k.stretchRate[kSpan_Alternator__Crank]);
+    double p = 0.0;
+    p += rt::spanDissipation(
+        kParameters_Crank__Alternator,
+        mode_Crank__Alternator,
+        k.stretch_Crank__Alternator,
+        k.stretchRate_Crank__Alternator);
+    p += rt::spanDissipation(
+        kParameters_Alternator__Crank,
+        mode_Alternator__Crank,
+        k.stretch_Alternator__Crank,
+        k.stretchRate_Alternator__Crank);
     return p;
   }
 
   // Why the state is not a position the drive can take (tensioner.hpp).
-  std::string infeasibility(double , const State& ) const {
+  std::string infeasibility([[maybe_unused]] double t,
+                            [[maybe_unused]] const State& y) const {
     return {};
   }
 
  private:
-  static constexpr std::array<const char*, kSpanCount> kSpanNames = {
-      "Crank->Alternator",
-      "Alternator->Crank",
-  };
-
   struct Kinematics {
-    rt::CrankMotion crank;
-    std::array<double, kPulleyCount> u, du;  // belt displacement at each pulley, m, m/s
-    std::array<double, kSpanCount> stretch, stretchRate;  // eq. (3) and its rate
-    std::array<double, kSpanCount> tension;  // eq. (6) without the max
+    rt::CrankMotion crank;  // rad, rad/s
+    double u_Crank;  // m
+    double du_Crank;  // m/s
+    double u_Alternator;  // m
+    double du_Alternator;  // m/s
+    double stretch_Crank__Alternator;  // m
+    double stretchRate_Crank__Alternator;  // m/s
+    double tension_Crank__Alternator;  // N
+    double stretch_Alternator__Crank;  // m
+    double stretchRate_Alternator__Crank;  // m/s
+    double tension_Alternator__Crank;  // N
   };
 
-  rt::CrankMotion crankMotion(double t) const {
-    if (static_) return {rt::orderExcitation(harmonics_, crankSpeed_, 0.0).angle, 0.0};
-    return rt::orderExcitation(harmonics_, crankSpeed_, t);
-  }
-
-  Kinematics kinematics(double t, const State& y) const {
+  Kinematics kinematics([[maybe_unused]] double t, const State& y) const {
     Kinematics k;
-    k.crank = crankMotion(t);
-    // u = r * rotation deviation
-    k.u[kPulley_Crank] = kRadius_Crank * k.crank.angle;
-    k.du[kPulley_Crank] = kRadius_Crank * k.crank.rate;
-    k.u[kPulley_Alternator] = kRadius_Alternator * y[0];
-    k.du[kPulley_Alternator] = kRadius_Alternator * y[1];
-    // Spans, eqs (3) and (6). Between fixed centres eq. (3) reduces to
-    // stretch = u_arrive - u_leave; where an end moves with an arm, the geometry
-    // and its derivatives are evaluated (geometry.hpp).
-    k.stretch[kSpan_Crank__Alternator] = k.u[kPulley_Alternator] - k.u[kPulley_Crank];
-    k.stretchRate[kSpan_Crank__Alternator] = k.du[kPulley_Alternator] - k.du[kPulley_Crank];
-    k.tension[kSpan_Crank__Alternator] =
-        rt::spanTension(kParameters_Crank__Alternator, k.stretch[kSpan_Crank__Alternator], k.stretchRate[kSpan_Crank__Alternator]);
-    k.stretch[kSpan_Alternator__Crank] = k.u[kPulley_Crank] - k.u[kPulley_Alternator];
-    k.stretchRate[kSpan_Alternator__Crank] = k.du[kPulley_Crank] - k.du[kPulley_Alternator];
-    k.tension[kSpan_Alternator__Crank] =
-        rt::spanTension(kParameters_Alternator__Crank, k.stretch[kSpan_Alternator__Crank], k.stretchRate[kSpan_Alternator__Crank]);
+    // the crank's deviation from uniform rotation
+    k.crank = static_
+        ? rt::CrankMotion{rt::orderExcitation(harmonics_, crankSpeed_, 0.0).angle}
+        : rt::orderExcitation(harmonics_, crankSpeed_, t);
+    // belt displacement at Crank: u = r * rotation deviation
+    k.u_Crank = kRadius_Crank * k.crank.angle;
+    k.du_Crank = kRadius_Crank * k.crank.rate;
+    // belt displacement at Alternator: u = r * rotation deviation
+    k.u_Alternator = kRadius_Alternator * y[kAngle_Alternator];
+    k.du_Alternator = kRadius_Alternator * y[kRate_Alternator];
+    // Crank->Alternator: stretch (eq. 3), its rate and the tension (eq. 6)
+    k.stretch_Crank__Alternator = k.u_Alternator - k.u_Crank;
+    k.stretchRate_Crank__Alternator = k.du_Alternator - k.du_Crank;
+    k.tension_Crank__Alternator = rt::spanTension(
+        kParameters_Crank__Alternator,
+        k.stretch_Crank__Alternator,
+        k.stretchRate_Crank__Alternator);
+    // Alternator->Crank: stretch (eq. 3), its rate and the tension (eq. 6)
+    k.stretch_Alternator__Crank = k.u_Crank - k.u_Alternator;
+    k.stretchRate_Alternator__Crank = k.du_Crank - k.du_Alternator;
+    k.tension_Alternator__Crank = rt::spanTension(
+        kParameters_Alternator__Crank,
+        k.stretch_Alternator__Crank,
+        k.stretchRate_Alternator__Crank);
     return k;
   }
 
-  double force(const Kinematics& k, Span s) const { return rt::spanForce(modes_[s], k.tension[s]); }
-
-  double crankSpeed_ = 0, beltSpeed_ = 0;
-  std::array<double, kPulleyCount> nominalSpeed_{};
-  std::array<rt::SpanMode, kSpanCount> modes_{};
+  // the analysis' engine speed
+  double crankSpeed_{};
+  // static equilibrium: mean loads, crank frozen at its t = 0 position, no friction on the arms,
+  // check valves open, no stops
   bool static_ = false;
+  rt::SpanMode mode_Crank__Alternator = rt::SpanMode::Taut;
+  rt::SpanMode mode_Alternator__Crank = rt::SpanMode::Taut;
+  // belt speed
+  double beltSpeed_{};
+  // nominal speed of Crank
+  double nominalSpeed_Crank{};
+  // nominal speed of Alternator
+  double nominalSpeed_Alternator{};
+  // the engine orders at this speed
   std::array<rt::HarmonicCoefficients, 1> harmonics_{};
 };
 
@@ -243,7 +287,7 @@ static_assert(rt::DriveModel<Drive>);
 
 const std::vector<rt::AnalysisSpec>& Drive::analyses() {
   static const std::vector<rt::AnalysisSpec> list = {
-      // Idle (two-pulley.belt:31)
+      // analysis Idle
       {.name = "Idle",
        .speeds = {83.7758040957278},  // rad/s
        .settle = 20.0,

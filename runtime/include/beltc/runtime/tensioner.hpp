@@ -210,6 +210,29 @@ constexpr ArmMode modeOfRate(const Friction& f, int intoBelt, double rate, doubl
   return modeAtRest(f, intoBelt, otherTorque);
 }
 
+// The switch when friction guard k fires: a stuck arm breaks loose (into the
+// belt for k = 0, out of it for k = 1); a sliding one came to rest, its rate
+// set to zero, and sticks (armModeAtRest, after all switches, decides
+// whether friction can hold it there).
+constexpr ArmMode frictionModeAfterSwitch(ArmMode mode, int k) {
+  if (mode != ArmMode::Stuck) return ArmMode::Stuck;
+  return k == 0 ? ArmMode::SlidingIn : ArmMode::SlidingOut;
+}
+constexpr double frictionRateAfterSwitch(ArmMode mode, double rate) {
+  return mode == ArmMode::Stuck ? rate : 0.0;
+}
+
+// An arm that came to rest sticks only if friction can hold it.
+constexpr ArmMode armModeAtRest(ArmMode mode, double rate, const Friction& f, int intoBelt,
+                                double otherTorque) {
+  return mode == ArmMode::Stuck && rate == 0.0 ? modeAtRest(f, intoBelt, otherTorque) : mode;
+}
+
+// 1 while friction holds the arm (the `locked` output).
+constexpr double lockedIndicator(ArmMode mode) {
+  return mode == ArmMode::Stuck ? 1.0 : 0.0;
+}
+
 inline std::string frictionGuardName(std::string_view tensioner, ArmMode mode, int k) {
   if (mode != ArmMode::Stuck) return "tensioner " + std::string(tensioner) + " coming to rest";
   return "tensioner " + std::string(tensioner) + " breaking loose " +
@@ -268,6 +291,11 @@ constexpr ValveMode valveModeOf(double force, double lengthRate) {
 // (it is then held at zero), and closes when the strut starts to contract.
 constexpr ValveMode switchValve(ValveMode mode) {
   return mode == ValveMode::Closed ? ValveMode::Open : ValveMode::Closed;
+}
+
+// The damper force after the valve switched: an open valve discharges it.
+constexpr double damperForceAfterSwitch(ValveMode mode, double force) {
+  return mode == ValveMode::Open ? 0.0 : force;
 }
 
 inline std::string valveGuardName(std::string_view tensioner, ValveMode mode) {
@@ -466,6 +494,17 @@ inline std::string armInfeasibility(std::string_view tensioner, const StopParame
              " to reach its equilibrium (the arm at " + formatDegrees(angle) + " deg)";
   }
   return {};
+}
+
+// The same for an arm with end stops, and for one without.
+inline std::string armInfeasibility(std::string_view tensioner, const StopParameters& stops,
+                                    double angle, const PulleyDisc& own,
+                                    std::span<const PulleyDisc> others) {
+  return armInfeasibility(tensioner, &stops, angle, own, others);
+}
+inline std::string armInfeasibility(std::string_view tensioner, double angle,
+                                    const PulleyDisc& own, std::span<const PulleyDisc> others) {
+  return armInfeasibility(tensioner, nullptr, angle, own, others);
 }
 
 }  // namespace beltc::rt

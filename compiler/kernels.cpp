@@ -1,0 +1,47 @@
+#include "compiler/kernels.hpp"
+
+namespace beltc::eq {
+
+const char* spelling(Type type) {
+  switch (type) {
+#define BELTC_EQ_SPELLING(id, storage, text) \
+  case Type::id:                             \
+    return text;
+    BELTC_EQ_TYPES(BELTC_EQ_SPELLING)
+#undef BELTC_EQ_SPELLING
+  }
+  return "?";
+}
+
+bool isList(Type type) {
+  return type == Type::RealList || type == Type::HarmonicList || type == Type::PulleyDiscList;
+}
+
+const std::vector<std::string>& enumerators(Type type) {
+  static const std::vector<std::string> none;
+  static const std::vector<std::string> span = {"rt::SpanMode::Taut", "rt::SpanMode::Slack"};
+  static const std::vector<std::string> arm = {"rt::ArmMode::Stuck", "rt::ArmMode::SlidingIn",
+                                               "rt::ArmMode::SlidingOut"};
+  static const std::vector<std::string> stop = {"rt::StopMode::Free", "rt::StopMode::AtMin",
+                                                "rt::StopMode::AtMax"};
+  static const std::vector<std::string> valve = {"rt::ValveMode::Open", "rt::ValveMode::Closed"};
+  static const std::vector<std::string> load = {"rt::LoadKind::None", "rt::LoadKind::Constant",
+                                                "rt::LoadKind::OverTime",
+                                                "rt::LoadKind::OverAngle"};
+  switch (type) {
+    case Type::SpanMode:
+      return span;
+    case Type::ArmMode:
+      return arm;
+    case Type::StopMode:
+      return stop;
+    case Type::ValveMode:
+      return valve;
+    case Type::LoadKind:
+      return load;
+    default:
+      return none;
+  }
+}
+
+}  // namespace beltc::eq

@@ -1,0 +1,338 @@
+// The value types and the kernels of the equation IR (equations.hpp), each
+// declared once: a type by its runtime C++ type, a kernel by the runtime
+// function it calls and how the C++ printer writes it. The kernel's result
+// and operand types are read off the function, so that the table cannot
+// disagree with the runtime. The interpreter instantiates an evaluator per
+// kernel from the same list (interpreter/evaluator.cpp).
+//
+// Kernels are physics-free glue where they are not runtime functions: the
+// arithmetic, field access and aggregate construction below (namespace ops),
+// each a one-liner the printer writes as C++ operators and braces.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "beltc/runtime/excitation.hpp"
+#include "beltc/runtime/geometry.hpp"
+#include "beltc/runtime/loads.hpp"
+#include "beltc/runtime/span.hpp"
+#include "beltc/runtime/tables.hpp"
+#include "beltc/runtime/tensioner.hpp"
+
+namespace beltc::eq {
+
+// X(id, storage type, C++ spelling in the generated code)
+#define BELTC_EQ_TYPES(X)                                                         \
+  X(Real, double, "double")                                                       \
+  X(Integer, int, "int")                                                          \
+  X(Flag, bool, "bool")                                                           \
+  X(Text, std::string, "std::string")                                             \
+  X(Point, rt::Point, "rt::Point")                                                \
+  X(Direction, rt::Direction, "rt::Direction")                                    \
+  X(ArmPosition, rt::ArmPosition, "rt::ArmPosition")                              \
+  X(StretchPartials, rt::SpanStretchPartials, "rt::SpanStretchPartials")          \
+  X(CrankMotion, rt::CrankMotion, "rt::CrankMotion")                              \
+  X(StrutGeometry, rt::StrutGeometry, "rt::StrutGeometry")                        \
+  X(SpanParameters, rt::SpanParameters, "rt::SpanParameters")                     \
+  X(SpanReference, rt::SpanReference, "rt::SpanReference")                        \
+  X(Friction, rt::Friction, "rt::Friction")                                       \
+  X(StopParameters, rt::StopParameters, "rt::StopParameters")                     \
+  X(StrutParameters, rt::StrutParameters, "rt::StrutParameters")                  \
+  X(LoadKind, rt::LoadKind, "rt::LoadKind")                                       \
+  X(LoadTorque, rt::LoadTorque, "rt::LoadTorque")                                 \
+  X(Harmonic, rt::HarmonicCoefficients, "rt::HarmonicCoefficients")               \
+  X(HarmonicList, std::vector<rt::HarmonicCoefficients>, "rt::HarmonicCoefficients") \
+  X(RealList, std::vector<double>, "double")                                      \
+  X(Spline, rt::PeriodicSpline, "rt::PeriodicSpline")                             \
+  X(PulleyDisc, rt::PulleyDisc, "rt::PulleyDisc")                                 \
+  X(PulleyDiscList, std::vector<rt::PulleyDisc>, "rt::PulleyDisc")                \
+  X(SpanMode, rt::SpanMode, "rt::SpanMode")                                       \
+  X(ArmMode, rt::ArmMode, "rt::ArmMode")                                          \
+  X(StopMode, rt::StopMode, "rt::StopMode")                                       \
+  X(ValveMode, rt::ValveMode, "rt::ValveMode")
+
+enum class Type : std::uint8_t {
+#define BELTC_EQ_TYPE_ID(id, storage, spelling) id,
+  BELTC_EQ_TYPES(BELTC_EQ_TYPE_ID)
+#undef BELTC_EQ_TYPE_ID
+};
+
+// The C++ spelling of a type; a list is std::array<element, N> in the
+// generated code (the element's spelling).
+const char* spelling(Type type);
+bool isList(Type type);
+// The enumerators of a mode or kind type, as the generated code names them
+// ("rt::SpanMode::Taut"), by value; empty for other types.
+const std::vector<std::string>& enumerators(Type type);
+
+namespace detail {
+template <class T>
+struct TypeOf;
+#define BELTC_EQ_TYPE_OF(id, storage, spelling) \
+  template <>                                   \
+  struct TypeOf<storage> {                      \
+    static constexpr Type value = Type::id;     \
+  };
+BELTC_EQ_TYPES(BELTC_EQ_TYPE_OF)
+#undef BELTC_EQ_TYPE_OF
+// What the runtime's functions take for the stored types.
+template <>
+struct TypeOf<std::string_view> {
+  static constexpr Type value = Type::Text;
+};
+template <>
+struct TypeOf<std::span<const double>> {
+  static constexpr Type value = Type::RealList;
+};
+template <>
+struct TypeOf<std::span<const rt::HarmonicCoefficients>> {
+  static constexpr Type value = Type::HarmonicList;
+};
+template <>
+struct TypeOf<std::span<const rt::PulleyDisc>> {
+  static constexpr Type value = Type::PulleyDiscList;
+};
+}  // namespace detail
+
+template <class T>
+constexpr Type typeOf = detail::TypeOf<std::remove_cvref_t<T>>::value;
+
+// The glue kernels.
+namespace ops {
+constexpr double add(double a, double b) { return a + b; }
+constexpr double subtract(double a, double b) { return a - b; }
+constexpr double multiply(double a, double b) { return a * b; }
+constexpr double divide(double a, double b) { return a / b; }
+constexpr int addIntegers(int a, int b) { return a + b; }
+inline std::string concatenate(std::string_view a, std::string_view b) {
+  return std::string(a) + std::string(b);
+}
+
+constexpr double crankAngle(const rt::CrankMotion& m) { return m.angle; }
+constexpr double crankRate(const rt::CrankMotion& m) { return m.rate; }
+constexpr rt::CrankMotion frozenCrank(double angle) { return {angle, 0.0}; }
+constexpr double pointX(rt::Point p) { return p.x; }
+constexpr double pointY(rt::Point p) { return p.y; }
+constexpr rt::Point point(double x, double y) { return {x, y}; }
+constexpr rt::Direction direction(double cos, double sin) { return {cos, sin}; }
+constexpr rt::Point positionCenter(const rt::ArmPosition& p) { return p.center; }
+constexpr rt::Point positionPerAngle(const rt::ArmPosition& p) { return p.perAngle; }
+constexpr double partialsStretch(const rt::SpanStretchPartials& p) { return p.stretch; }
+constexpr double partialsByLeaving(const rt::SpanStretchPartials& p) { return p.byLeaving; }
+constexpr double partialsByArriving(const rt::SpanStretchPartials& p) { return p.byArriving; }
+constexpr rt::Point partialsByLeavingCenter(const rt::SpanStretchPartials& p) {
+  return p.byLeavingCenter;
+}
+constexpr rt::Point partialsByArrivingCenter(const rt::SpanStretchPartials& p) {
+  return p.byArrivingCenter;
+}
+constexpr rt::Point partialsUnit(const rt::SpanStretchPartials& p) { return p.unit; }
+constexpr double partialsLength(const rt::SpanStretchPartials& p) { return p.length; }
+constexpr double strutLength(const rt::StrutGeometry& s) { return s.length; }
+constexpr double strutLengthPerAngle(const rt::StrutGeometry& s) { return s.lengthPerAngle; }
+constexpr double spanLength(const rt::SpanParameters& p) { return p.length; }
+inline double loadMean(const rt::LoadTorque& l) { return l.mean(); }
+inline double loadAt(const rt::LoadTorque& l, double t, double angle) { return l.at(t, angle); }
+
+constexpr rt::SpanReference spanReference(double length, double direction, rt::Point unit) {
+  return {length, direction, unit};
+}
+constexpr rt::Friction friction(double loading, double unloading) { return {loading, unloading}; }
+constexpr rt::StopParameters stops(double min, double max, double stiffness, double damping) {
+  return {min, max, stiffness, damping};
+}
+constexpr rt::StrutParameters strut(double preload, double rate, double nominalLength,
+                                    double oilStiffness, double oilDamping) {
+  return {preload, rate, nominalLength, oilStiffness, oilDamping};
+}
+constexpr rt::LoadTorque loadTorque(rt::LoadKind kind, double constant, std::span<const double> keys,
+                                    std::span<const double> values) {
+  return {kind, constant, keys, values};
+}
+inline rt::PeriodicSpline periodicSpline(std::span<const double> knots,
+                                         std::span<const double> values, double period) {
+  return rt::PeriodicSpline(knots, values, period);
+}
+constexpr rt::PulleyDisc pulleyDisc(std::string_view name, rt::Point center, double radius) {
+  return {name, center, radius};
+}
+// The runtime's overloads, by the form the equations use.
+inline rt::ArmPosition armPosition(rt::Point pivot, double length, rt::Direction a) {
+  return rt::armPosition(pivot, length, a);
+}
+inline rt::StrutGeometry strutGeometry(rt::Point pivot, double attachment, rt::Direction arm,
+                                       rt::Point anchor) {
+  return rt::strutGeometry(pivot, attachment, arm, anchor);
+}
+inline std::string clearanceMessage(std::string_view tensioner, std::string_view span,
+                                    std::string_view pulley, double angle, double t) {
+  return rt::clearanceMessage(tensioner, span, pulley, angle, t);
+}
+inline std::string clearanceMessageOfTwo(std::string_view tensioner, std::string_view span,
+                                         std::string_view pulley, double angle, double t,
+                                         std::string_view other) {
+  return rt::clearanceMessage(tensioner, span, pulley, angle, t, other);
+}
+inline std::string armInfeasibility(std::string_view tensioner, const rt::StopParameters& stops,
+                                    double angle, const rt::PulleyDisc& own,
+                                    std::span<const rt::PulleyDisc> others) {
+  return rt::armInfeasibility(tensioner, stops, angle, own, others);
+}
+inline std::string armInfeasibilityWithoutStops(std::string_view tensioner, double angle,
+                                                const rt::PulleyDisc& own,
+                                                std::span<const rt::PulleyDisc> others) {
+  return rt::armInfeasibility(tensioner, angle, own, others);
+}
+}  // namespace ops
+
+// How the C++ printer writes a call.
+enum class Form : std::uint8_t {
+  Call,       // text(a, b, ...)
+  Member,     // a.text
+  Method,     // a.text(b, ...)
+  Infix,      // a text b
+  Aggregate,  // text{a, b, ...}
+};
+
+// X(id, function, form, text)
+#define BELTC_EQ_KERNELS(X)                                                            \
+  X(Add, ops::add, Infix, "+")                                                         \
+  X(Subtract, ops::subtract, Infix, "-")                                               \
+  X(Multiply, ops::multiply, Infix, "*")                                               \
+  X(Divide, ops::divide, Infix, "/")                                                   \
+  X(AddIntegers, ops::addIntegers, Infix, "+")                                         \
+  X(Concatenate, ops::concatenate, Call, "std::string")                                \
+  X(CrankAngle, ops::crankAngle, Member, "angle")                                      \
+  X(CrankRate, ops::crankRate, Member, "rate")                                         \
+  X(FrozenCrank, ops::frozenCrank, Aggregate, "rt::CrankMotion")                       \
+  X(PointX, ops::pointX, Member, "x")                                                  \
+  X(PointY, ops::pointY, Member, "y")                                                  \
+  X(MakePoint, ops::point, Aggregate, "rt::Point")                                     \
+  X(MakeDirection, ops::direction, Aggregate, "rt::Direction")                         \
+  X(PositionCenter, ops::positionCenter, Member, "center")                             \
+  X(PositionPerAngle, ops::positionPerAngle, Member, "perAngle")                       \
+  X(PartialsStretch, ops::partialsStretch, Member, "stretch")                          \
+  X(PartialsByLeaving, ops::partialsByLeaving, Member, "byLeaving")                    \
+  X(PartialsByArriving, ops::partialsByArriving, Member, "byArriving")                 \
+  X(PartialsByLeavingCenter, ops::partialsByLeavingCenter, Member, "byLeavingCenter")  \
+  X(PartialsByArrivingCenter, ops::partialsByArrivingCenter, Member, "byArrivingCenter") \
+  X(PartialsUnit, ops::partialsUnit, Member, "unit")                                   \
+  X(PartialsLength, ops::partialsLength, Member, "length")                             \
+  X(StrutLength, ops::strutLength, Member, "length")                                   \
+  X(StrutLengthPerAngle, ops::strutLengthPerAngle, Member, "lengthPerAngle")           \
+  X(SpanLength, ops::spanLength, Member, "length")                                     \
+  X(LoadMean, ops::loadMean, Method, "mean")                                           \
+  X(LoadAt, ops::loadAt, Method, "at")                                                 \
+  X(MakeSpanReference, ops::spanReference, Aggregate, "rt::SpanReference")             \
+  X(MakeFriction, ops::friction, Aggregate, "rt::Friction")                            \
+  X(MakeStops, ops::stops, Aggregate, "rt::StopParameters")                            \
+  X(MakeStrut, ops::strut, Aggregate, "rt::StrutParameters")                           \
+  X(MakeLoadTorque, ops::loadTorque, Aggregate, "rt::LoadTorque")                      \
+  X(MakeSpline, ops::periodicSpline, Call, "rt::PeriodicSpline")                       \
+  X(MakePulleyDisc, ops::pulleyDisc, Aggregate, "rt::PulleyDisc")                      \
+  X(SpanParametersOf, rt::spanParameters, Call, "rt::spanParameters")                  \
+  X(Harmonic, rt::harmonic, Call, "rt::harmonic")                                      \
+  X(InterpolateClamped, rt::interpolateClamped, Call, "rt::interpolateClamped")        \
+  X(OrderExcitation, rt::orderExcitation, Call, "rt::orderExcitation")                 \
+  X(SeriesExcitation, rt::seriesExcitation, Call, "rt::seriesExcitation")              \
+  X(SpanStretchPartials, rt::spanStretchPartials, Call, "rt::spanStretchPartials")     \
+  X(SpanTension, rt::spanTension, Call, "rt::spanTension")                             \
+  X(SpanForce, rt::spanForce, Call, "rt::spanForce")                                   \
+  X(SpanGuard, rt::spanGuard, Call, "rt::spanGuard")                                   \
+  X(SpanGuardName, rt::spanGuardName, Call, "rt::spanGuardName")                       \
+  X(OtherSpanMode, rt::otherSpanMode, Call, "rt::otherSpanMode")                       \
+  X(SpanModeOf, rt::spanModeOf, Call, "rt::spanModeOf")                                \
+  X(SpanStrainEnergy, rt::spanStrainEnergy, Call, "rt::spanStrainEnergy")              \
+  X(SpanDissipation, rt::spanDissipation, Call, "rt::spanDissipation")                 \
+  X(BeltTorque, rt::beltTorque, Call, "rt::beltTorque")                                \
+  X(CoordinateAcceleration, rt::coordinateAcceleration, Call, "rt::coordinateAcceleration") \
+  X(HubLoad, rt::hubLoad, Call, "rt::hubLoad")                                         \
+  X(Rotated, rt::rotated, Call, "rt::rotated")                                         \
+  X(ArmPositionOf, ops::armPosition, Call, "rt::armPosition")                          \
+  X(ArmBeltTorque, rt::armBeltTorque, Call, "rt::armBeltTorque")                       \
+  X(StopTorque, rt::stopTorque, Call, "rt::stopTorque")                                \
+  X(SpringTorque, rt::springTorque, Call, "rt::springTorque")                          \
+  X(StrutGeometryOf, ops::strutGeometry, Call, "rt::strutGeometry")                    \
+  X(StrutSpringForce, rt::strutSpringForce, Call, "rt::strutSpringForce")              \
+  X(StrutTorque, rt::strutTorque, Call, "rt::strutTorque")                             \
+  X(ArmOtherTorque, rt::armOtherTorque, Call, "rt::armOtherTorque")                    \
+  X(FrictionTorque, rt::frictionTorque, Call, "rt::frictionTorque")                    \
+  X(FrictionArmAcceleration, rt::frictionArmAcceleration, Call, "rt::frictionArmAcceleration") \
+  X(HydraulicForceRate, rt::hydraulicForceRate, Call, "rt::hydraulicForceRate")        \
+  X(FrictionGuard, rt::frictionGuard, Call, "rt::frictionGuard")                       \
+  X(FrictionGuardName, rt::frictionGuardName, Call, "rt::frictionGuardName")           \
+  X(StopGuard, rt::stopGuard, Call, "rt::stopGuard")                                   \
+  X(StopGuardName, rt::stopGuardName, Call, "rt::stopGuardName")                       \
+  X(ValveGuard, rt::valveGuard, Call, "rt::valveGuard")                                \
+  X(ValveGuardName, rt::valveGuardName, Call, "rt::valveGuardName")                    \
+  X(ContactGuard, rt::contactGuard, Call, "rt::contactGuard")                          \
+  X(ContactGuardName, rt::contactGuardName, Call, "rt::contactGuardName")              \
+  X(ClearanceGuard, rt::clearanceGuard, Call, "rt::clearanceGuard")                    \
+  X(ClearanceGuardName, rt::clearanceGuardName, Call, "rt::clearanceGuardName")        \
+  X(ContactMessage, rt::contactMessage, Call, "rt::contactMessage")                    \
+  X(ClearanceMessage, ops::clearanceMessage, Call, "rt::clearanceMessage")             \
+  X(ClearanceMessageOfTwo, ops::clearanceMessageOfTwo, Call, "rt::clearanceMessage")   \
+  X(SwitchStop, rt::switchStop, Call, "rt::switchStop")                                \
+  X(SwitchValve, rt::switchValve, Call, "rt::switchValve")                             \
+  X(DamperAfterSwitch, rt::damperForceAfterSwitch, Call, "rt::damperForceAfterSwitch") \
+  X(FrictionModeAfterSwitch, rt::frictionModeAfterSwitch, Call, "rt::frictionModeAfterSwitch") \
+  X(FrictionRateAfterSwitch, rt::frictionRateAfterSwitch, Call, "rt::frictionRateAfterSwitch") \
+  X(ArmModeAtRest, rt::armModeAtRest, Call, "rt::armModeAtRest")                       \
+  X(StopModeOf, rt::stopModeOf, Call, "rt::stopModeOf")                                \
+  X(ValveModeOf, rt::valveModeOf, Call, "rt::valveModeOf")                             \
+  X(ModeOfRate, rt::modeOfRate, Call, "rt::modeOfRate")                                \
+  X(ArmDisplacement, rt::armDisplacement, Call, "rt::armDisplacement")                 \
+  X(LockedFraction, rt::lockedIndicator, Call, "rt::lockedIndicator")                  \
+  X(SpringEnergy, rt::springEnergy, Call, "rt::springEnergy")                          \
+  X(StopEnergy, rt::stopEnergy, Call, "rt::stopEnergy")                                \
+  X(StrutSpringEnergy, rt::strutSpringEnergy, Call, "rt::strutSpringEnergy")           \
+  X(HydraulicEnergy, rt::hydraulicEnergy, Call, "rt::hydraulicEnergy")                 \
+  X(StopDissipation, rt::stopDissipation, Call, "rt::stopDissipation")                 \
+  X(HydraulicDissipation, rt::hydraulicDissipation, Call, "rt::hydraulicDissipation")  \
+  X(FrictionDissipation, rt::frictionDissipation, Call, "rt::frictionDissipation")     \
+  X(ArmInfeasibility, ops::armInfeasibility, Call, "rt::armInfeasibility")             \
+  X(ArmInfeasibilityWithoutStops, ops::armInfeasibilityWithoutStops, Call, "rt::armInfeasibility")
+
+enum class Kernel : std::uint16_t {
+#define BELTC_EQ_KERNEL_ID(id, function, form, text) id,
+  BELTC_EQ_KERNELS(BELTC_EQ_KERNEL_ID)
+#undef BELTC_EQ_KERNEL_ID
+  Count
+};
+
+// What the table says of a kernel.
+struct KernelInfo {
+  const char* name;  // "SpanTension", in `beltc ir --equations`
+  Form form;
+  const char* text;  // as the C++ printer writes it
+  Type result;
+  std::array<Type, 8> operands;
+  int arity;
+};
+
+namespace detail {
+template <class R, class... A>
+constexpr KernelInfo kernelInfo(const char* name, R (*)(A...), Form form, const char* text) {
+  static_assert(sizeof...(A) <= 8);
+  return {name, form, text, typeOf<R>, {typeOf<A>...}, static_cast<int>(sizeof...(A))};
+}
+}  // namespace detail
+
+inline constexpr std::array<KernelInfo, static_cast<std::size_t>(Kernel::Count)> kKernels = {{
+#define BELTC_EQ_KERNEL_INFO(id, function, form, text) \
+  detail::kernelInfo(#id, &function, Form::form, text),
+    BELTC_EQ_KERNELS(BELTC_EQ_KERNEL_INFO)
+#undef BELTC_EQ_KERNEL_INFO
+}};
+
+constexpr const KernelInfo& info(Kernel k) {
+  return kKernels[static_cast<std::size_t>(k)];
+}
+
+}  // namespace beltc::eq

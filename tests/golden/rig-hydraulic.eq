@@ -1,0 +1,1 @@
+TensionerRigHydraulic holds test rigs only: it has no equations of motion

@@ -1,0 +1,1 @@
+TensionerRigMechanical holds test rigs only: it has no equations of motion
