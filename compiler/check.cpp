@@ -282,10 +282,11 @@ class Checker {
     if (p.value && std::holds_alternative<ast::TableValue>(p.value->kind)) {
       TableOver over{};
       if (auto t =
-              r.table(p, {TableOver::Time, TableOver::Angle}, dim::torque(), physical::torque,
-                      over)) {
-        load.kind = over == TableOver::Time ? ir::LoadTorque::Kind::OverTime
-                                            : ir::LoadTorque::Kind::OverAngle;
+              r.table(p, {TableOver::Time, TableOver::Angle, TableOver::Speed}, dim::torque(),
+                      physical::torque, over)) {
+        load.kind = over == TableOver::Time    ? ir::LoadTorque::Kind::OverTime
+                    : over == TableOver::Angle ? ir::LoadTorque::Kind::OverAngle
+                                               : ir::LoadTorque::Kind::OverSpeed;
         load.table = std::move(*t);
       }
       return load;

@@ -211,13 +211,16 @@ class DriveEquations {
     if (p.prescribed) return;
     s.inertia = b_.constant("kInertia_" + p.name, p.inertia, "kg*m^2");
     const ir::LoadTorque& l = p.load;
-    const bool table =
-        l.kind == ir::LoadTorque::Kind::OverTime || l.kind == ir::LoadTorque::Kind::OverAngle;
+    const bool table = l.kind == ir::LoadTorque::Kind::OverTime ||
+                       l.kind == ir::LoadTorque::Kind::OverAngle ||
+                       l.kind == ir::LoadTorque::Kind::OverSpeed;
     const int kind = static_cast<int>(l.kind);  // ir and rt list the kinds alike
     NodeId keys, values;
     if (table) {
       keys = ref(b_.constant("kLoadKeys_" + p.name, realList(l.table.keys),
-                             l.kind == ir::LoadTorque::Kind::OverTime ? "s" : "rad"));
+                             l.kind == ir::LoadTorque::Kind::OverTime    ? "s"
+                             : l.kind == ir::LoadTorque::Kind::OverAngle ? "rad"
+                                                                         : "rad/s"));
       values = ref(b_.constant("kLoadValues_" + p.name, realList(l.table.values), "N*m"));
     } else {
       keys = b_.list(Type::RealList, {});
@@ -544,12 +547,19 @@ class DriveEquations {
       const std::size_t leaving = spanIndexOf(p, false), arriving = spanIndexOf(p, true);
       b_.derivative(r, s.angle, ref(s.rate),
                     p.name + ": J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)", p.location);
-      const NodeId load = b_.select(
-          isStatic(), call(Kernel::LoadMean, {ref(s.load)}),
-          call(Kernel::LoadAt,
-               {ref(s.load), ref(p_.time),
-                call(Kernel::Add, {call(Kernel::Multiply, {ref(s.nominalSpeed), ref(p_.time)}),
-                                   ref(s.angle)})}));
+      // A load over the pulley's own speed is taken at it (in the static
+      // equilibrium, with the rates zero, at the nominal speed); the others at
+      // the time and the absolute angle, or at their mean.
+      const NodeId load =
+          p.load.kind == ir::LoadTorque::Kind::OverSpeed
+              ? call(Kernel::LoadAtSpeed,
+                     {ref(s.load), call(Kernel::Add, {ref(s.nominalSpeed), ref(s.rate)})})
+              : b_.select(isStatic(), call(Kernel::LoadMean, {ref(s.load)}),
+                          call(Kernel::LoadAt,
+                               {ref(s.load), ref(p_.time),
+                                call(Kernel::Add,
+                                     {call(Kernel::Multiply, {ref(s.nominalSpeed), ref(p_.time)}),
+                                      ref(s.angle)})}));
       b_.derivative(r, s.rate,
                     call(Kernel::CoordinateAcceleration,
                          {ref(s.inertia),

@@ -29,10 +29,13 @@ struct SpeedDependent {
 };
 
 struct LoadTorque {
-  enum class Kind { None, Constant, OverTime, OverAngle };
+  // In the order of rt::LoadKind.
+  enum class Kind { None, Constant, OverTime, OverAngle, OverSpeed };
   Kind kind = Kind::None;
   double constant = 0;  // N*m, opposing the nominal rotation
-  Table table;          // keys: s (OverTime) or rad in [0, 2*pi) (OverAngle)
+  // keys: s (OverTime), rad in [0, 2*pi) (OverAngle), rad/s (OverSpeed: the
+  // pulley's own absolute speed)
+  Table table;
   Location location;
 };
 

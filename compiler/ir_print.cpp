@@ -81,6 +81,9 @@ std::string print(const Model& m) {
         case LoadTorque::Kind::OverAngle:
           out << "over angle " << table(p.load.table, "rad", "N*m");
           break;
+        case LoadTorque::Kind::OverSpeed:
+          out << "over speed " << table(p.load.table, "rad/s", "N*m");
+          break;
       }
       out << ", coordinate " << p.coordinate;
     }

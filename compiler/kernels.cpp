@@ -27,7 +27,8 @@ const std::vector<std::string>& enumerators(Type type) {
   static const std::vector<std::string> valve = {"rt::ValveMode::Open", "rt::ValveMode::Closed"};
   static const std::vector<std::string> load = {"rt::LoadKind::None", "rt::LoadKind::Constant",
                                                 "rt::LoadKind::OverTime",
-                                                "rt::LoadKind::OverAngle"};
+                                                "rt::LoadKind::OverAngle",
+                                                "rt::LoadKind::OverSpeed"};
   switch (type) {
     case Type::SpanMode:
       return span;

@@ -139,6 +139,7 @@ constexpr double strutLengthPerAngle(const rt::StrutGeometry& s) { return s.leng
 constexpr double spanLength(const rt::SpanParameters& p) { return p.length; }
 inline double loadMean(const rt::LoadTorque& l) { return l.mean(); }
 inline double loadAt(const rt::LoadTorque& l, double t, double angle) { return l.at(t, angle); }
+inline double loadAtSpeed(const rt::LoadTorque& l, double speed) { return l.atSpeed(speed); }
 
 constexpr rt::SpanReference spanReference(double length, double direction, rt::Point unit) {
   return {length, direction, unit};
@@ -229,6 +230,7 @@ enum class Form : std::uint8_t {
   X(SpanLength, ops::spanLength, Member, "length")                                     \
   X(LoadMean, ops::loadMean, Method, "mean")                                           \
   X(LoadAt, ops::loadAt, Method, "at")                                                 \
+  X(LoadAtSpeed, ops::loadAtSpeed, Method, "atSpeed")                                  \
   X(MakeSpanReference, ops::spanReference, Aggregate, "rt::SpanReference")             \
   X(MakeFriction, ops::friction, Aggregate, "rt::Friction")                            \
   X(MakeStops, ops::stops, Aggregate, "rt::StopParameters")                            \

@@ -45,6 +45,60 @@ std::string twoPulleys(double radiusA, double radiusB, const std::string& load, 
   return s.str();
 }
 
+// A load over the pulley's own speed (an alternator's electrical load) is
+// taken at the speed the pulley has: over a cycle of the excitation, the
+// mean belt torque r (F_tight - F_slack) balances the mean of M(w(t)) over
+// the recorded speeds, not M at the mean speed. The table has a kink at the
+// nominal speed (1000 rpm), so that the two differ by more than the test's
+// tolerance: 2 N*m below it, 2 N*m plus 0.1 N*m per rpm above.
+TEST(Physics, ALoadOverSpeedActsAtThePulleysSpeed) {
+  const double r = 0.05;
+  const ir::Model ir = compiledModel(
+      "drive Two {\n"
+      "  belt B { EA = 120 kN  DA = 15 N*s  mass = 0.1 kg/m  tension = 300 N }\n"
+      "  pulley Crank { center = (0, 0) mm  radius = 50 mm  driven by Engine }\n"
+      "  excitation Engine { order 2 { amplitude = 0.5 deg } }\n"
+      "  pulley Driven { center = (0, 300) mm  radius = 50 mm  inertia = 1e-3 kg*m^2\n"
+      "                  load = table(speed) { 0 rpm: 2 N*m  1000 rpm: 2 N*m  2000 rpm: 102 N*m } }\n"
+      "  route Crank -> Driven\n"
+      "  analysis A { speed = 1000 rpm  settle = 40 cycles  record = 1 cycles\n"
+      "               output every 0.01 ms  rtol = 1e-9  atol = 1e-12 }\n"
+      "}\n");
+  InterpretedModel model(ir);
+  const auto spec = runtimeAnalyses(ir)[0];
+  const std::string path = testing::buildPath("tests/physics/load-over-speed.csv");
+  rt::CsvWriter series;
+  std::vector<std::string> header = {"time [s]"};
+  for (const rt::OutputColumn& c : model.outputColumns()) header.push_back(c.name);
+  ASSERT_TRUE(series.open(path, header));
+  const rt::OperatingPointResult result = rt::runOperatingPoint(model, spec, spec.speeds[0], &series);
+  ASSERT_TRUE(result.ok) << result.message;
+  ASSERT_TRUE(series.commit()) << series.error();
+  const auto rows = testing::readCsv(path);
+  const std::size_t speed = column(model, "Driven.speed") + 1;  // after the time
+  // The mean of M(w) over the samples, by the trapezoid rule as the summary's means.
+  const auto load = [](double rpm) { return rpm <= 1000 ? 2.0 : 2.0 + 0.1 * (rpm - 1000); };
+  double integral = 0, span = 0;
+  for (std::size_t i = 2; i < rows.size(); ++i) {
+    const double t0 = std::stod(rows[i - 1][0]), t1 = std::stod(rows[i][0]);
+    integral += 0.5 * (load(std::stod(rows[i - 1][speed])) + load(std::stod(rows[i][speed]))) *
+                (t1 - t0);
+    span += t1 - t0;
+  }
+  const double meanLoad = integral / span;
+  const double atMeanSpeed = load(result.statistics[column(model, "Driven.speed")].mean());
+  const double tight = result.statistics[column(model, "Driven->Crank.force")].mean();
+  const double slack = result.statistics[column(model, "Crank->Driven.force")].mean();
+  std::cout.precision(10);
+  std::cout << "mean belt torque " << r * (tight - slack) << " N*m, mean load " << meanLoad
+            << " N*m, load at the mean speed " << atMeanSpeed << " N*m\n";
+  // The belt torque's mean and the load's agree to what the trapezoid rule
+  // on 0.01 ms samples and the settling leave (measured: a relative 1.3e-8);
+  // the load at the mean speed is 0.57 N*m off.
+  EXPECT_NEAR(r * (tight - slack), meanLoad, 1e-6 * meanLoad);
+  EXPECT_GT(std::abs(meanLoad - atMeanSpeed), 0.1);
+}
+
 // (a) Two equal pulleys with a load torque M: the tight span (leaving the
 // loaded pulley) carries F0 + M/(2r), the slack one F0 - M/(2r). The load is
 // stepped on after the start, so the drive has to settle there (DA damps it).
