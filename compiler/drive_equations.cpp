@@ -807,23 +807,20 @@ class DriveEquations {
   // spans, springs, stops and struts (physics.md §9).
   void energy() {
     Block& e = p_.energy;
-    b_.compute(e);
-    const SlotId sum = b_.slot("e", Type::Real, Storage::Local, "J");
-    b_.set(e, sum, num(0.0));
-    e.result = sum;
-    const auto kinetic = [&](SlotId inertia, NodeId rate, NodeId rateAgain) {
+    const SlotId sum = b_.sum(e, "e", "J");
+    // 0.5 J w^2, evaluated as ((0.5 J) w) w
+    const auto kinetic = [&](SlotId inertia, NodeId rate) {
       return call(Kernel::Multiply,
                   {call(Kernel::Multiply, {call(Kernel::Multiply, {num(0.5), ref(inertia)}), rate}),
-                   rateAgain});
+                   rate});
     };
     for (const ir::Pulley& p : m_.pulleys)
-      if (!p.prescribed)
-        b_.accumulate(e, sum, kinetic(slots(p).inertia, ref(slots(p).rate), ref(slots(p).rate)));
+      if (!p.prescribed) b_.accumulate(e, sum, kinetic(slots(p).inertia, ref(slots(p).rate)));
     for (const SpanSlots& sp : spans_)
       b_.accumulate(e, sum, call(Kernel::SpanStrainEnergy, {ref(sp.parameters), ref(sp.stretch)}));
     for (const ir::Tensioner& t : m_.tensioners) {
       const ArmSlots& a = arm(t);
-      b_.accumulate(e, sum, kinetic(a.inertia, ref(a.rate), ref(a.rate)));
+      b_.accumulate(e, sum, kinetic(a.inertia, ref(a.rate)));
       if (t.hasStops)
         b_.accumulate(e, sum,
                       call(Kernel::StopEnergy, {ref(a.stops), ref(a.stopMode), ref(a.angle)}));
@@ -845,10 +842,7 @@ class DriveEquations {
   // Power taken and not stored: span damping, stops, friction and dampers.
   void dissipation() {
     Block& d = p_.dissipation;
-    b_.compute(d);
-    const SlotId sum = b_.slot("p", Type::Real, Storage::Local, "W");
-    b_.set(d, sum, num(0.0));
-    d.result = sum;
+    const SlotId sum = b_.sum(d, "p", "W");
     for (const SpanSlots& sp : spans_)
       b_.accumulate(d, sum,
                     call(Kernel::SpanDissipation,

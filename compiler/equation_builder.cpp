@@ -30,12 +30,18 @@ SlotId Builder::slot(std::string name, Type type, Storage storage, std::string u
   return static_cast<SlotId>(p_.slots.size()) - 1;
 }
 
+SlotId Builder::defined(std::string name, NodeId value, Storage storage, Block& block,
+                        std::string unit, std::string comment, Location source) {
+  const SlotId s =
+      slot(std::move(name), typeOf(value), storage, std::move(unit), std::move(comment), source);
+  set(block, s, value);
+  return s;
+}
+
 SlotId Builder::constant(std::string name, NodeId value, std::string unit, std::string comment,
                          Location source) {
-  const SlotId s = slot(std::move(name), typeOf(value), Storage::Constant, std::move(unit),
-                        std::move(comment), source);
-  set(p_.constants, s, value);
-  return s;
+  return defined(std::move(name), value, Storage::Constant, p_.constants, std::move(unit),
+                 std::move(comment), source);
 }
 
 SlotId Builder::constant(std::string name, double value, std::string unit, std::string comment,
@@ -169,9 +175,14 @@ void Builder::output(Block& block, rt::OutputColumn column, NodeId value) {
 
 SlotId Builder::kinematic(std::string name, NodeId value, std::string unit, std::string comment,
                           Location source) {
-  const SlotId s = slot(std::move(name), typeOf(value), Storage::Kinematic, std::move(unit),
-                        std::move(comment), source);
-  set(p_.kinematics, s, value);
+  return defined(std::move(name), value, Storage::Kinematic, p_.kinematics, std::move(unit),
+                 std::move(comment), source);
+}
+
+SlotId Builder::sum(Block& block, std::string name, std::string unit) {
+  compute(block);
+  const SlotId s = defined(std::move(name), number(0.0), Storage::Local, block, std::move(unit));
+  block.result = s;
   return s;
 }
 

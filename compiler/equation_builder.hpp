@@ -42,6 +42,12 @@ class Builder {
   // The next output column and its value.
   void output(Block& block, rt::OutputColumn column, NodeId value);
 
+  // A slot of `storage` set to `value` in `block`.
+  SlotId defined(std::string name, NodeId value, Storage storage, Block& block,
+                 std::string unit = {}, std::string comment = {}, Location source = {});
+  // A value-returning block's sum, after a fresh kinematics: a Local set to
+  // 0, the block's result, which Accumulate statements add to.
+  SlotId sum(Block& block, std::string name, std::string unit);
   // A Kinematic slot set in the kinematics block.
   SlotId kinematic(std::string name, NodeId value, std::string unit = {}, std::string comment = {},
                    Location source = {});
