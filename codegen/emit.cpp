@@ -165,52 +165,55 @@ void Emitter::analysesFunction() {
   out_ << "  };\n  return list;\n}\n\n";
 }
 
+namespace {
+// Designated initialisers of a runtime structure, a field per line.
+void printFields(std::ostream& out, const std::vector<Field>& fields, int indent) {
+  const std::string pad(static_cast<std::size_t>(indent), ' ');
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const Field& f = fields[i];
+    out << (i ? pad : "") << "." << f.name << " = ";
+    switch (f.kind) {
+      case Field::Kind::Real:
+        out << literal(f.number);
+        break;
+      case Field::Kind::Integer:
+        out << static_cast<int>(f.number);
+        break;
+      case Field::Kind::Flag:
+        out << (f.number != 0 ? "true" : "false");
+        break;
+      case Field::Kind::Text:
+        out << quoted(f.text);
+        break;
+      case Field::Kind::Point:
+        out << "{" << literal(f.number) << ", " << literal(f.y) << "}";
+        break;
+      case Field::Kind::Reals:
+        out << "{";
+        for (std::size_t j = 0; j < f.numbers.size(); ++j)
+          out << (j ? ", " : "") << literal(f.numbers[j]);
+        out << "}";
+        break;
+      case Field::Kind::Structure:
+        out << "{";
+        printFields(out, f.fields, indent + static_cast<int>(f.name.size()) + 5);
+        out << "}";
+        break;
+    }
+    out << (i + 1 < fields.size() ? "," : "") << (f.unit.empty() ? "" : "  // " + f.unit);
+    if (i + 1 < fields.size()) out << "\n";
+  }
+}
+}  // namespace
+
 void Emitter::rigsFunction(const std::string& scope) {
   out_ << "const std::vector<rt::RigSpec>& " << scope << "rigs() {\n"
        << "  static const std::vector<rt::RigSpec> list = {";
   const std::vector<rt::RigSpec> specs = runtimeRigs(m_);
-  const auto list = [&](const std::vector<double>& values) {
-    std::string text;
-    for (std::size_t j = 0; j < values.size(); ++j) text += (j ? ", " : "") + literal(values[j]);
-    return text;
-  };
-  for (std::size_t i = 0; i < specs.size(); ++i) {
-    const rt::RigSpec& r = specs[i];
-    const rt::TensionerParameters& t = r.tensioner;
-    out_ << "\n      // rig " << r.name << "\n"
-         << "      {.name = " << quoted(r.name) << ",\n"
-         << "       .tensioner = {.name = " << quoted(t.name) << ",\n"
-         << "                     .hydraulic = " << (t.hydraulic ? "true" : "false") << ",\n"
-         << "                     .pivot = {" << literal(t.pivot.x) << ", " << literal(t.pivot.y)
-         << "},\n"
-         << "                     .armLength = " << literal(t.armLength) << ",\n"
-         << "                     .nominalAngle = " << literal(t.nominalAngle) << ",\n"
-         << "                     .nominalDirection = {" << literal(t.nominalDirection.cos) << ", "
-         << literal(t.nominalDirection.sin) << "},\n"
-         << "                     .inertia = " << literal(t.inertia) << ",\n"
-         << "                     .intoBelt = " << t.intoBelt << ",\n"
-         << "                     .springTorque = " << literal(t.springTorque) << ",\n"
-         << "                     .springRate = " << literal(t.springRate) << ",\n"
-         << "                     .friction = {" << literal(t.friction.loading) << ", "
-         << literal(t.friction.unloading) << "},\n"
-         << "                     .hasStops = " << (t.hasStops ? "true" : "false") << ",\n"
-         << "                     .stops = {" << literal(t.stops.min) << ", "
-         << literal(t.stops.max) << ", " << literal(t.stops.stiffness) << ", "
-         << literal(t.stops.damping) << "},\n"
-         << "                     .strutAttachment = " << literal(t.strutAttachment) << ",\n"
-         << "                     .strutAnchor = {" << literal(t.strutAnchor.x) << ", "
-         << literal(t.strutAnchor.y) << "},\n"
-         << "                     .strut = {" << literal(t.strut.preload) << ", "
-         << literal(t.strut.rate) << ", " << literal(t.strut.nominalLength) << ", "
-         << literal(t.strut.oilStiffness) << ", " << literal(t.strut.oilDamping) << "}},\n"
-         << "       .direction = " << literal(r.direction) << ",  // rad\n"
-         << "       .amplitudes = {" << list(r.amplitudes) << "},  // m\n"
-         << "       .frequencies = {" << list(r.frequencies) << "},  // Hz\n"
-         << "       .settlePeriods = " << literal(r.settlePeriods) << ",\n"
-         << "       .recordPeriods = " << literal(r.recordPeriods) << ",\n"
-         << "       .samplesPerPeriod = " << r.samplesPerPeriod << ",\n"
-         << "       .relativeTolerance = " << literal(r.relativeTolerance) << ",\n"
-         << "       .absoluteTolerance = " << literal(r.absoluteTolerance) << "},";
+  for (const rt::RigSpec& r : specs) {
+    out_ << "\n      // rig " << r.name << "\n      {";
+    printFields(out_, rigFields(r), 7);
+    out_ << "},";
   }
   out_ << (specs.empty() ? "" : "\n  ") << "};\n  return list;\n}\n\n";
 }

@@ -82,6 +82,63 @@ rt::TensionerParameters runtimeTensioner(const ir::Tensioner& t) {
   return a;
 }
 
+namespace {
+Field real(std::string name, double v, std::string unit = {}) {
+  return {Field::Kind::Real, std::move(name), v, 0, {}, {}, {}, std::move(unit)};
+}
+Field integer(std::string name, int v) {
+  return {Field::Kind::Integer, std::move(name), static_cast<double>(v), 0, {}, {}, {}, {}};
+}
+Field flag(std::string name, bool v) {
+  return {Field::Kind::Flag, std::move(name), v ? 1.0 : 0.0, 0, {}, {}, {}, {}};
+}
+Field text(std::string name, std::string v) {
+  return {Field::Kind::Text, std::move(name), 0, 0, std::move(v), {}, {}, {}};
+}
+Field point(std::string name, double x, double y) {
+  return {Field::Kind::Point, std::move(name), x, y, {}, {}, {}, {}};
+}
+Field reals(std::string name, std::vector<double> v, std::string unit) {
+  return {Field::Kind::Reals, std::move(name), 0, 0, {}, std::move(v), {}, std::move(unit)};
+}
+Field structure(std::string name, std::vector<Field> fields) {
+  return {Field::Kind::Structure, std::move(name), 0, 0, {}, {}, std::move(fields), {}};
+}
+}  // namespace
+
+std::vector<Field> rigFields(const rt::RigSpec& r) {
+  const rt::TensionerParameters& t = r.tensioner;
+  return {text("name", r.name),
+          structure("tensioner",
+                    {text("name", t.name), flag("hydraulic", t.hydraulic),
+                     point("pivot", t.pivot.x, t.pivot.y), real("armLength", t.armLength),
+                     real("nominalAngle", t.nominalAngle),
+                     point("nominalDirection", t.nominalDirection.cos, t.nominalDirection.sin),
+                     real("inertia", t.inertia), integer("intoBelt", t.intoBelt),
+                     real("springTorque", t.springTorque), real("springRate", t.springRate),
+                     structure("friction", {real("loading", t.friction.loading),
+                                            real("unloading", t.friction.unloading)}),
+                     flag("hasStops", t.hasStops),
+                     structure("stops", {real("min", t.stops.min), real("max", t.stops.max),
+                                         real("stiffness", t.stops.stiffness),
+                                         real("damping", t.stops.damping)}),
+                     real("strutAttachment", t.strutAttachment),
+                     point("strutAnchor", t.strutAnchor.x, t.strutAnchor.y),
+                     structure("strut", {real("preload", t.strut.preload),
+                                         real("rate", t.strut.rate),
+                                         real("nominalLength", t.strut.nominalLength),
+                                         real("oilStiffness", t.strut.oilStiffness),
+                                         real("oilDamping", t.strut.oilDamping)})}),
+          real("direction", r.direction, "rad"),
+          reals("amplitudes", r.amplitudes, "m"),
+          reals("frequencies", r.frequencies, "Hz"),
+          real("settlePeriods", r.settlePeriods),
+          real("recordPeriods", r.recordPeriods),
+          integer("samplesPerPeriod", r.samplesPerPeriod),
+          real("relativeTolerance", r.relativeTolerance),
+          real("absoluteTolerance", r.absoluteTolerance)};
+}
+
 std::vector<rt::RigSpec> runtimeRigs(const ir::Model& model) {
   std::vector<rt::RigSpec> specs;
   for (const ir::Rig& r : model.rigs) {

@@ -35,4 +35,19 @@ rt::SpanReference runtimeSpanReference(const ir::Span& s);
 rt::TensionerParameters runtimeTensioner(const ir::Tensioner& t);
 std::vector<rt::RigSpec> runtimeRigs(const ir::Model& model);
 
+// A runtime structure as a generated program initialises it, field by field
+// (designated initialisers): what the code generator prints of a rig without
+// knowing what a rig is.
+struct Field {
+  enum class Kind { Real, Integer, Flag, Text, Reals, Point, Structure } kind = Kind::Real;
+  std::string name;
+  double number = 0;
+  double y = 0;  // a Point's second coordinate
+  std::string text;
+  std::vector<double> numbers;
+  std::vector<Field> fields;  // a Structure's
+  std::string unit;           // a comment for the reader
+};
+std::vector<Field> rigFields(const rt::RigSpec& rig);
+
 }  // namespace beltc

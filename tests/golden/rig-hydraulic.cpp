@@ -27,12 +27,20 @@ const std::vector<rt::RigSpec>& rigs() {
                      .intoBelt = 1,
                      .springTorque = 0.0,
                      .springRate = 0.0,
-                     .friction = {0.0, 0.0},
+                     .friction = {.loading = 0.0,
+                                  .unloading = 0.0},
                      .hasStops = true,
-                     .stops = {-2.0943951023931953, -1.0471975511965976, 10000.0, 300.0},
+                     .stops = {.min = -2.0943951023931953,
+                               .max = -1.0471975511965976,
+                               .stiffness = 10000.0,
+                               .damping = 300.0},
                      .strutAttachment = 0.06,
                      .strutAnchor = {-0.15, 0.14},
-                     .strut = {400.0, 15000.0, 0.1, 2e+06, 8000.0}},
+                     .strut = {.preload = 400.0,
+                               .rate = 15000.0,
+                               .nominalLength = 0.1,
+                               .oilStiffness = 2e+06,
+                               .oilDamping = 8000.0}},
        .direction = 0.0,  // rad
        .amplitudes = {5e-04, 0.001, 0.002},  // m
        .frequencies = {2.0, 20.0, 50.0},  // Hz

@@ -27,12 +27,20 @@ const std::vector<rt::RigSpec>& rigs() {
                      .intoBelt = 1,
                      .springTorque = 36.0,
                      .springRate = 25.0,
-                     .friction = {3.0, 3.0},
+                     .friction = {.loading = 3.0,
+                                  .unloading = 3.0},
                      .hasStops = true,
-                     .stops = {-2.0943951023931953, -1.0471975511965976, 10000.0, 300.0},
+                     .stops = {.min = -2.0943951023931953,
+                               .max = -1.0471975511965976,
+                               .stiffness = 10000.0,
+                               .damping = 300.0},
                      .strutAttachment = 0.0,
                      .strutAnchor = {0.0, 0.0},
-                     .strut = {0.0, 0.0, 0.0, 0.0, 0.0}},
+                     .strut = {.preload = 0.0,
+                               .rate = 0.0,
+                               .nominalLength = 0.0,
+                               .oilStiffness = 0.0,
+                               .oilDamping = 0.0}},
        .direction = 0.0,  // rad
        .amplitudes = {5e-04, 0.001, 0.002},  // m
        .frequencies = {2.0, 20.0},  // Hz
