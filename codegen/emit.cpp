@@ -160,7 +160,8 @@ void Emitter::analysesFunction() {
          << "       .outputInterval = " << literal(a.outputInterval) << ",\n"
          << "       .integrator = rt::IntegratorKind::" << integrator << ",\n"
          << "       .relativeTolerance = " << literal(a.relativeTolerance) << ",\n"
-         << "       .absoluteTolerance = " << literal(a.absoluteTolerance) << "},\n";
+         << "       .absoluteTolerance = " << literal(a.absoluteTolerance) << ",\n"
+         << "       .source = " << a.source << "},  // in kSourcePositions\n";
   }
   out_ << "  };\n  return list;\n}\n\n";
 }

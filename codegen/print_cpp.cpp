@@ -287,9 +287,11 @@ void ProgramPrinter::constants(std::ostream& out) {
     if (!slot.comment.empty()) comment(out, 0, slot.comment);
     const eq::Node& n = p_.node(s.value);
     if (eq::isList(slot.type)) {
+      // Numbers four to a line, anything else one a line.
+      const std::size_t perLine = slot.type == eq::Type::RealList ? 4 : 1;
       out << "constexpr " << typeName(slot.type, n.args.size()) << " " << slot.name << " = {";
       for (std::size_t i = 0; i < n.args.size(); ++i)
-        out << (i % 4 == 0 ? "\n    " : " ") << flat(n.args[i])
+        out << (i % perLine == 0 ? "\n    " : " ") << flat(n.args[i])
             << (i + 1 < n.args.size() ? "," : "");
       out << "};" << (slot.unit.empty() ? "" : "  // " + slot.unit) << "\n";
       continue;
@@ -333,10 +335,19 @@ void ProgramPrinter::driveClass(std::ostream& out, const std::string& interface)
       any = true;
     }
   out << (any ? "  " : "") << "}\n\n";
-  out << "  std::string_view coordinateName(int i) const {\n"
+  // Where the elements are declared, and what each coordinate's equation
+  // balances there (for the messages of the static equilibrium).
+  out << "  rt::SourceTable sources() const { return " << name(p_.sources) << "; }\n"
+      << "  std::string coordinateName(int i) const {\n"
       << "    static constexpr std::array<std::string_view, kCoordinates> names = {\n";
   for (const std::string& n : p_.coordinateNames) out << "        " << quoted(n) << ",\n";
-  out << "    };\n    return names[static_cast<std::size_t>(i)];\n  }\n\n";
+  out << "    };\n    static constexpr std::array<int, kCoordinates> elements = {";
+  for (std::size_t i = 0; i < p_.coordinateSources.size(); ++i)
+    out << (i ? ", " : "") << p_.coordinateSources[i];
+  out << "};\n"
+      << "    const std::size_t k = static_cast<std::size_t>(i);\n"
+      << "    return std::string(names[k]) + \" (\" + rt::where(" << name(p_.sources)
+      << ", elements[k]) + \")\";\n  }\n\n";
 
   out << "  void setOperatingPoint(double crankSpeed) {\n"
       << "    crankSpeed_ = crankSpeed;\n";

@@ -38,6 +38,7 @@ class DriveEquations {
     p_.stateSize = static_cast<int>(m_.stateLayout.size());
     p_.coordinateNames = coordinateNames(m_);
     specialSlots();
+    sourceTable();
     constants();
     states();
     modes();
@@ -130,6 +131,38 @@ class DriveEquations {
     if (halting)
       p_.halt = b_.slot("halt_", Type::Text, Storage::Mode, "",
                         "set by a contact or clearance guard: the run ends there");
+  }
+
+  // Where the drive file declares each element, for run-time messages: each
+  // line counted from the previous entry's (sources.hpp).
+  void sourceTable() {
+    elements_ = sourceElements(m_);
+    std::vector<NodeId> entries;
+    int line = 0;
+    for (const SourceElement& e : elements_) {
+      entries.push_back(call(Kernel::MakeSourcePosition, {b_.text(e.label),
+                                                          integer(e.location.line - line),
+                                                          integer(e.location.column)}));
+      line = e.location.line;
+    }
+    const SlotId positions =
+        b_.constant("kSourcePositions", b_.list(Type::SourcePositionList, std::move(entries)), "",
+                    "where the drive file declares each element: its line counted from the "
+                    "previous entry's, its column (run-time messages name them)");
+    p_.sources = b_.constant(
+        "kSources", call(Kernel::MakeSourceTable, {b_.text(m_.sourceFile), ref(positions)}));
+    for (const ir::Pulley& p : m_.pulleys)
+      if (p.coordinate >= 0) coordinateSource(p.coordinate, p.location);
+    for (const ir::Tensioner& t : m_.tensioners) coordinateSource(t.coordinate, t.location);
+  }
+  void coordinateSource(int coordinate, const Location& location) {
+    p_.coordinateSources.resize(static_cast<std::size_t>(m_.coordinateCount), -1);
+    p_.coordinateSources[static_cast<std::size_t>(coordinate)] = sourceIndex(elements_, location);
+  }
+  // A message after where its element is declared.
+  NodeId located(const Location& element, NodeId message) {
+    return call(Kernel::Located,
+                {ref(p_.sources), integer(sourceIndex(elements_, element)), message});
   }
 
   bool nextToAMovingSpan(const ir::Pulley& p) const {
@@ -668,8 +701,9 @@ class DriveEquations {
           call(Kernel::ContactGuardName, {b_.text(own.name), b_.text(pulley(o).name)}), t.location);
       g.halts = true;
       b_.set(g.onSwitch, p_.halt,
-             call(Kernel::ContactMessage, {b_.text(n), b_.text(own.name), b_.text(pulley(o).name),
-                                           armAngleNow(a), ref(p_.time)}));
+             located(t.location, call(Kernel::ContactMessage,
+                                      {b_.text(n), b_.text(own.name), b_.text(pulley(o).name),
+                                       armAngleNow(a), ref(p_.time)})));
     }
     for (const ir::Tensioner::Clearance& c : t.clearances) {
       const ir::Span& s = span(c.span);
@@ -697,7 +731,7 @@ class DriveEquations {
                     Kernel::ClearanceMessageOfTwo,
                     {b_.text(n), b_.text(s.name), b_.text(other.name), armAngleNow(a), ref(p_.time),
                      b_.text(m_.tensioners[static_cast<std::size_t>(c.otherTensioner)].name)});
-      b_.set(g.onSwitch, p_.halt, message);
+      b_.set(g.onSwitch, p_.halt, located(t.location, message));
     }
   }
 
@@ -879,10 +913,12 @@ class DriveEquations {
       for (const ir::Pulley& p : m_.pulleys)
         if (&p != &own) others.push_back(disc(p));
       const NodeId list = b_.list(Type::PulleyDiscList, std::move(others));
-      b_.returnIfAny(f, t.hasStops ? call(Kernel::ArmInfeasibility, {b_.text(t.name), ref(a.stops),
-                                                                     ref(a.angle), disc(own), list})
-                                   : call(Kernel::ArmInfeasibilityWithoutStops,
-                                          {b_.text(t.name), ref(a.angle), disc(own), list}));
+      b_.returnIfAny(
+          f, located(t.location,
+                     t.hasStops ? call(Kernel::ArmInfeasibility,
+                                       {b_.text(t.name), ref(a.stops), ref(a.angle), disc(own), list})
+                                : call(Kernel::ArmInfeasibilityWithoutStops,
+                                       {b_.text(t.name), ref(a.angle), disc(own), list})));
     }
   }
 
@@ -894,6 +930,7 @@ class DriveEquations {
   std::vector<ArmSlots> arms_;
   SlotId massPerLength_ = -1, cycleAngle_ = -1, beltSpeed_ = -1, harmonics_ = -1, series_ = -1;
   SlotId crank_ = -1;
+  std::vector<SourceElement> elements_;
   std::vector<double> harmonicOrders_;
   std::vector<NodeId> harmonicAmplitudes_, harmonicPhases_;
 };

@@ -107,10 +107,12 @@ struct Program {
   Block energy, dissipation;              // each returns its result slot
   Block infeasibility;                    // ReturnIfAny statements
 
-  // Special slots.
-  SlotId time = -1, crankSpeed = -1, staticMode = -1, halt = -1;
+  // Special slots: time, the parameters, the halt reason, and where the drive
+  // file declares each element (a SourceTable constant).
+  SlotId time = -1, crankSpeed = -1, staticMode = -1, halt = -1, sources = -1;
   int stateSize = 0, coordinateCount = 0;
   std::vector<std::string> coordinateNames;  // what each coordinate's equation balances
+  std::vector<int> coordinateSources;        // and its element's entry in `sources`
 
   const Slot& slot(SlotId s) const { return slots[static_cast<std::size_t>(s)]; }
   const Node& node(NodeId n) const { return nodes[static_cast<std::size_t>(n)]; }

@@ -39,12 +39,12 @@ std::optional<ir::Model> compileSource(int file, SourceManager& sources, Diagnos
   if (!model) return std::nullopt;
   model->sourceFile = std::filesystem::path(source.path).filename().string();
   model->sourceHash = hashHex(source.text);
-  std::string determinants = std::string(kBeltcVersion) + '\0' + model->sourceHash;
-  for (const ir::Excitation& e : model->excitations)
-    if (e.kind == ir::Excitation::Kind::TimeSeries) determinants += '\0' + e.series.fileHash;
-  model->identity = hashHex(determinants);
   model->resultsName = rt::resultsName(std::filesystem::path(source.path).stem().string());
   if (!lowerModel(*model, diagnostics)) return std::nullopt;
+  // What the results depend on: beltc's version and the model, its time
+  // series' hashes included, but not where the drive file says it (an edited
+  // comment keeps the results of an interrupted run resumable).
+  model->identity = hashHex(std::string(kBeltcVersion) + '\0' + ir::print(*model, false));
   return model;
 }
 }  // namespace

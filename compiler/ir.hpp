@@ -244,6 +244,8 @@ struct Model {
   std::vector<StateEntry> stateLayout;  // the state is [q, dq/dt, z]
 };
 
-std::string print(const Model& model);
+// The model as text; without `positions`, nothing of where the drive file
+// says it (no lines, no source hash): what the results depend on.
+std::string print(const Model& model, bool positions = true);
 
 }  // namespace beltc::ir

@@ -43,10 +43,13 @@ std::string duration(const Duration& d) {
 
 }  // namespace
 
-std::string print(const Model& m) {
+std::string print(const Model& m, bool positions) {
+  const auto line = [&](const Location& l) {
+    return positions ? " (line " + std::to_string(l.line) + ")" : std::string();
+  };
   std::ostringstream out;
   out << "model " << m.name << "\n";
-  out << "  source " << m.sourceFile << " (hash " << m.sourceHash << ")\n";
+  if (positions) out << "  source " << m.sourceFile << " (hash " << m.sourceHash << ")\n";
   if (m.rigOnly) out << "  test rigs only: no belt, pulleys or route\n";
   if (!m.rigOnly) {
     out << "  belt " << m.belt.name << ": EA " << roundTrip(m.belt.stiffness) << " N, DA "
@@ -57,7 +60,7 @@ std::string print(const Model& m) {
         << roundTrip(m.cycleAngle) << " rad of crank rotation\n";
   }
   for (const Pulley& p : m.pulleys) {
-    out << "  pulley " << p.name << " (line " << p.location.line << "): center " << point(p.center)
+    out << "  pulley " << p.name << line(p.location) << ": center " << point(p.center)
         << ", radius " << roundTrip(p.radius) << " m, "
         << (p.side == Side::Inner ? "inner" : "back") << ", turns "
         << (p.rotationSense > 0 ? "counter-clockwise" : "clockwise") << ", wrap "
@@ -91,8 +94,8 @@ std::string print(const Model& m) {
   }
   for (const Tensioner& t : m.tensioners) {
     const bool hydraulic = t.kind == Tensioner::Kind::Hydraulic;
-    out << "  tensioner " << t.name << " (line " << t.location.line
-        << "): " << (hydraulic ? "hydraulic" : "mechanical") << ", pivot " << point(t.pivot)
+    out << "  tensioner " << t.name << line(t.location)
+        << ": " << (hydraulic ? "hydraulic" : "mechanical") << ", pivot " << point(t.pivot)
         << ", arm " << roundTrip(t.armLength) << " m at " << roundTrip(t.nominalAngle)
         << " rad, inertia " << roundTrip(t.armInertia) << " kg*m^2 + pulley "
         << roundTrip(t.pulleyMass) << " kg";
@@ -133,7 +136,7 @@ std::string print(const Model& m) {
     out << "\n";
   }
   for (const Rig& r : m.rigs) {
-    out << "  rig " << r.name << " (line " << r.location.line << "): tensioner "
+    out << "  rig " << r.name << line(r.location) << ": tensioner "
         << m.tensioners[static_cast<std::size_t>(r.tensioner)].name << ", axis "
         << roundTrip(r.direction) << " rad, amplitudes";
     for (const double a : r.amplitudes) out << " " << roundTrip(a);

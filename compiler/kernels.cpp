@@ -14,7 +14,8 @@ const char* spelling(Type type) {
 }
 
 bool isList(Type type) {
-  return type == Type::RealList || type == Type::HarmonicList || type == Type::PulleyDiscList;
+  return type == Type::RealList || type == Type::HarmonicList || type == Type::PulleyDiscList ||
+         type == Type::SourcePositionList;
 }
 
 const std::vector<std::string>& enumerators(Type type) {

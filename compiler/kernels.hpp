@@ -21,6 +21,7 @@
 #include "beltc/runtime/excitation.hpp"
 #include "beltc/runtime/geometry.hpp"
 #include "beltc/runtime/loads.hpp"
+#include "beltc/runtime/sources.hpp"
 #include "beltc/runtime/span.hpp"
 #include "beltc/runtime/tables.hpp"
 #include "beltc/runtime/tensioner.hpp"
@@ -55,7 +56,10 @@ namespace beltc::eq {
   X(SpanMode, rt::SpanMode, "rt::SpanMode")                                       \
   X(ArmMode, rt::ArmMode, "rt::ArmMode")                                          \
   X(StopMode, rt::StopMode, "rt::StopMode")                                       \
-  X(ValveMode, rt::ValveMode, "rt::ValveMode")
+  X(ValveMode, rt::ValveMode, "rt::ValveMode")                                    \
+  X(SourcePosition, rt::SourcePosition, "rt::SourcePosition")                     \
+  X(SourcePositionList, std::vector<rt::SourcePosition>, "rt::SourcePosition")    \
+  X(SourceTable, rt::SourceTable, "rt::SourceTable")
 
 enum class Type : std::uint8_t {
 #define BELTC_EQ_TYPE_ID(id, storage, spelling) id,
@@ -97,6 +101,10 @@ struct TypeOf<std::span<const rt::HarmonicCoefficients>> {
 template <>
 struct TypeOf<std::span<const rt::PulleyDisc>> {
   static constexpr Type value = Type::PulleyDiscList;
+};
+template <>
+struct TypeOf<std::span<const rt::SourcePosition>> {
+  static constexpr Type value = Type::SourcePositionList;
 };
 }  // namespace detail
 
@@ -162,6 +170,13 @@ inline rt::PeriodicSpline periodicSpline(std::span<const double> knots,
 }
 constexpr rt::PulleyDisc pulleyDisc(std::string_view name, rt::Point center, double radius) {
   return {name, center, radius};
+}
+constexpr rt::SourcePosition sourcePosition(std::string_view element, int lineDelta, int column) {
+  return {element, lineDelta, column};
+}
+constexpr rt::SourceTable sourceTable(std::string_view file,
+                                      std::span<const rt::SourcePosition> positions) {
+  return {file, positions};
 }
 // The runtime's overloads, by the form the equations use.
 inline rt::ArmPosition armPosition(rt::Point pivot, double length, rt::Direction a) {
@@ -238,6 +253,9 @@ enum class Form : std::uint8_t {
   X(MakeLoadTorque, ops::loadTorque, Aggregate, "rt::LoadTorque")                      \
   X(MakeSpline, ops::periodicSpline, Call, "rt::PeriodicSpline")                       \
   X(MakePulleyDisc, ops::pulleyDisc, Aggregate, "rt::PulleyDisc")                      \
+  X(MakeSourcePosition, ops::sourcePosition, Aggregate, "rt::SourcePosition")          \
+  X(MakeSourceTable, ops::sourceTable, Aggregate, "rt::SourceTable")                   \
+  X(Located, rt::located, Call, "rt::located")                                         \
   X(SpanParametersOf, rt::spanParameters, Call, "rt::spanParameters")                  \
   X(Harmonic, rt::harmonic, Call, "rt::harmonic")                                      \
   X(InterpolateClamped, rt::interpolateClamped, Call, "rt::interpolateClamped")        \

@@ -1,5 +1,6 @@
 #include "compiler/results.hpp"
 
+#include <algorithm>
 #include <numbers>
 
 #include "beltc/runtime/tables.hpp"
@@ -16,11 +17,40 @@ std::vector<std::string> coordinateNames(const ir::Model& model) {
   return names;
 }
 
+std::vector<SourceElement> sourceElements(const ir::Model& model) {
+  std::vector<SourceElement> elements;
+  if (!model.rigOnly) elements.push_back({"belt " + model.belt.name, model.belt.location});
+  for (const ir::Pulley& p : model.pulleys) elements.push_back({"pulley " + p.name, p.location});
+  for (const ir::Tensioner& t : model.tensioners)
+    elements.push_back({"tensioner " + t.name, t.location});
+  for (const ir::Excitation& e : model.excitations)
+    elements.push_back({"excitation " + e.name, e.location});
+  for (const ir::Analysis& a : model.analyses)
+    elements.push_back({"analysis " + a.name, a.location});
+  for (const ir::Rig& r : model.rigs) elements.push_back({"rig " + r.name, r.location});
+  std::stable_sort(elements.begin(), elements.end(),
+                   [](const SourceElement& a, const SourceElement& b) {
+                     return a.location.line != b.location.line ? a.location.line < b.location.line
+                                                               : a.location.column < b.location.column;
+                   });
+  return elements;
+}
+
+int sourceIndex(const std::vector<SourceElement>& elements, const Location& location) {
+  for (std::size_t i = 0; i < elements.size(); ++i)
+    if (elements[i].location.line == location.line &&
+        elements[i].location.column == location.column)
+      return static_cast<int>(i);
+  return -1;
+}
+
 std::vector<rt::AnalysisSpec> runtimeAnalyses(const ir::Model& model) {
   std::vector<rt::AnalysisSpec> specs;
+  const std::vector<SourceElement> elements = sourceElements(model);
   for (const ir::Analysis& a : model.analyses) {
     rt::AnalysisSpec s;
     s.name = a.name;
+    s.source = sourceIndex(elements, a.location);
     s.speeds = a.speeds;
     s.settle = a.settle.value;
     s.settleInCycles = a.settle.inCycles;

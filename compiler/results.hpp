@@ -16,6 +16,17 @@ namespace beltc {
 // "the arm of tensioner `T`" (for messages of the static equilibrium).
 std::vector<std::string> coordinateNames(const ir::Model& model);
 
+// The drive's elements as the run-time messages name them ("tensioner T"),
+// in the order of their declarations in the drive file: the entries of the
+// model's sources() (runtime/sources.hpp).
+struct SourceElement {
+  std::string label;
+  Location location;
+};
+std::vector<SourceElement> sourceElements(const ir::Model& model);
+// The entry of the element declared at `location`, or -1.
+int sourceIndex(const std::vector<SourceElement>& elements, const Location& location);
+
 std::vector<rt::AnalysisSpec> runtimeAnalyses(const ir::Model& model);
 
 // A settling or recording length in seconds, for an engine cycle of

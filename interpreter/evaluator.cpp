@@ -293,6 +293,9 @@ int Evaluator::compile(eq::NodeId id, Tape& tape, int destination) {
         case eq::Type::PulleyDiscList:
           ins.run = &buildList<rt::PulleyDisc>;
           break;
+        case eq::Type::SourcePositionList:
+          ins.run = &buildList<rt::SourcePosition>;
+          break;
         default:
           throw std::logic_error("equation IR: no list of this type");
       }
@@ -562,6 +565,10 @@ std::string Evaluator::infeasibility(double t, const double* y) {
   load(t, y);
   const int found = run(chosen(infeasibility_));
   return found >= 0 ? frame_.at<std::string>(found) : std::string();
+}
+
+const rt::SourceTable& Evaluator::sources() {
+  return frame_.at<rt::SourceTable>(slotIndex(program_.sources));
 }
 
 std::string Evaluator::haltReason() {

@@ -39,6 +39,10 @@ template <>
 struct StorageOf<std::span<const rt::PulleyDisc>> {
   using type = std::vector<rt::PulleyDisc>;
 };
+template <>
+struct StorageOf<std::span<const rt::SourcePosition>> {
+  using type = std::vector<rt::SourcePosition>;
+};
 // bool has no vector of its own elements.
 template <class T>
 using ArenaOf = std::conditional_t<std::is_same_v<T, bool>, std::deque<bool>, std::vector<T>>;
@@ -129,6 +133,8 @@ class Evaluator {
   double dissipatedPower(double t, const double* y);
   std::string infeasibility(double t, const double* y);
   std::string haltReason();
+  // Where the drive file declares its elements (a constant of the program).
+  const rt::SourceTable& sources();
 
  private:
   struct Tape {

@@ -11,6 +11,7 @@ InterpretedModel::InterpretedModel(const ir::Model& model) : ir_(model) {
   guardCount_ = static_cast<int>(program.guards.size());
   columns_ = program.columns;
   coordinateNames_ = program.coordinateNames;
+  coordinateSources_ = program.coordinateSources;
   evaluator_ = std::make_unique<Evaluator>(program);
 }
 

@@ -45,7 +45,11 @@ class InterpretedModel {
   std::string haltReason() const { return evaluator_->haltReason(); }
 
   const std::vector<rt::OutputColumn>& outputColumns() const { return columns_; }
-  std::string coordinateName(int i) const { return coordinateNames_[static_cast<std::size_t>(i)]; }
+  rt::SourceTable sources() const { return evaluator_->sources(); }
+  std::string coordinateName(int i) const {
+    const std::size_t k = static_cast<std::size_t>(i);
+    return coordinateNames_[k] + " (" + rt::where(sources(), coordinateSources_[k]) + ")";
+  }
   void outputs(double t, const State& y, double* values) const {
     evaluator_->outputs(t, y.data(), values);
   }
@@ -62,6 +66,7 @@ class InterpretedModel {
   int stateSize_ = 0, coordinates_ = 0, guardCount_ = 0;
   std::vector<rt::OutputColumn> columns_;
   std::vector<std::string> coordinateNames_;
+  std::vector<int> coordinateSources_;
   // Its frame changes in const functions (the values of an evaluation).
   std::unique_ptr<Evaluator> evaluator_;
 };

@@ -559,7 +559,8 @@ TEST(Results, AFailedStaticEquilibriumNamesTheBalanceThatFailsMost) {
   EXPECT_NE(r.output.find("Newton's method found no static equilibrium under the mean loads ("),
             std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("); the balance of pulley `TensionerPulley` fails most"),
+  // The element, and where the drive file declares it.
+  EXPECT_NE(r.output.find("); the balance of pulley `TensionerPulley` (loose.belt:35:10) fails most"),
             std::string::npos)
       << r.output;
 }

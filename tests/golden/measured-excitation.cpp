@@ -18,8 +18,17 @@ namespace {
 
 namespace rt = beltc::rt;
 
-constexpr rt::ProgramInfo kProgram = {"MeasuredExcitation", "measured-excitation", "e48321c22552fe0d", "0.1.0"};
+constexpr rt::ProgramInfo kProgram = {"MeasuredExcitation", "measured-excitation", "d05c578191c12c2a", "0.1.0"};
 
+// where the drive file declares each element: its line counted from the previous entry's, its
+// column (run-time messages name them)
+constexpr std::array<rt::SourcePosition, 5> kSourcePositions = {
+    rt::SourcePosition{"belt PK6", 5, 8},
+    rt::SourcePosition{"pulley Crank", 7, 10},
+    rt::SourcePosition{"pulley Alternator", 5, 10},
+    rt::SourcePosition{"excitation Measured", 9, 14},
+    rt::SourcePosition{"analysis Idle", 7, 12}};
+constexpr rt::SourceTable kSources = rt::SourceTable{"measured-excitation.belt", kSourcePositions};
 // belt PK6
 constexpr double kMassPerLength = 0.1;  // kg/m
 // crank rotation per engine cycle
@@ -164,11 +173,14 @@ class Drive {
     series_ = rt::PeriodicSpline(kSeriesCrankAngle, kSeriesDeviation, kCycleAngle);
   }
 
-  std::string_view coordinateName(int i) const {
+  rt::SourceTable sources() const { return kSources; }
+  std::string coordinateName(int i) const {
     static constexpr std::array<std::string_view, kCoordinates> names = {
         "pulley `Alternator`",
     };
-    return names[static_cast<std::size_t>(i)];
+    static constexpr std::array<int, kCoordinates> elements = {2};
+    const std::size_t k = static_cast<std::size_t>(i);
+    return std::string(names[k]) + " (" + rt::where(kSources, elements[k]) + ")";
   }
 
   void setOperatingPoint(double crankSpeed) {
@@ -370,7 +382,8 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .outputInterval = 1e-04,
        .integrator = rt::IntegratorKind::Cvode,
        .relativeTolerance = 1e-07,
-       .absoluteTolerance = 1e-08},
+       .absoluteTolerance = 1e-08,
+       .source = 4},  // in kSourcePositions
   };
   return list;
 }

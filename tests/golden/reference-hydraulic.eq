@@ -40,6 +40,8 @@ slots (storage, type, unit, what)
   parameter harmonics_: list of HarmonicCoefficients: the engine orders at this speed
 
 constants
+  kSourcePositions: list of SourcePosition = [MakeSourcePosition("belt PK6", 8, 8), MakeSourcePosition("pulley Crank", 7, 10), MakeSourcePosition("tensioner Tensioner", 8, 13), MakeSourcePosition("pulley TensionerPulley", 15, 10), MakeSourcePosition("pulley WaterPump", 7, 10), MakeSourcePosition("pulley Alternator", 6, 10), MakeSourcePosition("pulley Idler", 6, 10), MakeSourcePosition("pulley SteeringPump", 7, 10), MakeSourcePosition("pulley AC", 6, 10), MakeSourcePosition("excitation CrankMotion", 11, 14), MakeSourcePosition("analysis Idle", 27, 12), MakeSourcePosition("analysis Sweep", 10, 12)]
+  kSources: SourceTable = MakeSourceTable("reference-hydraulic.belt", kSourcePositions)
   kMassPerLength: double [kg/m] = 0.1
   kCycleAngle: double [rad] = 12.566370614359172
   kParameters_Crank__TensionerPulley: SpanParameters = SpanParametersOf(300, 120000, 15, 0.06062177826491071)
@@ -220,7 +222,7 @@ guards
     on switch: stopMode_Tensioner = SwitchStop(stopMode_Tensioner, 1)
   kGuard_TensionerPulley_Touches_WaterPump = ContactGuard(position_Tensioner.center, kCenter_WaterPump, kRadius_TensionerPulley + kRadius_WaterPump)  (halts)
     label ContactGuardName("TensionerPulley", "WaterPump")
-    on switch: halt_ = ContactMessage("Tensioner", "TensionerPulley", "WaterPump", kNominalAngle_Tensioner + kArmAngle_Tensioner, t)
+    on switch: halt_ = Located(kSources, 2, ContactMessage("Tensioner", "TensionerPulley", "WaterPump", kNominalAngle_Tensioner + kArmAngle_Tensioner, t))
 
 after the switches
 
@@ -303,4 +305,4 @@ dissipated power (returns p)
 
 infeasibility
   compute the kinematics
-  return if not empty: ArmInfeasibility("Tensioner", kStops_Tensioner, angle_Tensioner, MakePulleyDisc("TensionerPulley", position_Tensioner.center, kRadius_TensionerPulley), [MakePulleyDisc("Crank", kCenter_Crank, kRadius_Crank), MakePulleyDisc("WaterPump", kCenter_WaterPump, kRadius_WaterPump), MakePulleyDisc("Alternator", kCenter_Alternator, kRadius_Alternator), MakePulleyDisc("Idler", kCenter_Idler, kRadius_Idler), MakePulleyDisc("SteeringPump", kCenter_SteeringPump, kRadius_SteeringPump), MakePulleyDisc("AC", kCenter_AC, kRadius_AC)])
+  return if not empty: Located(kSources, 2, ArmInfeasibility("Tensioner", kStops_Tensioner, angle_Tensioner, MakePulleyDisc("TensionerPulley", position_Tensioner.center, kRadius_TensionerPulley), [MakePulleyDisc("Crank", kCenter_Crank, kRadius_Crank), MakePulleyDisc("WaterPump", kCenter_WaterPump, kRadius_WaterPump), MakePulleyDisc("Alternator", kCenter_Alternator, kRadius_Alternator), MakePulleyDisc("Idler", kCenter_Idler, kRadius_Idler), MakePulleyDisc("SteeringPump", kCenter_SteeringPump, kRadius_SteeringPump), MakePulleyDisc("AC", kCenter_AC, kRadius_AC)]))

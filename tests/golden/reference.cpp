@@ -18,8 +18,24 @@ namespace {
 
 namespace rt = beltc::rt;
 
-constexpr rt::ProgramInfo kProgram = {"Reference", "reference", "73af55ef5573612f", "0.1.0"};
+constexpr rt::ProgramInfo kProgram = {"Reference", "reference", "1c47b16d96d11146", "0.1.0"};
 
+// where the drive file declares each element: its line counted from the previous entry's, its
+// column (run-time messages name them)
+constexpr std::array<rt::SourcePosition, 12> kSourcePositions = {
+    rt::SourcePosition{"belt PK6", 9, 8},
+    rt::SourcePosition{"pulley Crank", 7, 10},
+    rt::SourcePosition{"tensioner Tensioner", 8, 13},
+    rt::SourcePosition{"pulley TensionerPulley", 11, 10},
+    rt::SourcePosition{"pulley WaterPump", 7, 10},
+    rt::SourcePosition{"pulley Alternator", 6, 10},
+    rt::SourcePosition{"pulley Idler", 6, 10},
+    rt::SourcePosition{"pulley SteeringPump", 7, 10},
+    rt::SourcePosition{"pulley AC", 6, 10},
+    rt::SourcePosition{"excitation CrankMotion", 11, 14},
+    rt::SourcePosition{"analysis Idle", 27, 12},
+    rt::SourcePosition{"analysis Sweep", 10, 12}};
+constexpr rt::SourceTable kSources = rt::SourceTable{"reference.belt", kSourcePositions};
 // belt PK6
 constexpr double kMassPerLength = 0.1;  // kg/m
 // crank rotation per engine cycle
@@ -242,7 +258,8 @@ class Drive {
 
   Drive() {}
 
-  std::string_view coordinateName(int i) const {
+  rt::SourceTable sources() const { return kSources; }
+  std::string coordinateName(int i) const {
     static constexpr std::array<std::string_view, kCoordinates> names = {
         "pulley `TensionerPulley`",
         "pulley `WaterPump`",
@@ -252,7 +269,9 @@ class Drive {
         "pulley `AC`",
         "the arm of tensioner `Tensioner`",
     };
-    return names[static_cast<std::size_t>(i)];
+    static constexpr std::array<int, kCoordinates> elements = {3, 4, 5, 6, 7, 8, 2};
+    const std::size_t k = static_cast<std::size_t>(i);
+    return std::string(names[k]) + " (" + rt::where(kSources, elements[k]) + ")";
   }
 
   void setOperatingPoint(double crankSpeed) {
@@ -480,12 +499,15 @@ class Drive {
           stopMode_Tensioner = rt::switchStop(stopMode_Tensioner, 1);
           break;
         case kGuard_TensionerPulley_Touches_WaterPump:  // the simulation ends
-          halt_ = rt::contactMessage(
-              "Tensioner",
-              "TensionerPulley",
-              "WaterPump",
-              kNominalAngle_Tensioner + y[kArmAngle_Tensioner],
-              t);
+          halt_ = rt::located(
+              kSources,
+              2,
+              rt::contactMessage(
+                  "Tensioner",
+                  "TensionerPulley",
+                  "WaterPump",
+                  kNominalAngle_Tensioner + y[kArmAngle_Tensioner],
+                  t));
           break;
       }
     }
@@ -680,19 +702,22 @@ class Drive {
                             [[maybe_unused]] const State& y) const {
     const Kinematics k = kinematics(t, y);
     if (const std::string why =
-            rt::armInfeasibility(
-                "Tensioner",
-                kStops_Tensioner,
-                k.angle_Tensioner,
-                rt::PulleyDisc{
-                    "TensionerPulley", k.position_Tensioner.center, kRadius_TensionerPulley},
-                std::array<rt::PulleyDisc, 6>{
-                    rt::PulleyDisc{"Crank", kCenter_Crank, kRadius_Crank},
-                    rt::PulleyDisc{"WaterPump", kCenter_WaterPump, kRadius_WaterPump},
-                    rt::PulleyDisc{"Alternator", kCenter_Alternator, kRadius_Alternator},
-                    rt::PulleyDisc{"Idler", kCenter_Idler, kRadius_Idler},
-                    rt::PulleyDisc{"SteeringPump", kCenter_SteeringPump, kRadius_SteeringPump},
-                    rt::PulleyDisc{"AC", kCenter_AC, kRadius_AC}});
+            rt::located(
+                kSources,
+                2,
+                rt::armInfeasibility(
+                    "Tensioner",
+                    kStops_Tensioner,
+                    k.angle_Tensioner,
+                    rt::PulleyDisc{
+                        "TensionerPulley", k.position_Tensioner.center, kRadius_TensionerPulley},
+                    std::array<rt::PulleyDisc, 6>{
+                        rt::PulleyDisc{"Crank", kCenter_Crank, kRadius_Crank},
+                        rt::PulleyDisc{"WaterPump", kCenter_WaterPump, kRadius_WaterPump},
+                        rt::PulleyDisc{"Alternator", kCenter_Alternator, kRadius_Alternator},
+                        rt::PulleyDisc{"Idler", kCenter_Idler, kRadius_Idler},
+                        rt::PulleyDisc{"SteeringPump", kCenter_SteeringPump, kRadius_SteeringPump},
+                        rt::PulleyDisc{"AC", kCenter_AC, kRadius_AC}}));
             !why.empty())
       return why;
     return {};
@@ -926,7 +951,8 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .outputInterval = 1e-04,
        .integrator = rt::IntegratorKind::DormandPrince,
        .relativeTolerance = 1e-07,
-       .absoluteTolerance = 1e-09},
+       .absoluteTolerance = 1e-09,
+       .source = 10},  // in kSourcePositions
       // analysis Sweep
       {.name = "Sweep",
        .speeds = {73.30382858376184, 99.48376736367678, 125.66370614359172, 151.84364492350664, 
@@ -938,7 +964,8 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .outputInterval = 2e-04,
        .integrator = rt::IntegratorKind::DormandPrince,
        .relativeTolerance = 1e-06,
-       .absoluteTolerance = 1e-08},
+       .absoluteTolerance = 1e-08,
+       .source = 11},  // in kSourcePositions
   };
   return list;
 }

@@ -18,8 +18,18 @@ namespace {
 
 namespace rt = beltc::rt;
 
-constexpr rt::ProgramInfo kProgram = {"ThreePulley", "three-pulley", "192178b67af31808", "0.1.0"};
+constexpr rt::ProgramInfo kProgram = {"ThreePulley", "three-pulley", "da6cdbbad2793392", "0.1.0"};
 
+// where the drive file declares each element: its line counted from the previous entry's, its
+// column (run-time messages name them)
+constexpr std::array<rt::SourcePosition, 6> kSourcePositions = {
+    rt::SourcePosition{"belt PK6", 5, 8},
+    rt::SourcePosition{"pulley Crank", 7, 10},
+    rt::SourcePosition{"pulley Compressor", 5, 10},
+    rt::SourcePosition{"pulley Idler", 15, 10},
+    rt::SourcePosition{"excitation Engine", 10, 14},
+    rt::SourcePosition{"analysis Sweep", 19, 12}};
+constexpr rt::SourceTable kSources = rt::SourceTable{"three-pulley.belt", kSourcePositions};
 // belt PK6
 constexpr double kMassPerLength = 0.1;  // kg/m
 // crank rotation per engine cycle
@@ -122,12 +132,15 @@ class Drive {
 
   Drive() {}
 
-  std::string_view coordinateName(int i) const {
+  rt::SourceTable sources() const { return kSources; }
+  std::string coordinateName(int i) const {
     static constexpr std::array<std::string_view, kCoordinates> names = {
         "pulley `Compressor`",
         "pulley `Idler`",
     };
-    return names[static_cast<std::size_t>(i)];
+    static constexpr std::array<int, kCoordinates> elements = {2, 3};
+    const std::size_t k = static_cast<std::size_t>(i);
+    return std::string(names[k]) + " (" + rt::where(kSources, elements[k]) + ")";
   }
 
   void setOperatingPoint(double crankSpeed) {
@@ -391,7 +404,8 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .outputInterval = 2e-04,
        .integrator = rt::IntegratorKind::BulirschStoer,
        .relativeTolerance = 1e-07,
-       .absoluteTolerance = 1e-08},
+       .absoluteTolerance = 1e-08,
+       .source = 5},  // in kSourcePositions
   };
   return list;
 }

@@ -18,8 +18,17 @@ namespace {
 
 namespace rt = beltc::rt;
 
-constexpr rt::ProgramInfo kProgram = {"TwoPulley", "two-pulley", "b8ea190b1f815625", "0.1.0"};
+constexpr rt::ProgramInfo kProgram = {"TwoPulley", "two-pulley", "1a9d85d346693682", "0.1.0"};
 
+// where the drive file declares each element: its line counted from the previous entry's, its
+// column (run-time messages name them)
+constexpr std::array<rt::SourcePosition, 5> kSourcePositions = {
+    rt::SourcePosition{"belt PK6", 3, 8},
+    rt::SourcePosition{"pulley Crank", 7, 10},
+    rt::SourcePosition{"pulley Alternator", 5, 10},
+    rt::SourcePosition{"excitation Engine", 9, 14},
+    rt::SourcePosition{"analysis Idle", 7, 12}};
+constexpr rt::SourceTable kSources = rt::SourceTable{"two-pulley.belt", kSourcePositions};
 // belt PK6
 constexpr double kMassPerLength = 0.1;  // kg/m
 // crank rotation per engine cycle
@@ -88,11 +97,14 @@ class Drive {
 
   Drive() {}
 
-  std::string_view coordinateName(int i) const {
+  rt::SourceTable sources() const { return kSources; }
+  std::string coordinateName(int i) const {
     static constexpr std::array<std::string_view, kCoordinates> names = {
         "pulley `Alternator`",
     };
-    return names[static_cast<std::size_t>(i)];
+    static constexpr std::array<int, kCoordinates> elements = {2};
+    const std::size_t k = static_cast<std::size_t>(i);
+    return std::string(names[k]) + " (" + rt::where(kSources, elements[k]) + ")";
   }
 
   void setOperatingPoint(double crankSpeed) {
@@ -297,7 +309,8 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .outputInterval = 1e-04,
        .integrator = rt::IntegratorKind::DormandPrince,
        .relativeTolerance = 1e-06,
-       .absoluteTolerance = 1e-08},
+       .absoluteTolerance = 1e-08,
+       .source = 4},  // in kSourcePositions
   };
   return list;
 }

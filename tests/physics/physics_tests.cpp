@@ -99,6 +99,25 @@ TEST(Physics, ALoadOverSpeedActsAtThePulleysSpeed) {
   EXPECT_GT(std::abs(meanLoad - atMeanSpeed), 0.1);
 }
 
+// A failure of the integration names the analysis and where the drive file
+// declares it, as the checker's messages do (here tolerances that the
+// checker would refuse, set on the analysis behind its back).
+TEST(Physics, AFailedIntegrationSaysWhereItsAnalysisIs) {
+  const ir::Model ir = compiledModel(twoPulleys(
+      50, 50, "5 N*m", 15, "  analysis A { speed = 1000 rpm  settle = 1 cycles  record = 1 cycles }\n"));
+  InterpretedModel model(ir);
+  rt::AnalysisSpec spec = runtimeAnalyses(ir)[0];
+  spec.relativeTolerance = -1;
+  const rt::OperatingPointResult r = rt::runOperatingPoint(model, spec, spec.speeds[0], nullptr);
+  EXPECT_FALSE(r.ok);
+  const Location at = ir.analyses[0].location;
+  EXPECT_EQ(r.message.rfind("test.belt:" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+                                ": ",
+                            0),
+            0u)
+      << r.message;
+}
+
 // (a) Two equal pulleys with a load torque M: the tight span (leaving the
 // loaded pulley) carries F0 + M/(2r), the slack one F0 - M/(2r). The load is
 // stepped on after the start, so the drive has to settle there (DA damps it).

@@ -123,8 +123,10 @@ TEST(Tensioner, EquilibriumBeyondTheStopIsReportedPerOperatingPoint) {
   int rows = 0;
   while (std::getline(in, line)) {
     ++rows;
-    EXPECT_NE(line.find("failed: tensioner T would have to pass its upper end stop to reach its "
-                        "equilibrium: the arm would be at -82 deg, the stop is at -85 deg"),
+    // After where the tensioner is declared (test.belt:5:13), as the checker says it.
+    EXPECT_NE(line.find("failed: test.belt:5:13: tensioner T would have to pass its upper end stop "
+                        "to reach its equilibrium: the arm would be at -82 deg, the stop is at "
+                        "-85 deg"),
               std::string::npos)
         << line;
   }

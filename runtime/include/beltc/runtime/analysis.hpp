@@ -23,6 +23,7 @@
 #include "beltc/runtime/model.hpp"
 #include "beltc/runtime/output.hpp"
 #include "beltc/runtime/results_directory.hpp"
+#include "beltc/runtime/sources.hpp"
 
 namespace beltc::rt {
 
@@ -196,6 +197,12 @@ OperatingPointResult runOperatingPoint(M& model, const AnalysisSpec& analysis, d
   }
   result.ok = result.simulation.ok;
   if (!result.ok) result.message = result.simulation.message;
+  // A failure of the integration (not the model's own halt, which says
+  // where) is the analysis': its place in the drive file comes first.
+  if constexpr (requires { model.sources(); }) {
+    if (!result.ok && !result.simulation.halted && !result.simulation.interrupted)
+      result.message = located(model.sources(), analysis.source, result.message);
+  }
   if (result.ok) result.warnings = runWarnings(columns, result.statistics, crankSpeed);
   result.wallSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

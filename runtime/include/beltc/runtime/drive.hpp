@@ -7,6 +7,7 @@
 #include "beltc/runtime/geometry.hpp"
 #include "beltc/runtime/loads.hpp"
 #include "beltc/runtime/program.hpp"
+#include "beltc/runtime/sources.hpp"
 #include "beltc/runtime/span.hpp"
 #include "beltc/runtime/tables.hpp"
 #include "beltc/runtime/tensioner.hpp"

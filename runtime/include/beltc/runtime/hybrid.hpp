@@ -64,6 +64,7 @@ struct SimulationResult {
   long events = 0;         // mode switches applied (calls of switchModes)
   IntegratorStats stats;
   bool interrupted = false;  // stopped because the run was asked to stop (interrupt.hpp)
+  bool halted = false;       // ended by the model (its haltReason(), which says where)
 };
 
 struct EventOptions {
@@ -158,6 +159,7 @@ class EventMonitor {
   bool active() const { return guardCount_ > 0; }
   long events() const { return events_; }
   const std::string& message() const { return message_; }
+  bool halted() const { return halted_; }  // the failure is the model's halt
 
   // Evaluates the guards at (t, y) and switches while any is negative (same instant).
   // `switches` counts the switches already made at t. False on chattering.
@@ -305,7 +307,10 @@ class EventMonitor {
     if constexpr (requires(const Model& m) {
                     { m.haltReason() } -> std::convertible_to<std::string>;
                   }) {
-      if (std::string why = model_.haltReason(); !why.empty()) return failure(std::move(why));
+      if (std::string why = model_.haltReason(); !why.empty()) {
+        halted_ = true;
+        return failure(std::move(why));
+      }
     }
     return true;
   }
@@ -321,6 +326,7 @@ class EventMonitor {
   }
 
   Model& model_;
+  bool halted_ = false;
   EventOptions options_;
   int guardCount_ = 0;
   std::vector<double> left_, right_, trial_;  // guards at the left sample, right sample, trial
@@ -357,6 +363,7 @@ SimulationResult simulate(Integrator& integrator, Hybrid& model, double t0,
     result.ok = ok;
     result.message = std::move(message);
     result.timeReached = timeReached;
+    result.halted = !ok && monitor.halted();
     result.events = monitor.events();
     result.stats = integrator.stats();
     return result;
