@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "beltc/runtime/model.hpp"
+#include "compiler/equations.hpp"
 #include "compiler/ir.hpp"
 
 namespace beltc::codegen {
@@ -28,7 +29,7 @@ class Emitter {
   std::string run();
 
  private:
-  void header();
+  void header(const eq::Program& program);
   void programInfo();
   std::string interface() const;
   void analysesFunction();

@@ -1,6 +1,7 @@
 #include "codegen/print_cpp.hpp"
 
 #include <set>
+#include <vector>
 
 #include "codegen/emitter.hpp"
 
@@ -40,6 +41,19 @@ void accumulated(const eq::Block& block, std::set<eq::SlotId>& slots) {
 }
 
 }  // namespace
+
+std::string stateLayout(const eq::Program& program) {
+  std::string text = "[q, dq/dt] of its " + std::to_string(program.coordinateCount) +
+                     (program.coordinateCount == 1 ? " coordinate" : " coordinates");
+  std::vector<const eq::Slot*> rest(
+      static_cast<std::size_t>(program.stateSize - 2 * program.coordinateCount), nullptr);
+  for (const eq::Slot& s : program.slots)
+    if (s.storage == eq::Storage::State && s.stateIndex >= 2 * program.coordinateCount)
+      rest[static_cast<std::size_t>(s.stateIndex - 2 * program.coordinateCount)] = &s;
+  for (std::size_t i = 0; i < rest.size(); ++i)
+    text += (i == 0 ? ", then " : ", ") + rest[i]->comment;
+  return text;
+}
 
 std::string ProgramPrinter::name(eq::SlotId slot) const {
   const eq::Slot& s = p_.slot(slot);
@@ -289,11 +303,12 @@ void ProgramPrinter::constants(std::ostream& out) {
     if (eq::isList(slot.type)) {
       // Numbers four to a line, anything else one a line.
       const std::size_t perLine = slot.type == eq::Type::RealList ? 4 : 1;
-      out << "constexpr " << typeName(slot.type, n.args.size()) << " " << slot.name << " = {";
+      out << "constexpr " << typeName(slot.type, n.args.size()) << " " << slot.name << " = {"
+          << (slot.unit.empty() ? "" : "  // " + slot.unit);
       for (std::size_t i = 0; i < n.args.size(); ++i)
         out << (i % perLine == 0 ? "\n    " : " ") << flat(n.args[i])
             << (i + 1 < n.args.size() ? "," : "");
-      out << "};" << (slot.unit.empty() ? "" : "  // " + slot.unit) << "\n";
+      out << "};\n";
       continue;
     }
     std::ostringstream line;
@@ -317,7 +332,7 @@ void ProgramPrinter::driveClass(std::ostream& out, const std::string& interface)
   std::vector<const eq::Slot*> states(static_cast<std::size_t>(p_.stateSize), nullptr);
   for (const eq::Slot& s : p_.slots)
     if (s.storage == eq::Storage::State) states[static_cast<std::size_t>(s.stateIndex)] = &s;
-  out << "  // The state: [q, dq/dt] and the dampers' forces.\n  enum StateSlot : int {\n";
+  out << "  // The state: " << stateLayout(p_) << ".\n  enum StateSlot : int {\n";
   for (const eq::Slot* s : states) out << "    " << s->name << ",  // " << s->unit << "\n";
   out << "  };\n  enum GuardSlot : int {\n";
   for (const eq::Guard& g : p_.guards) out << "    " << g.name << ",\n";
@@ -353,8 +368,7 @@ void ProgramPrinter::driveClass(std::ostream& out, const std::string& interface)
       << "    crankSpeed_ = crankSpeed;\n";
   block(out, p_.operatingPoint, 4);
   out << "  }\n"
-      << "  // Static equilibrium: mean loads, crank frozen at its position at t = 0,\n"
-      << "  // no friction on the arms, check valves open.\n"
+      << "  // Switches static_ on or off.\n"
       << "  void setStaticMode(bool on) { static_ = on; }\n\n";
 
   out << "  // Equations of motion.\n"
@@ -406,7 +420,7 @@ void ProgramPrinter::driveClass(std::ostream& out, const std::string& interface)
       << "  double dissipatedPower(double t, const State& y) const {\n";
   block(out, p_.dissipation, 4);
   out << "    return " << name(p_.dissipation.result) << ";\n  }\n\n"
-      << "  // Why the state is not a position the drive can take (tensioner.hpp).\n"
+      << "  // Why the state is not a position the drive can take; empty when it is one.\n"
       << "  std::string infeasibility([[maybe_unused]] double t,\n"
       << "                            [[maybe_unused]] const State& y) const {\n";
   block(out, p_.infeasibility, 4);

@@ -11,6 +11,10 @@
 
 namespace beltc::codegen {
 
+// The state's layout in words: "[q, dq/dt] of its N coordinates", then what
+// the first-order states beyond them are (their slots' descriptions).
+std::string stateLayout(const eq::Program& program);
+
 class ProgramPrinter {
  public:
   explicit ProgramPrinter(const eq::Program& program) : p_(program) {}

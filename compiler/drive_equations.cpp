@@ -122,9 +122,22 @@ class DriveEquations {
     p_.time = b_.slot("t", Type::Real, Storage::Time, "s", "time");
     p_.crankSpeed = b_.slot("crankSpeed_", Type::Real, Storage::Parameter, "rad/s",
                             "the analysis' engine speed");
-    p_.staticMode = b_.slot("static_", Type::Flag, Storage::Parameter, "",
-                            "static equilibrium: mean loads, crank frozen at its t = 0 position, "
-                            "no friction on the arms, check valves open, no stops");
+    // What the static equilibrium leaves out, said for the elements this drive has.
+    bool loads = false, friction = false, valves = false, stops = false;
+    for (const ir::Pulley& p : m_.pulleys)
+      loads = loads || p.load.kind == ir::LoadTorque::Kind::OverTime ||
+              p.load.kind == ir::LoadTorque::Kind::OverAngle;
+    for (const ir::Tensioner& t : m_.tensioners) {
+      friction = friction || t.kind == ir::Tensioner::Kind::Mechanical;
+      valves = valves || t.kind == ir::Tensioner::Kind::Hydraulic;
+      stops = stops || t.hasStops;
+    }
+    std::string what = "static equilibrium: crank frozen at its t = 0 position";
+    if (loads) what += ", loads at their mean";
+    if (friction) what += ", no friction on the arms";
+    if (valves) what += ", check valves open";
+    if (stops) what += ", no stops";
+    p_.staticMode = b_.slot("static_", Type::Flag, Storage::Parameter, "", what);
     bool halting = false;
     for (const ir::Tensioner& t : m_.tensioners)
       halting = halting || !t.contacts.empty() || !t.clearances.empty();

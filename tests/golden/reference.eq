@@ -3,7 +3,7 @@ equations of drive Reference (14 states, 7 coordinates, 12 guards, 26 outputs)
 slots (storage, type, unit, what)
   time t: double, s: time
   parameter crankSpeed_: double, rad/s: the analysis' engine speed
-  parameter static_: bool: static equilibrium: mean loads, crank frozen at its t = 0 position, no friction on the arms, check valves open, no stops
+  parameter static_: bool: static equilibrium: crank frozen at its t = 0 position, no friction on the arms, no stops
   mode halt_: std::string: set by a contact or clearance guard: the run ends there
   state kAngle_TensionerPulley [0]: double, rad: TensionerPulley rotation deviation
   state kRate_TensionerPulley [7]: double, rad/s: TensionerPulley rotation rate

@@ -11,7 +11,8 @@ namespace {
 
 namespace rt = beltc::rt;
 
-constexpr rt::ProgramInfo kProgram = {"TensionerRigHydraulic", "rig-hydraulic", "7566c0deb8621a01", "0.1.0"};
+constexpr rt::ProgramInfo kProgram = {
+    "TensionerRigHydraulic", "rig-hydraulic", "7566c0deb8621a01", "0.1.0"};
 
 const std::vector<rt::RigSpec>& rigs() {
   static const std::vector<rt::RigSpec> list = {

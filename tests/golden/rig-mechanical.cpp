@@ -11,7 +11,8 @@ namespace {
 
 namespace rt = beltc::rt;
 
-constexpr rt::ProgramInfo kProgram = {"TensionerRigMechanical", "rig-mechanical", "17acda388ecf5f7d", "0.1.0"};
+constexpr rt::ProgramInfo kProgram = {
+    "TensionerRigMechanical", "rig-mechanical", "17acda388ecf5f7d", "0.1.0"};
 
 const std::vector<rt::RigSpec>& rigs() {
   static const std::vector<rt::RigSpec> list = {

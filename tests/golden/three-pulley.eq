@@ -3,7 +3,7 @@ equations of drive ThreePulley (4 states, 2 coordinates, 3 guards, 10 outputs)
 slots (storage, type, unit, what)
   time t: double, s: time
   parameter crankSpeed_: double, rad/s: the analysis' engine speed
-  parameter static_: bool: static equilibrium: mean loads, crank frozen at its t = 0 position, no friction on the arms, check valves open, no stops
+  parameter static_: bool: static equilibrium: crank frozen at its t = 0 position, loads at their mean
   state kAngle_Compressor [0]: double, rad: Compressor rotation deviation
   state kRate_Compressor [2]: double, rad/s: Compressor rotation rate
   state kAngle_Idler [1]: double, rad: Idler rotation deviation

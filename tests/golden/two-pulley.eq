@@ -3,7 +3,7 @@ equations of drive TwoPulley (2 states, 1 coordinates, 2 guards, 7 outputs)
 slots (storage, type, unit, what)
   time t: double, s: time
   parameter crankSpeed_: double, rad/s: the analysis' engine speed
-  parameter static_: bool: static equilibrium: mean loads, crank frozen at its t = 0 position, no friction on the arms, check valves open, no stops
+  parameter static_: bool: static equilibrium: crank frozen at its t = 0 position
   state kAngle_Alternator [0]: double, rad: Alternator rotation deviation
   state kRate_Alternator [1]: double, rad/s: Alternator rotation rate
   mode mode_Crank__Alternator: SpanMode: taut or slack
