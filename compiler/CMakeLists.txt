@@ -4,8 +4,19 @@ add_library(beltc_compiler STATIC
   diagnostics.cpp
   units.cpp
   syntax.cpp
+  schema.cpp
   property_reader.cpp
   check.cpp
+  elements/elements.cpp
+  elements/belt.cpp
+  elements/pulley.cpp
+  elements/tensioner.cpp
+  elements/mechanical_tensioner.cpp
+  elements/hydraulic_tensioner.cpp
+  elements/excitation.cpp
+  elements/analysis.cpp
+  elements/rig.cpp
+  elements/documentation.cpp
   timeseries.cpp
   lower.cpp
   ir_print.cpp

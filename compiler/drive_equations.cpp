@@ -128,9 +128,9 @@ class DriveEquations {
       loads = loads || p.load.kind == ir::LoadTorque::Kind::OverTime ||
               p.load.kind == ir::LoadTorque::Kind::OverAngle;
     for (const ir::Tensioner& t : m_.tensioners) {
-      friction = friction || t.kind == ir::Tensioner::Kind::Mechanical;
-      valves = valves || t.kind == ir::Tensioner::Kind::Hydraulic;
-      stops = stops || t.hasStops;
+      friction = friction || !t.hydraulic();
+      valves = valves || t.hydraulic();
+      stops = stops || t.stops;
     }
     std::string what = "static equilibrium: crank frozen at its t = 0 position";
     if (loads) what += ", loads at their mean";
@@ -282,7 +282,7 @@ class DriveEquations {
   void armConstants(const ir::Tensioner& t) {
     ArmSlots& a = arm(t);
     const std::string& n = t.name;
-    a.hydraulic = t.kind == ir::Tensioner::Kind::Hydraulic;
+    a.hydraulic = t.hydraulic();
     const rt::TensionerParameters r = runtimeTensioner(t);  // as the rigs have them
     const auto pointOf = [&](rt::Point v) { return call(Kernel::MakePoint, {num(v.x), num(v.y)}); };
     a.pivot = b_.constant("kPivot_" + n, pointOf(r.pivot), "m",
@@ -304,7 +304,7 @@ class DriveEquations {
     a.intoBelt = b_.constant("kIntoBelt_" + n, integer(t.intoBelt));
     if (a.hydraulic) {
       a.strutAttachment =
-          b_.constant("kStrutAttachment_" + n, t.strutAttachment, "m", "along the arm");
+          b_.constant("kStrutAttachment_" + n, r.strutAttachment, "m", "along the arm");
       a.strutAnchor = b_.constant("kStrutAnchor_" + n, pointOf(r.strutAnchor), "m");
       a.strut =
           b_.constant("kStrut_" + n,
@@ -313,15 +313,15 @@ class DriveEquations {
                             num(r.strut.oilStiffness), num(r.strut.oilDamping)}),
                       "", "preload [N], rate [N/m], nominal length [m], c [N/m], d [N*s/m]");
     } else {
-      a.springTorque = b_.constant("kSpringTorque_" + n, t.springTorque, "N*m",
+      a.springTorque = b_.constant("kSpringTorque_" + n, r.springTorque, "N*m",
                                    "at the nominal angle, into the belt");
-      a.springRate = b_.constant("kSpringRate_" + n, t.springRate, "N*m/rad");
+      a.springRate = b_.constant("kSpringRate_" + n, r.springRate, "N*m/rad");
       a.friction = b_.constant(
           "kFriction_" + n,
           call(Kernel::MakeFriction, {num(r.friction.loading), num(r.friction.unloading)}), "",
           "N*m loading, unloading");
     }
-    if (t.hasStops)
+    if (t.stops)
       a.stops = b_.constant(
           "kStops_" + n,
           call(Kernel::MakeStops,
@@ -395,7 +395,7 @@ class DriveEquations {
       if (!a.hydraulic)
         a.armMode =
             b_.slot("armMode_" + t.name, Type::ArmMode, Storage::Mode, "", "stuck or sliding");
-      if (t.hasStops)
+      if (t.stops)
         a.stopMode =
             b_.slot("stopMode_" + t.name, Type::StopMode, Storage::Mode, "", "free or at a stop");
       if (a.hydraulic)
@@ -541,7 +541,7 @@ class DriveEquations {
         "N*m", n + ": torques on the arm", t.location);
     // The static equilibrium is sought without the stops (analysis.hpp).
     NodeId stop = num(0.0);
-    if (t.hasStops) {
+    if (t.stops) {
       a.stop = b_.kinematic("stop_" + n,
                             b_.select(isStatic(), num(0.0),
                                       call(Kernel::StopTorque, {ref(a.stops), ref(a.stopMode),
@@ -695,7 +695,7 @@ class DriveEquations {
                call(Kernel::FrictionModeAfterSwitch, {ref(a.armMode), integer(side)}));
       }
     }
-    if (t.hasStops) {
+    if (t.stops) {
       for (int side = 0; side < 2; ++side) {
         Guard& g = guard(
             "kGuard_" + n + "_Stop" + std::to_string(side),
@@ -769,7 +769,7 @@ class DriveEquations {
     if (p_.halt >= 0) b_.set(r, p_.halt, b_.text(""));
     for (const ir::Tensioner& t : m_.tensioners) {
       const ArmSlots& a = arm(t);
-      if (t.hasStops)
+      if (t.stops)
         b_.set(r, a.stopMode, call(Kernel::StopModeOf, {ref(a.stops), armAngleNow(a)}));
     }
     b_.compute(r);
@@ -868,7 +868,7 @@ class DriveEquations {
     for (const ir::Tensioner& t : m_.tensioners) {
       const ArmSlots& a = arm(t);
       b_.accumulate(e, sum, kinetic(a.inertia, ref(a.rate)));
-      if (t.hasStops)
+      if (t.stops)
         b_.accumulate(e, sum,
                       call(Kernel::StopEnergy, {ref(a.stops), ref(a.stopMode), ref(a.angle)}));
       if (a.hydraulic)
@@ -896,7 +896,7 @@ class DriveEquations {
                          {ref(sp.parameters), ref(sp.mode), ref(sp.stretch), ref(sp.stretchRate)}));
     for (const ir::Tensioner& t : m_.tensioners) {
       const ArmSlots& a = arm(t);
-      if (t.hasStops)
+      if (t.stops)
         b_.accumulate(d, sum,
                       call(Kernel::StopDissipation,
                            {ref(a.stops), ref(a.stopMode), ref(a.angle), ref(a.rate)}));
@@ -928,7 +928,7 @@ class DriveEquations {
       const NodeId list = b_.list(Type::PulleyDiscList, std::move(others));
       b_.returnIfAny(
           f, located(t.location,
-                     t.hasStops ? call(Kernel::ArmInfeasibility,
+                     t.stops ? call(Kernel::ArmInfeasibility,
                                        {b_.text(t.name), ref(a.stops), ref(a.angle), disc(own), list})
                                 : call(Kernel::ArmInfeasibilityWithoutStops,
                                        {b_.text(t.name), ref(a.angle), disc(own), list})));

@@ -4,7 +4,9 @@
 // analyses. No behaviour beyond printing itself (ir_print.cpp).
 #pragma once
 
+#include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "compiler/source.hpp"
@@ -66,41 +68,58 @@ struct Pulley {
 // an oil damper behind a check valve). Angles are absolute, counter-clockwise
 // positive; "into the belt" is the sense of rotation that lengthens the belt
 // path.
+// The arm's end stops (either kind): the arm angles at which it meets them
+// and the Hunt–Crossley contact law (physics.md §3).
+struct EndStops {
+  double min = 0, max = 0;  // rad, absolute arm angles
+  double stiffness = 0;     // N*m/rad
+  double damping = 0;       // N*m*s/rad^2 (Hunt-Crossley: per rad of penetration)
+  Location location;        // for diagnostics about the stops
+};
+
+// The mechanical tensioner's torsion spring and Coulomb friction (physics.md §3).
+struct TorsionSpring {
+  double torque = 0;             // N*m at the nominal angle, positive into the belt
+  double rate = 0;               // N*m/rad
+  double frictionLoading = 0;    // N*m, while the arm moves out of the belt
+  double frictionUnloading = 0;  // N*m, while it moves into the belt
+};
+
+// The hydraulic tensioner's strut, from a point on the arm to a fixed anchor:
+// a preloaded spring beside an oil damper behind a check valve (physics.md §4).
+struct HydraulicStrut {
+  double attachment = 0;    // m from the pivot along the arm
+  Vec2 anchor;              // m
+  double preload = 0;       // N at the nominal length, pushing the strut apart
+  double rate = 0;          // N/m
+  double oilStiffness = 0;  // c, N/m (series stiffness of oil and housing)
+  double oilDamping = 0;    // d, N*s/m
+  double length = 0;        // m, nominal (lowering)
+};
+
 struct Tensioner {
-  enum class Kind { Mechanical, Hydraulic };
   std::string name;
   Location location;
-  Kind kind = Kind::Mechanical;
   Vec2 pivot;               // m
   double armLength = 0;     // m, pivot to pulley centre
   double nominalAngle = 0;  // rad, direction pivot -> pulley in the nominal layout
   double armInertia = 0;    // kg*m^2 about the pivot, without the pulley
   double pulleyMass = 0;    // kg, at the arm's end (adds m L^2)
-  // Mechanical: torsion spring and friction.
-  double springTorque = 0;  // N*m at the nominal angle, positive into the belt
-  double springRate = 0;    // N*m/rad
-  double frictionLoading = 0;    // N*m, while the arm moves out of the belt
-  double frictionUnloading = 0;  // N*m, while it moves into the belt
-  // End stops (both kinds).
-  bool hasStops = false;
-  double stopMin = 0, stopMax = 0;  // rad, absolute arm angles
-  double stopStiffness = 0;         // N*m/rad
-  double stopDamping = 0;           // N*m*s/rad^2 (Hunt-Crossley: per rad of penetration)
-  Location stopsLocation;           // for diagnostics about the stops
-  // Hydraulic: the strut from a point on the arm to a fixed anchor.
-  double strutAttachment = 0;  // m from the pivot along the arm
-  Vec2 strutAnchor;
-  double strutPreload = 0;    // N at the nominal length, pushing the strut apart
-  double strutRate = 0;       // N/m
-  double oilStiffness = 0;    // c, N/m (series stiffness of oil and housing)
-  double oilDamping = 0;      // d, N*s/m
-  Location springLocation;    // for diagnostics about the spring
+  std::optional<EndStops> stops;
+  // What turns the arm into the belt: `type = mechanical` or `hydraulic`.
+  std::variant<TorsionSpring, HydraulicStrut> type;
+  Location springLocation;  // the spring's or strut's preload, for diagnostics about it
+
+  const TorsionSpring* spring() const { return std::get_if<TorsionSpring>(&type); }
+  const HydraulicStrut* strut() const { return std::get_if<HydraulicStrut>(&type); }
+  HydraulicStrut* strut() { return std::get_if<HydraulicStrut>(&type); }
+  bool hydraulic() const { return strut() != nullptr; }
+
   // Lowering:
   int pulley = -1;          // the pulley on the arm
   int coordinate = -1;      // index of the arm angle's deviation in the state
   int internalState = -1;   // hydraulic: index of the damper force in the state
   int intoBelt = 0;         // +1 if a counter-clockwise turn presses the pulley into the belt
-  double strutLength = 0;   // m, nominal
   // The pulleys the arm's pulley can reach as the arm turns (fixed ones within
   // r + r_o of the circle its centre moves on; another arm's pulley if the
   // two arms can meet, listed by the first of the two tensioners): touching
@@ -187,6 +206,7 @@ struct Analysis {
   std::string name;
   Location location;
   std::vector<double> speeds;  // crank speeds, rad/s
+  Location speedLocation;      // where they are given (the closing brace when not)
   Duration settle, record;
   double outputInterval = 1e-4;  // s
   IntegratorKind integrator = IntegratorKind::DormandPrince;

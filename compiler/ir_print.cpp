@@ -93,7 +93,7 @@ std::string print(const Model& m, bool positions) {
     out << "\n";
   }
   for (const Tensioner& t : m.tensioners) {
-    const bool hydraulic = t.kind == Tensioner::Kind::Hydraulic;
+    const bool hydraulic = t.hydraulic();
     out << "  tensioner " << t.name << line(t.location)
         << ": " << (hydraulic ? "hydraulic" : "mechanical") << ", pivot " << point(t.pivot)
         << ", arm " << roundTrip(t.armLength) << " m at " << roundTrip(t.nominalAngle)
@@ -102,15 +102,15 @@ std::string print(const Model& m, bool positions) {
     if (t.pulley >= 0) out << ", carries " << m.pulleys[static_cast<std::size_t>(t.pulley)].name;
     out << ", into the belt " << (t.intoBelt > 0 ? "counter-clockwise" : "clockwise");
     if (t.coordinate >= 0) out << ", coordinate " << t.coordinate;
-    if (hydraulic)
-      out << ", strut from " << roundTrip(t.strutAttachment) << " m along the arm to "
-          << point(t.strutAnchor) << " (" << roundTrip(t.strutLength) << " m), preload "
-          << roundTrip(t.strutPreload) << " N, rate " << roundTrip(t.strutRate) << " N/m, c "
-          << roundTrip(t.oilStiffness) << " N/m, d " << roundTrip(t.oilDamping) << " N*s/m";
-    else
-      out << ", spring " << roundTrip(t.springTorque) << " N*m at the nominal angle, rate "
-          << roundTrip(t.springRate) << " N*m/rad, friction " << roundTrip(t.frictionLoading)
-          << " N*m loading / " << roundTrip(t.frictionUnloading) << " N*m unloading";
+    if (const HydraulicStrut* s = t.strut())
+      out << ", strut from " << roundTrip(s->attachment) << " m along the arm to "
+          << point(s->anchor) << " (" << roundTrip(s->length) << " m), preload "
+          << roundTrip(s->preload) << " N, rate " << roundTrip(s->rate) << " N/m, c "
+          << roundTrip(s->oilStiffness) << " N/m, d " << roundTrip(s->oilDamping) << " N*s/m";
+    if (const TorsionSpring* s = t.spring())
+      out << ", spring " << roundTrip(s->torque) << " N*m at the nominal angle, rate "
+          << roundTrip(s->rate) << " N*m/rad, friction " << roundTrip(s->frictionLoading)
+          << " N*m loading / " << roundTrip(s->frictionUnloading) << " N*m unloading";
     if (hydraulic && t.internalState >= 0) out << ", state " << t.internalState;
     if (!t.contacts.empty()) {
       out << ", can touch";
@@ -129,10 +129,10 @@ std::string print(const Model& m, bool positions) {
                               .name +
                           ")");
     }
-    if (t.hasStops)
-      out << ", stops " << roundTrip(t.stopMin) << " .. " << roundTrip(t.stopMax) << " rad ("
-          << roundTrip(t.stopStiffness) << " N*m/rad, " << roundTrip(t.stopDamping)
-          << " N*m*s/rad)";
+    if (t.stops)
+      out << ", stops " << roundTrip(t.stops->min) << " .. " << roundTrip(t.stops->max)
+          << " rad (" << roundTrip(t.stops->stiffness) << " N*m/rad, "
+          << roundTrip(t.stops->damping) << " N*m*s/rad)";
     out << "\n";
   }
   for (const Rig& r : m.rigs) {
@@ -189,8 +189,7 @@ std::string print(const Model& m, bool positions) {
   out << "  events: one slack/taut switch per span (" << m.spans.size() << ")";
   for (const Tensioner& t : m.tensioners)
     out << "; " << t.name << ": "
-        << (t.kind == Tensioner::Kind::Hydraulic ? "check valve" : "stick-slip")
-        << (t.hasStops ? ", end stops" : "")
+        << (t.hydraulic() ? "check valve" : "stick-slip") << (t.stops ? ", end stops" : "")
         << (t.contacts.empty() && t.clearances.empty() ? "" : ", contacts that end the run");
   out << "\n";
   return out.str();

@@ -380,7 +380,7 @@ class Lowering {
   void warnWithinStops(Code code, const ir::Tensioner& t, const std::string& what,
                        const AngleRange& range, const std::string& consequence,
                        const ir::Pulley& other) {
-    diagnostics_.report(code, t.stopsLocation,
+    diagnostics_.report(code, t.stops->location,
                         "within its stops, the arm of tensioner `" + t.name + "` " + what +
                             " (arm angles " + degreesText(range.first) + " to " +
                             degreesText(range.last) + "); " + consequence);
@@ -403,10 +403,10 @@ class Lowering {
   // The arm angles between a tensioner's stops, in steps of at most 0.1 deg,
   // both stops included (one turn at most: the position repeats).
   static std::vector<double> anglesWithinStops(const ir::Tensioner& t) {
-    const double range = std::min(t.stopMax - t.stopMin, 2 * kPi);
+    const double range = std::min(t.stops->max - t.stops->min, 2 * kPi);
     const int steps = std::max(1, static_cast<int>(std::ceil(range / (0.1 * kPi / 180))));
     std::vector<double> angles;
-    for (int k = 0; k <= steps; ++k) angles.push_back(t.stopMin + range * k / steps);
+    for (int k = 0; k <= steps; ++k) angles.push_back(t.stops->min + range * k / steps);
     return angles;
   }
 
@@ -422,14 +422,14 @@ class Lowering {
       const rt::Point c = armCentre(t, a);
       for (std::size_t k = 0; k < centres.size(); ++k) {
         if (!discsOverlap(c, centres[k], own, other)) continue;
-        diagnostics_.report(Code::ContactWithinStops, t.stopsLocation,
+        diagnostics_.report(Code::ContactWithinStops, t.stops->location,
                             "within their stops, the arms of tensioners `" + t.name + "` and `" +
                                 u.name + "` can bring pulleys `" + own.name + "` and `" +
                                 other.name + "` into each other (for one, with `" + t.name +
                                 "` at " + degreesText(a) + " and `" + u.name + "` at " +
                                 degreesText(theirs[k]) +
                                 "); a run that gets there ends with the contact");
-        diagnostics_.note(u.stopsLocation, "the stops of `" + u.name + "`");
+        diagnostics_.note(u.stops->location, "the stops of `" + u.name + "`");
         return;
       }
     }
@@ -571,7 +571,7 @@ class Lowering {
   void findContacts() {
     for (std::size_t j = 0; j < m_.tensioners.size(); ++j) {
       ir::Tensioner& t = m_.tensioners[j];
-      if (t.hasStops) spansWithinStops(t);
+      if (t.stops) spansWithinStops(t);
       const ir::Pulley& own = m_.pulleys[static_cast<std::size_t>(t.pulley)];
       for (std::size_t i = 0; i < m_.pulleys.size(); ++i) {
         const ir::Pulley& other = m_.pulleys[i];
@@ -582,14 +582,14 @@ class Lowering {
           const double d = std::hypot(other.center.x - t.pivot.x, other.center.y - t.pivot.y);
           if (std::abs(d - t.armLength) < reach) {
             t.contacts.push_back(static_cast<int>(i));
-            if (t.hasStops) contactWithinStops(t, own, other);
+            if (t.stops) contactWithinStops(t, own, other);
           }
         } else if (static_cast<std::size_t>(other.tensioner) > j) {
           const ir::Tensioner& u = m_.tensioners[static_cast<std::size_t>(other.tensioner)];
           const double d = std::hypot(u.pivot.x - t.pivot.x, u.pivot.y - t.pivot.y);
           if (d < t.armLength + u.armLength + reach) {
             t.contacts.push_back(static_cast<int>(i));
-            if (t.hasStops && u.hasStops) armsMeetWithinStops(t, own, u, other);
+            if (t.stops && u.stops) armsMeetWithinStops(t, own, u, other);
           }
         }
       }
@@ -599,26 +599,27 @@ class Lowering {
   // Whether the spring (or the strut) presses the pulley into the belt, and
   // the strut's nominal length.
   void checkSpring(ir::Tensioner& t) {
-    if (t.kind == ir::Tensioner::Kind::Mechanical) {
-      if (t.springTorque < 0)
+    if (const ir::TorsionSpring* spring = t.spring()) {
+      if (spring->torque < 0)
         diagnostics_.report(Code::SpringPullsOut, t.springLocation,
                             "the spring of tensioner `" + t.name +
                                 "` pulls the pulley out of the belt (a positive torque presses "
                                 "it in)");
       return;
     }
+    ir::HydraulicStrut& s = *t.strut();
     const rt::StrutGeometry strut =
-        rt::strutGeometry(point(t.pivot), t.strutAttachment, t.nominalAngle, point(t.strutAnchor));
+        rt::strutGeometry(point(t.pivot), s.attachment, t.nominalAngle, point(s.anchor));
     if (!(strut.length > 1e-6)) {
       diagnostics_.report(Code::InfeasibleArm, t.location,
                           "the strut of tensioner `" + t.name +
                               "` has no length: its anchor is the attachment point on the arm");
       return;
     }
-    t.strutLength = strut.length;
+    s.length = strut.length;
     // dx/d(angle) = a sin(angle between strut and arm): without that lever
     // the strut cannot turn the arm (and the sign test below would read noise).
-    if (std::abs(strut.lengthPerAngle) < 1e-3 * t.strutAttachment) {
+    if (std::abs(strut.lengthPerAngle) < 1e-3 * s.attachment) {
       diagnostics_.report(Code::InfeasibleArm, t.location,
                           "the strut of tensioner `" + t.name +
                               "` lies along its arm at the nominal angle: it has no lever to turn "
@@ -626,7 +627,7 @@ class Lowering {
       return;
     }
     // A strut pushing apart turns the arm with F dx/d(angle).
-    if (t.strutPreload * strut.lengthPerAngle * t.intoBelt < 0)
+    if (s.preload * strut.lengthPerAngle * t.intoBelt < 0)
       diagnostics_.report(Code::SpringPullsOut, t.springLocation,
                           "the strut spring of tensioner `" + t.name +
                               "` pulls the pulley out of the belt: as the strut extends, the arm "
@@ -657,7 +658,7 @@ class Lowering {
                               "` cannot reach that far");
       return false;
     }
-    if (t.hasStops) rigWithinStops(rig, t);
+    if (t.stops) rigWithinStops(rig, t);
     return true;
   }
 
@@ -669,13 +670,13 @@ class Lowering {
     for (const double a : rig.amplitudes) {
       for (const double phase : {0.5 * kPi, 1.5 * kPi}) {
         const double angle = rt::rigMotion(parameters, rig.direction, a, 1.0, phase).angle;
-        if (angle >= t.stopMin && angle <= t.stopMax) continue;
+        if (angle >= t.stops->min && angle <= t.stops->max) continue;
         diagnostics_.report(Code::RigPastStops, rig.location,
                             "at " + millimetres(a) + " rig `" + rig.name + "` drives the arm of "
                                 "tensioner `" + t.name + "` past its " +
-                                (angle < t.stopMin ? "lower" : "upper") + " stop (to " +
+                                (angle < t.stops->min ? "lower" : "upper") + " stop (to " +
                                 degreesText(angle) + "): the forces it records include the stop's");
-        diagnostics_.note(t.stopsLocation, "the stops");
+        diagnostics_.note(t.stops->location, "the stops");
         return;
       }
     }
@@ -724,7 +725,7 @@ class Lowering {
     m_.coordinateCount = q;
     int z = 0;
     for (ir::Tensioner& t : m_.tensioners)
-      if (t.kind == ir::Tensioner::Kind::Hydraulic) t.internalState = 2 * q + z++;
+      if (t.hydraulic()) t.internalState = 2 * q + z++;
     m_.internalStateCount = z;
     for (const ir::Pulley& p : m_.pulleys)
       if (p.coordinate >= 0) m_.stateLayout.push_back({p.coordinate, p.name, "rotation", "rad"});

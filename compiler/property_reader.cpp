@@ -60,22 +60,9 @@ bool checkBound(double value, const Bound& bound, const ast::Quantity& q, std::s
     return false;
   }
   if (!(value >= bound.least && value <= bound.most)) {
-    // 1e-7 and 1000, as one would write them (not 1e-07 and 1e+03).
-    const auto told = [&](double v) {
-      std::string text = rt::roundTrip(v * bound.scale);
-      const std::size_t e = text.find('e');
-      if (e != std::string::npos) {
-        std::string exponent = text.substr(e + 1);
-        const bool negative = exponent[0] == '-';
-        exponent.erase(0, exponent.find_first_not_of("+-0"));
-        text = text.substr(0, e + 1) + (negative ? "-" : "") + exponent;
-      }
-      return text;
-    };
     diagnostics.report(Code::OutOfRange, q.location,
                        std::string(what) + " of " + writtenAs(q) + " cannot be meant: " +
-                           bound.meaning + " lies between " + told(bound.least) + " and " +
-                           told(bound.most) + " " + bound.unit);
+                           bound.meaning + " lies between " + bound.rangeText(" and "));
     return false;
   }
   return true;
@@ -83,12 +70,12 @@ bool checkBound(double value, const Bound& bound, const ast::Quantity& q, std::s
 
 PropertyReader::PropertyReader(std::string owner, std::vector<const ast::Property*> properties,
                                Location ownerLocation, Diagnostics& diagnostics,
-                               std::vector<std::string> keys)
+                               const ElementSchema& schema)
     : owner_(std::move(owner)),
       properties_(std::move(properties)),
       ownerLocation_(ownerLocation),
       diagnostics_(diagnostics),
-      known_(std::move(keys)) {}
+      schema_(schema) {}
 
 const ast::Property* PropertyReader::find(std::string_view key) {
   const ast::Property* first = nullptr;
@@ -108,7 +95,8 @@ const ast::Property* PropertyReader::find(std::string_view key) {
   return first;
 }
 
-void PropertyReader::missing(std::string_view key, std::string_view hint) {
+void PropertyReader::missing(std::string_view key) {
+  const std::string_view hint = schema_[key].example;
   std::string message = owner_ + " needs `" + std::string(key) + "`";
   if (!hint.empty()) message += ", e.g. `" + std::string(hint) + "`";
   diagnostics_.report(Code::MissingProperty, ownerLocation_, message);
@@ -140,8 +128,9 @@ void PropertyReader::wrongKind(const ast::Property& p, std::string_view expected
                           (p.value ? valueKind(*p.value) : std::string("nothing")));
 }
 
-std::optional<double> PropertyReader::quantity(std::string_view key, const Dimension& d,
-                                               const Bound& bound) {
+std::optional<double> PropertyReader::quantity(std::string_view key) {
+  const Dimension d = schema_[key].dimension();
+  const Bound bound = schema_[key].bound();
   const ast::Property* p = find(key);
   if (!p) return std::nullopt;
   const auto* q = p->value ? std::get_if<ast::Quantity>(&p->value->kind) : nullptr;
@@ -155,20 +144,26 @@ std::optional<double> PropertyReader::quantity(std::string_view key, const Dimen
   return value;
 }
 
-std::optional<double> PropertyReader::requiredQuantity(std::string_view key, const Dimension& d,
-                                                       const Bound& bound,
-                                                       std::string_view example) {
+std::optional<double> PropertyReader::required(std::string_view key) {
   if (!has(key)) {
-    missing(key, example);
+    missing(key);
     return std::nullopt;
   }
-  return quantity(key, d, bound);
+  return quantity(key);
 }
 
-std::optional<double> PropertyReader::quantityOneOf(std::string_view key,
-                                                    const std::vector<Dimension>& dims,
-                                                    const Bound& bound,
-                                                    int& index) {
+std::optional<double> PropertyReader::duration(std::string_view key, bool& inCycles) {
+  const std::vector<Dimension> dims = {dim::cycles(), dim::time()};
+  const Bound bound = schema_[key].bound();
+  int index = 0;
+  const std::optional<double> value = oneOf(key, dims, bound, index);
+  if (value) inCycles = index == 0;
+  return value;
+}
+
+std::optional<double> PropertyReader::oneOf(std::string_view key,
+                                            const std::vector<Dimension>& dims, const Bound& bound,
+                                            int& index) {
   const ast::Property* p = find(key);
   if (!p) return std::nullopt;
   const auto* q = p->value ? std::get_if<ast::Quantity>(&p->value->kind) : nullptr;
@@ -206,7 +201,8 @@ std::optional<double> PropertyReader::quantityOneOf(std::string_view key,
   return std::nullopt;
 }
 
-std::optional<ir::Vec2> PropertyReader::vector(std::string_view key, const Dimension& d) {
+std::optional<ir::Vec2> PropertyReader::vector(std::string_view key) {
+  const Dimension d = schema_[key].dimension();
   const ast::Property* p = find(key);
   if (!p) return std::nullopt;
   const auto* v = p->value ? std::get_if<ast::VectorValue>(&p->value->kind) : nullptr;
@@ -242,8 +238,8 @@ std::optional<ast::NameRef> PropertyReader::name(std::string_view key) {
   return ast::NameRef{n->name, p->value->location};
 }
 
-std::optional<int> PropertyReader::keyword(std::string_view key,
-                                           const std::vector<std::string>& keywords) {
+std::optional<int> PropertyReader::keyword(std::string_view key) {
+  const std::vector<std::string>& keywords = schema_[key].keywords;
   const ast::Property* p = find(key);
   if (!p) return std::nullopt;
   const auto* n = p->value ? std::get_if<ast::NameValue>(&p->value->kind) : nullptr;
@@ -273,15 +269,16 @@ std::optional<std::string> PropertyReader::string(std::string_view key) {
   return s->text;
 }
 
-std::optional<ir::Table> PropertyReader::table(const ast::Property& p,
-                                               const std::vector<TableOver>& allowed,
-                                               const Dimension& valueDimension,
-                                               const Bound& valueBound,
-                                               TableOver& over) {
+std::optional<ir::Table> PropertyReader::table(const ast::Property& p, TableOver& over) {
   const auto& t = std::get<ast::TableValue>(p.value->kind);
+  const Dimension valueDimension = schema_[p.key].dimension();
+  const Bound valueBound = schema_[p.key].bound();
   static const std::vector<std::string> overNames = {"speed", "time", "angle"};
-  std::vector<std::string> allowedNames;
-  for (TableOver o : allowed) allowedNames.push_back(overNames[static_cast<std::size_t>(o)]);
+  const std::vector<std::string>& allowedNames = schema_[p.key].keywords;
+  std::vector<TableOver> allowed;
+  for (const std::string& name : allowedNames)
+    allowed.push_back(static_cast<TableOver>(
+        std::find(overNames.begin(), overNames.end(), name) - overNames.begin()));
   const auto it = std::find(allowedNames.begin(), allowedNames.end(), t.over);
   if (it == allowedNames.end()) {
     std::string choices;
@@ -337,9 +334,10 @@ std::optional<ir::Table> PropertyReader::table(const ast::Property& p,
 
 void PropertyReader::finish() {
   for (const ast::Property* p : properties_) {
-    if (std::find(known_.begin(), known_.end(), p->key) != known_.end()) continue;
+    if (schema_.knows(p->key)) continue;
     diagnostics_.report(Code::UnknownProperty, p->keyLocation,
-                        owner_ + " has no property `" + p->key + "`" + didYouMean(p->key, known_));
+                        owner_ + " has no property `" + p->key + "`" +
+                            didYouMean(p->key, schema_.keys()));
   }
 }
 

@@ -4,7 +4,6 @@
 // finish() reports every key the declaration does not know, with a suggestion.
 #pragma once
 
-#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -13,33 +12,10 @@
 #include "compiler/ast.hpp"
 #include "compiler/diagnostics.hpp"
 #include "compiler/ir.hpp"
+#include "compiler/schema.hpp"
 #include "compiler/units.hpp"
 
 namespace beltc {
-
-// What a value may be: its sign and, for a physical quantity, the range of
-// values that can be meant (outside it a unit is wrong or a digit is
-// missing: a pulley of 4.9e-324 kg*m^2 passed the checker and failed as "the
-// Jacobian is singular").
-struct Bound {
-  enum class Sign { Any, Positive, NonNegative };
-  Sign sign = Sign::Any;
-  double least = -std::numeric_limits<double>::infinity();  // SI, inclusive
-  double most = std::numeric_limits<double>::infinity();
-  const char* unit = "";     // the range as messages say it: SI value * scale in `unit`
-  double scale = 1;
-  const char* meaning = "";  // "a pulley's inertia"
-
-  static const Bound Any, Positive, NonNegative;
-  // This bound, limited to [least, most] (SI).
-  Bound within(double least_, double most_, const char* unit_, double scale_,
-               const char* meaning_) const {
-    return {sign, least_, most_, unit_, scale_, meaning_};
-  }
-};
-inline const Bound Bound::Any{};
-inline const Bound Bound::Positive{Bound::Sign::Positive};
-inline const Bound Bound::NonNegative{Bound::Sign::NonNegative};
 
 // "`80 mm`" — a quantity as the user wrote it.
 std::string writtenAs(const ast::Quantity& q);
@@ -59,35 +35,38 @@ enum class TableOver { Speed, Time, Angle };
 
 class PropertyReader {
  public:
-  // `keys` are all the keys this kind of declaration knows; finish() reports
-  // every other key.
+  // Reads `properties` against `schema`; finish() reports every key the
+  // schema does not know.
   PropertyReader(std::string owner, std::vector<const ast::Property*> properties,
-                 Location ownerLocation, Diagnostics& diagnostics, std::vector<std::string> keys);
+                 Location ownerLocation, Diagnostics& diagnostics, const ElementSchema& schema);
 
-  // The property `key`, or null; marks the key as known. A key written twice
-  // is reported once, at the second occurrence.
+  // The property `key`, or null. A key written twice is reported once, at the
+  // second occurrence.
   const ast::Property* find(std::string_view key);
   bool has(std::string_view key) { return find(key) != nullptr; }
-  // Reports that a required key is missing, at the owner's closing brace.
-  void missing(std::string_view key, std::string_view hint);
+  // Reports that a required key is missing, at the owner's closing brace,
+  // with the schema's example.
+  void missing(std::string_view key);
 
-  std::optional<double> quantity(std::string_view key, const Dimension& d,
-                                 const Bound& bound = Bound::Any);
-  std::optional<double> requiredQuantity(std::string_view key, const Dimension& d, const Bound& bound,
-                                         std::string_view example);
-  // A quantity in any of the given dimensions; `index` tells which one matched.
-  std::optional<double> quantityOneOf(std::string_view key, const std::vector<Dimension>& dims,
-                                      const Bound& bound, int& index);
-  std::optional<ir::Vec2> vector(std::string_view key, const Dimension& d);
+  // The value of `key` as its schema says (dimension, bounds, choices), or
+  // nothing when it is not given or wrong (reported).
+  std::optional<double> quantity(std::string_view key);
+  // The same, reporting a missing key.
+  std::optional<double> required(std::string_view key);
+  // A duration: engine cycles (`inCycles`) or a time.
+  std::optional<double> duration(std::string_view key, bool& inCycles);
+  std::optional<ir::Vec2> vector(std::string_view key);
   // A name (an identifier value); reports other kinds of value.
   std::optional<ast::NameRef> name(std::string_view key);
-  // One of the keywords; returns its index.
-  std::optional<int> keyword(std::string_view key, const std::vector<std::string>& keywords);
+  // One of the schema's keywords; returns its index.
+  std::optional<int> keyword(std::string_view key);
   std::optional<std::string> string(std::string_view key);
-  // A table over one of `allowed`; keys converted to SI and checked for order.
-  std::optional<ir::Table> table(const ast::Property& p, const std::vector<TableOver>& allowed,
-                                 const Dimension& valueDimension, const Bound& valueBound,
-                                 TableOver& over);
+  // A table over one of the schema's `keywords` (speed, time, angle); keys
+  // converted to SI and checked for order.
+  std::optional<ir::Table> table(const ast::Property& p, TableOver& over);
+
+  const PropertySchema& schema(std::string_view key) const { return schema_[key]; }
+  const ElementSchema& schema() const { return schema_; }
 
   // Reports every property whose key is not one of the known keys.
   void finish();
@@ -101,11 +80,14 @@ class PropertyReader {
   void wrongKind(const ast::Property& p, std::string_view expected);
 
  private:
+  std::optional<double> oneOf(std::string_view key, const std::vector<Dimension>& dims,
+                              const Bound& bound, int& index);
+
   std::string owner_;
   std::vector<const ast::Property*> properties_;
   Location ownerLocation_;
   Diagnostics& diagnostics_;
-  std::vector<std::string> known_;
+  const ElementSchema& schema_;
   std::vector<std::string> reportedTwice_;
 };
 

@@ -94,21 +94,26 @@ std::vector<rt::HarmonicCoefficients> runtimeHarmonics(const ir::Excitation& e, 
 rt::TensionerParameters runtimeTensioner(const ir::Tensioner& t) {
   rt::TensionerParameters a;
   a.name = t.name;
-  a.hydraulic = t.kind == ir::Tensioner::Kind::Hydraulic;
+  a.hydraulic = t.hydraulic();
   a.pivot = {t.pivot.x, t.pivot.y};
   a.armLength = t.armLength;
   a.nominalAngle = t.nominalAngle;
   a.nominalDirection = rt::direction(t.nominalAngle);
   a.inertia = t.armInertia + t.pulleyMass * t.armLength * t.armLength;
   a.intoBelt = t.intoBelt;
-  a.springTorque = t.springTorque;
-  a.springRate = t.springRate;
-  a.friction = {t.frictionLoading, t.frictionUnloading};
-  a.hasStops = t.hasStops;
-  a.stops = {t.stopMin, t.stopMax, t.stopStiffness, t.stopDamping};
-  a.strutAttachment = t.strutAttachment;
-  a.strutAnchor = {t.strutAnchor.x, t.strutAnchor.y};
-  a.strut = {t.strutPreload, t.strutRate, t.strutLength, t.oilStiffness, t.oilDamping};
+  // The parameters of the variant the tensioner is not, and of stops it has
+  // not, are zero.
+  const ir::TorsionSpring spring = t.spring() ? *t.spring() : ir::TorsionSpring{};
+  const ir::HydraulicStrut strut = t.strut() ? *t.strut() : ir::HydraulicStrut{};
+  const ir::EndStops stops = t.stops.value_or(ir::EndStops{});
+  a.springTorque = spring.torque;
+  a.springRate = spring.rate;
+  a.friction = {spring.frictionLoading, spring.frictionUnloading};
+  a.hasStops = t.stops.has_value();
+  a.stops = {stops.min, stops.max, stops.stiffness, stops.damping};
+  a.strutAttachment = strut.attachment;
+  a.strutAnchor = {strut.anchor.x, strut.anchor.y};
+  a.strut = {strut.preload, strut.rate, strut.length, strut.oilStiffness, strut.oilDamping};
   return a;
 }
 

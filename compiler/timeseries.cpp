@@ -142,12 +142,9 @@ class SeriesReader {
     std::vector<const ast::Property*> properties;
     for (const ast::Property& p : block_.properties) properties.push_back(&p);
     PropertyReader r("`timeseries` block", properties, block_.location, diagnostics_,
-                     {"time", "crank_angle", "angle", "speed"});
-    const std::optional<ColumnRequest> x =
-        oneOf(r, {{"time", dim::time()}, {"crank_angle", dim::angle()}}, "time = \"time [s]\"");
-    const std::optional<ColumnRequest> y =
-        oneOf(r, {{"angle", dim::angle()}, {"speed", dim::angularSpeed()}},
-              "angle = \"angle deviation [deg]\"");
+                     seriesSchema());
+    const std::optional<ColumnRequest> x = oneOf(r, {"time", "crank_angle"});
+    const std::optional<ColumnRequest> y = oneOf(r, {"angle", "speed"});
     r.finish();
     if (!fileName) {
       diagnostics_.report(Code::WrongValueKind, block_.argument.location,
@@ -251,11 +248,11 @@ class SeriesReader {
   }
 
  private:
-  std::optional<ColumnRequest> oneOf(PropertyReader& r,
-                                     const std::vector<std::pair<std::string, Dimension>>& keys,
-                                     const std::string& example) {
+  // The one of `keys` given; its column's values have the key's dimension.
+  std::optional<ColumnRequest> oneOf(PropertyReader& r, const std::vector<std::string>& keys) {
     std::optional<ColumnRequest> found;
-    for (const auto& [key, dimension] : keys) {
+    for (const std::string& key : keys) {
+      const Dimension dimension = r.schema(key).dimension();
       const ast::Property* p = r.find(key);
       if (!p) continue;
       const std::optional<std::string> column = r.string(key);
@@ -269,10 +266,10 @@ class SeriesReader {
     }
     if (!found) {
       std::string names;
-      for (std::size_t i = 0; i < keys.size(); ++i) names += (i ? "` or `" : "`") + keys[i].first;
-      diagnostics_.report(
-          Code::MissingProperty, block_.location,
-          "the `timeseries` block needs " + names + "`, naming a column, e.g. `" + example + "`");
+      for (std::size_t i = 0; i < keys.size(); ++i) names += (i ? "` or `" : "`") + keys[i];
+      diagnostics_.report(Code::MissingProperty, block_.location,
+                          "the `timeseries` block needs " + names + "`, naming a column, e.g. `" +
+                              r.schema(keys.front()).example + "`");
     }
     return found;
   }
@@ -484,6 +481,37 @@ class SeriesReader {
 };
 
 }  // namespace
+
+const ElementSchema& seriesSchema() {
+  static const ElementSchema s{
+      "`timeseries` block",
+      {
+          {.key = "time",
+           .shape = ValueShape::Column,
+           .unit = "s",
+           .fallback = "one of the two",
+           .example = "time = \"time [s]\"",
+           .meaning = "the column of the time; the series then belongs to one engine speed, "
+                      "the one it was measured at"},
+          {.key = "crank_angle",
+           .shape = ValueShape::Column,
+           .unit = "deg",
+           .fallback = "one of the two",
+           .meaning = "the column of the crank angle; the series then scales to any speed"},
+          {.key = "angle",
+           .shape = ValueShape::Column,
+           .unit = "deg",
+           .fallback = "one of the two",
+           .example = "angle = \"angle deviation [deg]\"",
+           .meaning = "the column of the crank's angle deviation from uniform rotation"},
+          {.key = "speed",
+           .shape = ValueShape::Column,
+           .unit = "rpm",
+           .fallback = "one of the two",
+           .meaning = "the column of the crank's speed"},
+      }};
+  return s;
+}
 
 std::optional<ir::TimeSeries> readTimeSeries(const ast::Block& block, double cycleAngle,
                                              const std::string& baseDirectory,

@@ -10,8 +10,12 @@
 #include "compiler/ast.hpp"
 #include "compiler/diagnostics.hpp"
 #include "compiler/ir.hpp"
+#include "compiler/schema.hpp"
 
 namespace beltc {
+
+// The block's properties: which columns hold the abscissa and the ordinate.
+const ElementSchema& seriesSchema();
 
 // `block` is `timeseries "file.csv" { time = "t [s]"  angle = "dphi [deg]" }`.
 std::optional<ir::TimeSeries> readTimeSeries(const ast::Block& block, double cycleAngle,

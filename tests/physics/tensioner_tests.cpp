@@ -258,7 +258,9 @@ TEST(Tensioner, FrictionArmShowsAHysteresisLoopOfTheFrictionBand) {
         const double a = out[angle];
         samples.push_back(
             {time, out[belt],
-             rt::springTorque(t.springTorque, t.springRate, t.intoBelt, a, t.nominalAngle), a,
+             rt::springTorque(t.spring()->torque, t.spring()->rate, t.intoBelt, a,
+                              t.nominalAngle),
+             a,
              out[locked] > 0.5});
       });
   ASSERT_TRUE(r.ok) << r.message;

@@ -1,0 +1,159 @@
+// A pulley: fixed, on a tensioner's arm (`on`), or the crank (`driven by`);
+// a free one has an inertia and a load (physics.md §1).
+#include <cmath>
+
+#include "compiler/elements/element.hpp"
+
+namespace beltc::elements::pulley {
+
+const ElementSchema& schema() {
+  static const ElementSchema s{
+      "pulley",
+      {
+          {.key = "center",
+           .shape = ValueShape::Point,
+           .unit = "mm",
+           .fallback = "required, unless `on`",
+           .example = "center = (0, 0) mm",
+           .meaning = "centre of the pulley"},
+          {.key = "on",
+           .shape = ValueShape::Name,
+           .fallback = "—",
+           .meaning = "the tensioner whose arm carries the pulley (its centre then moves with "
+                      "the arm)"},
+          {.key = "radius",
+           .unit = "mm",
+           .sign = Bound::Sign::Positive,
+           .least = 1e-3,
+           .most = 1,
+           .range = "a pulley's radius",
+           .example = "radius = 40 mm",
+           .meaning = "pitch radius"},
+          {.key = "side",
+           .shape = ValueShape::Keyword,
+           .fallback = "`inner`",
+           .meaning = "`inner`: inside the belt loop, on the ribbed side; `back`: the belt's "
+                      "back runs on it",
+           .keywords = {"inner", "back"}},
+          {.key = "driven by",
+           .shape = ValueShape::Reference,
+           .fallback = "—",
+           .meaning = "the crank: rotation prescribed by excitation `E` (`driven by E`); "
+                      "`driven` alone is uniform rotation"},
+          inertiaProperty({.key = "inertia",
+                           .fallback = "required unless driven",
+                           .meaning = "moment of inertia of a free pulley (with everything "
+                                      "rigidly coupled to it)"}),
+          {.key = "load",
+           .shape = ValueShape::QuantityOrTable,
+           .unit = "N*m",
+           .least = -1e4,
+           .most = 1e4,
+           .range = "a load torque",
+           .fallback = "none",
+           .meaning = "load torque, opposing the nominal rotation; a table over time, over "
+                      "the pulley's angle (one revolution) or over its own speed",
+           .keywords = {"time", "angle", "speed"}},
+      }};
+  return s;
+}
+
+namespace {
+
+ir::LoadTorque loadTorque(PropertyReader& r, const ast::Property& p) {
+  ir::LoadTorque load;
+  load.location = p.value ? p.value->location : p.keyLocation;
+  if (p.value && std::holds_alternative<ast::TableValue>(p.value->kind)) {
+    TableOver over{};
+    if (auto t = r.table(p, over)) {
+      load.kind = over == TableOver::Time    ? ir::LoadTorque::Kind::OverTime
+                  : over == TableOver::Angle ? ir::LoadTorque::Kind::OverAngle
+                                             : ir::LoadTorque::Kind::OverSpeed;
+      load.table = std::move(*t);
+    }
+    return load;
+  }
+  if (const auto m = r.quantity("load")) {
+    load.kind = ir::LoadTorque::Kind::Constant;
+    load.constant = *m;
+  }
+  return load;
+}
+
+}  // namespace
+
+void check(const ast::Declaration& d, CheckContext& c) {
+  if (!c.firstDefinition(d)) return;
+  PropertyReader r = c.read(d, schema());
+  const std::size_t index = c.model.pulleys.size();
+  ir::Pulley p;
+  p.name = d.name;
+  p.location = d.nameLocation;
+  if (const auto arm = r.name("on")) {
+    // Every pulley `on` a tensioner gets its centre from the arm; every
+    // tensioner carries exactly one pulley (tensioner::resolved).
+    c.refer("tensioner", *arm, [&c, index, location = arm->location](int t) {
+      ir::Pulley& pulley = c.model.pulleys[index];
+      ir::Tensioner& tensioner = c.model.tensioners[static_cast<std::size_t>(t)];
+      if (pulley.prescribed) {
+        c.diagnostics.report(
+            Code::ConflictingProperties, location,
+            "pulley `" + pulley.name + "` is driven; the crank cannot turn on a tensioner");
+        return;
+      }
+      if (tensioner.pulley >= 0) {
+        c.diagnostics.report(
+            Code::SecondDeclaration, location,
+            "tensioner `" + tensioner.name + "` already carries pulley `" +
+                c.model.pulleys[static_cast<std::size_t>(tensioner.pulley)].name + "`");
+        return;
+      }
+      pulley.tensioner = t;
+      tensioner.pulley = static_cast<int>(index);
+      pulley.center = {tensioner.pivot.x + tensioner.armLength * std::cos(tensioner.nominalAngle),
+                       tensioner.pivot.y + tensioner.armLength * std::sin(tensioner.nominalAngle)};
+    });
+    if (const ast::Property* center = r.find("center")) {
+      c.diagnostics.report(Code::ConflictingProperties, center->keyLocation,
+                           "pulley `" + d.name + "` turns on tensioner `" + arm->name +
+                               "`, whose arm places its centre; `center` cannot be given too");
+    }
+  } else {
+    if (!r.has("center")) r.missing("center");
+    if (const auto center = r.vector("center")) p.center = *center;
+  }
+  p.radius = r.required("radius").value_or(1);
+  if (const auto side = r.keyword("side")) p.side = *side == 0 ? ir::Side::Inner : ir::Side::Back;
+  const ast::Property* driven = r.find("driven by");
+  p.prescribed = driven != nullptr;
+  if (driven) {
+    if (driven->value) {
+      const ast::NameRef excitation{std::get<ast::NameValue>(driven->value->kind).name,
+                                    driven->value->location};
+      c.refer("excitation", excitation,
+              [&c, index](int e) { c.model.pulleys[index].excitation = e; });
+    }
+    for (const char* key : {"inertia", "load"}) {
+      if (const ast::Property* extra = r.find(key)) {
+        c.diagnostics.report(Code::ConflictingProperties, extra->keyLocation,
+                             "pulley `" + d.name + "` is driven (its rotation is prescribed); `" +
+                                 key + "` has no effect on it");
+        c.diagnostics.note(driven->keyLocation, "driven here");
+      }
+    }
+  } else {
+    if (!r.has("inertia")) {
+      c.diagnostics.report(Code::MissingProperty, d.closeLocation,
+                           "pulley `" + d.name +
+                               "` needs `inertia` (a free pulley, e.g. `inertia = 2e-4 kg*m^2`) "
+                               "or `driven by` (the crank, whose rotation is prescribed)");
+    }
+    p.inertia = r.quantity("inertia").value_or(1);
+    if (const ast::Property* load = r.find("load")) p.load = loadTorque(r, *load);
+  }
+  c.noBlocks(d);
+  r.finish();
+  c.model.pulleys.push_back(std::move(p));
+}
+
+}  // namespace beltc::elements::pulley
