@@ -7,6 +7,8 @@ add_library(beltc_compiler STATIC
   schema.cpp
   property_reader.cpp
   check.cpp
+  feasibility.cpp
+  layout.cpp
   elements/elements.cpp
   elements/belt.cpp
   elements/pulley.cpp

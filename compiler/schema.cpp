@@ -7,7 +7,9 @@
 
 namespace beltc {
 
-bool Bound::limited() const { return std::isfinite(least) || std::isfinite(most); }
+bool Bound::limited() const {
+  return std::isfinite(least) || std::isfinite(most);
+}
 
 std::string Bound::rangeText(std::string_view joint) const {
   // 1e-7 and 1000, as one would write them (not 1e-07 and 1e+03).
@@ -33,7 +35,8 @@ UnitScale unitOf(const char* unit) {
   if (*unit == '\0') return UnitScale{1.0, Dimension{}};
   const auto factors = splitUnitText(unit);
   const UnitResult result = factors ? evaluateUnit(*factors) : UnitResult{};
-  if (!result.scale) throw std::logic_error(std::string("schema unit `") + unit + "` is not a unit");
+  if (!result.scale)
+    throw std::logic_error(std::string("schema unit `") + unit + "` is not a unit");
   return *result.scale;
 }
 
@@ -46,22 +49,24 @@ std::string noun(const Dimension& d) {
 }
 
 std::string signText(Bound::Sign sign) {
-  return sign == Bound::Sign::Positive      ? ", > 0"
-         : sign == Bound::Sign::NonNegative ? ", ≥ 0"
-                                            : "";
+  return sign == Bound::Sign::Positive ? ", > 0" : sign == Bound::Sign::NonNegative ? ", ≥ 0" : "";
 }
 
 std::string choices(const std::vector<std::string>& words, const char* prefix, const char* suffix) {
   std::string text;
   for (std::size_t i = 0; i < words.size(); ++i)
-    text += std::string(i == 0 ? "" : i + 1 == words.size() ? " or " : ", ") + "`" + prefix +
-            words[i] + suffix + "`";
+    text += std::string(i == 0                  ? ""
+                        : i + 1 == words.size() ? " or "
+                                                : ", ") +
+            "`" + prefix + words[i] + suffix + "`";
   return text;
 }
 
 }  // namespace
 
-Dimension PropertySchema::dimension() const { return unitOf(unit).dimension; }
+Dimension PropertySchema::dimension() const {
+  return unitOf(unit).dimension;
+}
 
 Bound PropertySchema::bound() const {
   return Bound{sign, least, most, unit, 1.0 / unitOf(unit).factor, range};

@@ -56,9 +56,8 @@ const ElementSchema& schema() {
                         "`cvode`: SUNDIALS BDF",
              .keywords = {"dopri5", "bulirsch_stoer", "cvode"}},
         }};
-    for (PropertySchema& p :
-         toleranceProperties("`1e-6`", "`1e-8`",
-                             "of the integrator, on the state in SI units (rad, rad/s)"))
+    for (PropertySchema& p : toleranceProperties(
+             "`1e-6`", "`1e-8`", "of the integrator, on the state in SI units (rad, rad/s)"))
       schema.properties.push_back(p);
     return schema;
   }();
@@ -70,7 +69,9 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 // "12000 operating points" (a count too large to be exact in three digits).
-std::string operatingPoints(double count) { return rt::formatWhole(count) + " operating points"; }
+std::string operatingPoints(double count) {
+  return rt::formatWhole(count) + " operating points";
+}
 
 std::vector<double> speeds(const ast::Property& p, PropertyReader& r, CheckContext& c) {
   std::vector<double> result;
@@ -130,7 +131,8 @@ std::vector<double> speeds(const ast::Property& p, PropertyReader& r, CheckConte
       }
     }
   } else {
-    r.wrongKind(p, "a speed, a list `[630, 800] rpm` or a range `630 rpm .. 1700 rpm step 100 rpm`");
+    r.wrongKind(p,
+                "a speed, a list `[630, 800] rpm` or a range `630 rpm .. 1700 rpm step 100 rpm`");
   }
   if (result.size() > static_cast<std::size_t>(kMaxOperatingPoints)) {
     diagnostics.report(Code::LimitExceeded, p.value->location,

@@ -23,8 +23,8 @@ std::string rangeTable() {
       for (const PropertySchema& p : d.schema->properties) {
         if (d.variant != p.variant || !p.bound().limited()) continue;
         if (!listed.insert(p.key).second) continue;
-        text += "| " + d.schema->title + " `" + p.key + "` | " + p.bound().rangeText(" to ") +
-                " |\n";
+        text +=
+            "| " + d.schema->title + " `" + p.key + "` | " + p.bound().rangeText(" to ") + " |\n";
       }
   }
   return text;

@@ -81,10 +81,10 @@ bool CheckContext::listedTwice(const std::vector<double>& earlier, std::set<std:
                                std::string_view what, std::string_view unit) {
   if (labels.insert(label(v)).second) return false;
   const bool exactly = std::find(earlier.begin(), earlier.end(), v) != earlier.end();
-  diagnostics.report(Code::DuplicateProperty, item.location,
-                     std::string(what) + " " + writtenAs(item) + " is listed twice" +
-                         (exactly ? "" : " (to the 0.001 " + std::string(unit) +
-                                             " of the result files' names)"));
+  diagnostics.report(
+      Code::DuplicateProperty, item.location,
+      std::string(what) + " " + writtenAs(item) + " is listed twice" +
+          (exactly ? "" : " (to the 0.001 " + std::string(unit) + " of the result files' names)"));
   return true;
 }
 
@@ -108,7 +108,9 @@ std::vector<const ast::Block*> blocksOf(const ast::Declaration& d) {
   return blocks;
 }
 
-std::string describeDeclaration(const ast::Declaration& d) { return d.kind + " `" + d.name + "`"; }
+std::string describeDeclaration(const ast::Declaration& d) {
+  return d.kind + " `" + d.name + "`";
+}
 
 std::string withArticle(const std::string& kind) {
   const bool vowel = !kind.empty() && std::string("aeiou").find(kind[0]) != std::string::npos;

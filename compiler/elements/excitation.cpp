@@ -39,23 +39,22 @@ const ElementSchema& schema() {
 }
 
 const ElementSchema& orderSchema() {
-  static const ElementSchema s{
-      "`order N` block",
-      {
-          {.key = "amplitude",
-           .shape = ValueShape::QuantityOrTable,
-           .unit = "deg",
-           .sign = Bound::Sign::NonNegative,
-           .example = "amplitude = 1.4 deg",
-           .meaning = "peak crank angle deviation A_k of the order",
-           .keywords = {"speed"}},
-          {.key = "phase",
-           .shape = ValueShape::QuantityOrTable,
-           .unit = "deg",
-           .fallback = "`0 deg`",
-           .meaning = "its phase φ_k",
-           .keywords = {"speed"}},
-      }};
+  static const ElementSchema s{"`order N` block",
+                               {
+                                   {.key = "amplitude",
+                                    .shape = ValueShape::QuantityOrTable,
+                                    .unit = "deg",
+                                    .sign = Bound::Sign::NonNegative,
+                                    .example = "amplitude = 1.4 deg",
+                                    .meaning = "peak crank angle deviation A_k of the order",
+                                    .keywords = {"speed"}},
+                                   {.key = "phase",
+                                    .shape = ValueShape::QuantityOrTable,
+                                    .unit = "deg",
+                                    .fallback = "`0 deg`",
+                                    .meaning = "its phase φ_k",
+                                    .keywords = {"speed"}},
+                               }};
   return s;
 }
 
@@ -91,9 +90,9 @@ std::optional<ir::SpeedDependent> speedDependent(PropertyReader& r, const ast::P
 bool checkOrderValue(double order, const std::string& text, const Location& where, int strokes,
                      Diagnostics& diagnostics) {
   if (order > kMaxOrder) {
-    diagnostics.report(Code::OutOfRange, where,
-                       "engine orders go up to " + rt::formatWhole(kMaxOrder) + "; `" + text +
-                           "` is not one");
+    diagnostics.report(
+        Code::OutOfRange, where,
+        "engine orders go up to " + rt::formatWhole(kMaxOrder) + "; `" + text + "` is not one");
     return false;
   }
   const double perCycle = order * strokes / 2;  // periods per engine cycle
@@ -121,9 +120,9 @@ void checkOrder(const ast::Declaration& d, const ast::Block& b, ir::Excitation& 
     checkOrderValue(h.order, q->numberText, b.argument.location, e.strokes, diagnostics);
     for (const ir::Harmonic& other : e.harmonics) {
       if (other.order == h.order) {
-        diagnostics.report(Code::DuplicateProperty, b.argument.location,
-                           "order " + q->numberText + " is given twice in " +
-                               describeDeclaration(d));
+        diagnostics.report(
+            Code::DuplicateProperty, b.argument.location,
+            "order " + q->numberText + " is given twice in " + describeDeclaration(d));
         diagnostics.note(other.location, "first given here");
       }
     }
@@ -228,9 +227,8 @@ void check(const ast::Declaration& d, CheckContext& c) {
   }
   for (const ast::Block* b : orderBlocks) checkOrder(d, *b, e, c.diagnostics);
   // The excitation kernel takes the orders in increasing order.
-  std::stable_sort(
-      e.harmonics.begin(), e.harmonics.end(),
-      [](const ir::Harmonic& a, const ir::Harmonic& b) { return a.order < b.order; });
+  std::stable_sort(e.harmonics.begin(), e.harmonics.end(),
+                   [](const ir::Harmonic& a, const ir::Harmonic& b) { return a.order < b.order; });
   if (!seriesBlocks.empty()) {
     e.kind = ir::Excitation::Kind::TimeSeries;
     if (auto series = readTimeSeries(*seriesBlocks.front(), cycleAngle, c.options.baseDirectory,

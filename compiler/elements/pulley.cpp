@@ -102,10 +102,10 @@ void check(const ast::Declaration& d, CheckContext& c) {
         return;
       }
       if (tensioner.pulley >= 0) {
-        c.diagnostics.report(
-            Code::SecondDeclaration, location,
-            "tensioner `" + tensioner.name + "` already carries pulley `" +
-                c.model.pulleys[static_cast<std::size_t>(tensioner.pulley)].name + "`");
+        c.diagnostics.report(Code::SecondDeclaration, location,
+                             "tensioner `" + tensioner.name + "` already carries pulley `" +
+                                 c.model.pulleys[static_cast<std::size_t>(tensioner.pulley)].name +
+                                 "`");
         return;
       }
       pulley.tensioner = t;

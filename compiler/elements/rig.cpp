@@ -113,7 +113,8 @@ void check(const ast::Declaration& d, CheckContext& c) {
   rig.name = d.name;
   rig.location = d.nameLocation;
   if (const auto t = r.name("tensioner"))
-    c.refer("tensioner", *t, [&c, index](int tensioner) { c.model.rigs[index].tensioner = tensioner; });
+    c.refer("tensioner", *t,
+            [&c, index](int tensioner) { c.model.rigs[index].tensioner = tensioner; });
   else
     r.missing("tensioner");
   if (const auto direction = r.quantity("direction")) {
@@ -122,16 +123,17 @@ void check(const ast::Declaration& d, CheckContext& c) {
   } else if (c.model.rigOnly && !r.has("direction")) {
     r.missing("direction");
   }
-  rig.amplitudes = positiveList(r, c, "amplitude",
-                                [](double metres) { return rt::decimalLabel(1e3 * metres); });
+  rig.amplitudes =
+      positiveList(r, c, "amplitude", [](double metres) { return rt::decimalLabel(1e3 * metres); });
   rig.frequencies =
       positiveList(r, c, "frequency", [](double hertz) { return rt::decimalLabel(hertz); });
   if (const auto settle = r.quantity("settle")) rig.settlePeriods = *settle;
   if (const auto record = r.quantity("record")) rig.recordPeriods = *record;
   if (const auto samples = r.quantity("samples")) {
     if (*samples < 8 || *samples > 1e5 || *samples != std::floor(*samples))
-      c.diagnostics.report(Code::OutOfRange, r.find("samples")->value->location,
-                           "`samples` (per period of the motion) is a whole number from 8 to 100000");
+      c.diagnostics.report(
+          Code::OutOfRange, r.find("samples")->value->location,
+          "`samples` (per period of the motion) is a whole number from 8 to 100000");
     else
       rig.samplesPerPeriod = static_cast<int>(*samples);
   }

@@ -106,7 +106,8 @@ void checkStops(PropertyReader& r, ir::Tensioner& t, Diagnostics& diagnostics) {
   if (t.nominalAngle < s.min || t.nominalAngle > s.max) {
     diagnostics.report(Code::OutOfRange, stops->value->location,
                        "the nominal arm angle lies outside the stops");
-    if (const ast::Property* a = r.find("angle")) diagnostics.note(a->keyLocation, "the nominal angle");
+    if (const ast::Property* a = r.find("angle"))
+      diagnostics.note(a->keyLocation, "the nominal angle");
   }
 }
 
@@ -164,9 +165,9 @@ void check(const ast::Declaration& d, CheckContext& c) {
 void resolved(CheckContext& c) {
   for (const ir::Tensioner& t : c.model.tensioners) {
     if (t.pulley >= 0) continue;
-    c.diagnostics.report(Code::MissingProperty, t.location,
-                         "tensioner `" + t.name + "` carries no pulley; give one pulley `on = " +
-                             t.name + "`");
+    c.diagnostics.report(
+        Code::MissingProperty, t.location,
+        "tensioner `" + t.name + "` carries no pulley; give one pulley `on = " + t.name + "`");
   }
 }
 

@@ -1,0 +1,73 @@
+#include "compiler/layout.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "beltc/runtime/span.hpp"
+#include "beltc/runtime/tensioner.hpp"
+
+namespace beltc::layout {
+
+std::string millimetres(double metres) {
+  std::ostringstream s;
+  s.precision(4);
+  s << metres * 1000 << " mm";
+  return s.str();
+}
+
+std::string degreesText(double rad) {
+  std::ostringstream s;
+  s.precision(3);
+  s << rad * 180 / kPi << " deg";
+  return s.str();
+}
+
+rt::Point armCentre(const ir::Tensioner& t, double angle) {
+  return rt::armPosition(point(t.pivot), t.armLength, angle).center;
+}
+
+double alongAxis(const ir::Tensioner& t, double direction) {
+  const rt::ArmPosition arm = rt::armPosition(point(t.pivot), t.armLength, t.nominalAngle);
+  return arm.perAngle.x * std::cos(direction) + arm.perAngle.y * std::sin(direction);
+}
+
+bool discsOverlap(rt::Point a, rt::Point b, const ir::Pulley& p, const ir::Pulley& q) {
+  return rt::contactGuard(a, b, p.radius + q.radius) < 0;
+}
+
+int pulleyOnSpan(const ir::Model& m, const std::pair<rt::Point, rt::Point>& segment, int from,
+                 int to, double& distance) {
+  for (std::size_t j = 0; j < m.pulleys.size(); ++j) {
+    if (static_cast<int>(j) == from || static_cast<int>(j) == to) continue;
+    const ir::Pulley& other = m.pulleys[j];
+    distance = rt::distanceToSegment(point(other.center), segment.first, segment.second);
+    if (distance < other.radius * (1 - 1e-9)) return static_cast<int>(j);
+  }
+  return -1;
+}
+
+bool spanSegment(const ir::Model& m, const ir::Span& s, int moved, rt::Point center,
+                 std::pair<rt::Point, rt::Point>& segment) {
+  const ir::Pulley& a = m.pulleys[static_cast<std::size_t>(s.from)];
+  const ir::Pulley& b = m.pulleys[static_cast<std::size_t>(s.to)];
+  const double rhoA = sense(a, m.loopSense) * a.radius;
+  const double rhoB = sense(b, m.loopSense) * b.radius;
+  const rt::Point ca = s.from == moved ? center : point(a.center);
+  const rt::Point cb = s.to == moved ? center : point(b.center);
+  const rt::Tangent<double> tangent = rt::commonTangent(cb.x - ca.x, cb.y - ca.y, rhoA, rhoB);
+  if (!tangent.exists) return false;
+  segment = {rt::tangentPoint(ca, rhoA, tangent.direction),
+             rt::tangentPoint(cb, rhoB, tangent.direction)};
+  return true;
+}
+
+std::vector<double> anglesWithinStops(const ir::Tensioner& t) {
+  const double range = std::min(t.stops->max - t.stops->min, 2 * kPi);
+  const int steps = std::max(1, static_cast<int>(std::ceil(range / (0.1 * kPi / 180))));
+  std::vector<double> angles;
+  for (int k = 0; k <= steps; ++k) angles.push_back(t.stops->min + range * k / steps);
+  return angles;
+}
+
+}  // namespace beltc::layout

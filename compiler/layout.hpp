@@ -1,0 +1,56 @@
+// What lowering (lower.cpp) and the feasibility checks (feasibility.cpp)
+// both ask of a laid-out drive: where an arm puts its pulley, which pulley a
+// span runs through, the arm angles between the stops, and how their
+// messages write lengths and angles.
+#pragma once
+
+#include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "beltc/runtime/geometry.hpp"
+#include "compiler/ir.hpp"
+
+namespace beltc::layout {
+
+inline constexpr double kPi = std::numbers::pi;
+
+inline rt::Point point(const ir::Vec2& v) {
+  return {v.x, v.y};
+}
+
+// "12.5 mm", "-95 deg": a message's length and angle, to 4 and 3 digits.
+std::string millimetres(double metres);
+std::string degreesText(double rad);
+
+// The sense in which the belt turns round pulley `p` for a loop sense:
+// an inner pulley the loop's, a back-side pulley the other.
+inline int sense(const ir::Pulley& p, int loopSense) {
+  return p.side == ir::Side::Inner ? loopSense : -loopSense;
+}
+
+// Where an arm at `angle` puts its pulley's centre.
+rt::Point armCentre(const ir::Tensioner& t, double angle);
+
+// The component of the arm's motion along a rig's axis `direction`, per radian.
+double alongAxis(const ir::Tensioner& t, double direction);
+
+// Whether two pulleys' discs overlap, by the run's contact guard.
+bool discsOverlap(rt::Point a, rt::Point b, const ir::Pulley& p, const ir::Pulley& q);
+
+// The pulley of `m` a straight segment passes through (not `from` or `to`),
+// or -1; `distance` is then its centre's distance from the segment.
+int pulleyOnSpan(const ir::Model& m, const std::pair<rt::Point, rt::Point>& segment, int from,
+                 int to, double& distance);
+
+// The straight part of span s with pulley `moved` (on an arm) at `center`
+// and the others at their nominal centres; false without a common tangent.
+bool spanSegment(const ir::Model& m, const ir::Span& s, int moved, rt::Point center,
+                 std::pair<rt::Point, rt::Point>& segment);
+
+// The arm angles between a tensioner's stops, in steps of at most 0.1 deg,
+// both stops included (one turn at most: the position repeats).
+std::vector<double> anglesWithinStops(const ir::Tensioner& t);
+
+}  // namespace beltc::layout
