@@ -18,6 +18,8 @@ add_library(beltc_compiler STATIC
   elements/excitation.cpp
   elements/analysis.cpp
   elements/rig.cpp
+  elements/tensioner_equations.cpp
+  elements/excitation_equations.cpp
   elements/documentation.cpp
   timeseries.cpp
   lower.cpp

@@ -1,0 +1,100 @@
+// What the parts of a drive's equations share: the driver
+// (drive_equations.cpp: the belt, its spans, the pulleys and the crank) and
+// the elements' own parts (compiler/elements/*_equations.cpp). A
+// DriveContext holds the model, the program being built, its builder and
+// the slots each element leaves for the others; a DrivePart is a part of the
+// equations with the short-hands every part writes them with.
+#pragma once
+
+#include <initializer_list>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "compiler/equation_builder.hpp"
+#include "compiler/results.hpp"
+
+namespace beltc::eq {
+
+// Output scales: degrees and rpm per SI unit.
+inline constexpr double kDegrees = 180 / std::numbers::pi;
+inline constexpr double kRpm = 30 / std::numbers::pi;
+
+struct PulleySlots {
+  SlotId radius = -1, signedRadius = -1, center = -1, inertia = -1, load = -1;
+  SlotId nominalSpeed = -1, angle = -1, rate = -1;  // angle, rate: the state, if free
+  SlotId u = -1, du = -1;
+  // On an arm: the arm's position (rt::ArmPosition) and angle rate, which
+  // move the pulley's centre (set by the tensioner's part).
+  SlotId armPosition = -1, armRate = -1;
+};
+
+struct SpanSlots {
+  bool moves = false;
+  SlotId parameters = -1, directionX = -1, directionY = -1, reference = -1;
+  SlotId mode = -1, partials = -1, stretch = -1, stretchRate = -1, tension = -1;
+};
+
+struct DriveContext {
+  explicit DriveContext(const ir::Model& m) : model(m), builder(program) {}
+  DriveContext(const DriveContext&) = delete;
+  DriveContext& operator=(const DriveContext&) = delete;
+
+  const ir::Model& model;
+  Program program;
+  Builder builder;
+  std::vector<PulleySlots> pulleys;     // by the model's pulley index
+  std::vector<SpanSlots> spans;         // by the model's span index
+  std::vector<SourceElement> elements;  // the source table's entries (sourceTable)
+};
+
+class DrivePart {
+ protected:
+  explicit DrivePart(DriveContext& c)
+      : c_(c), m_(c.model), p_(c.program), b_(c.builder), pulleys_(c.pulleys), spans_(c.spans) {}
+
+  const ir::Pulley& pulley(int i) const { return m_.pulleys[static_cast<std::size_t>(i)]; }
+  const ir::Span& span(int i) const { return m_.spans[static_cast<std::size_t>(i)]; }
+  std::size_t index(const ir::Pulley& p) const {
+    return static_cast<std::size_t>(&p - m_.pulleys.data());
+  }
+  PulleySlots& slots(const ir::Pulley& p) { return pulleys_[index(p)]; }
+  // The span that leaves pulley p, or (arriving) that arrives at it.
+  std::size_t spanIndexOf(const ir::Pulley& p, bool arriving) const;
+
+  NodeId ref(SlotId s) { return b_.ref(s); }
+  NodeId num(double v) { return b_.number(v); }
+  NodeId integer(int v) { return b_.number(v, Type::Integer); }
+  NodeId isStatic() { return ref(p_.staticMode); }
+  NodeId call(Kernel k, std::initializer_list<NodeId> args) { return b_.call(k, args); }
+  // Eq. (6): the span's force, 0 while it is slack.
+  NodeId force(std::size_t span);
+  // The centre of a pulley: fixed, or where its arm has it.
+  NodeId center(const ir::Pulley& p);
+  NodeId center(int p) { return center(pulley(p)); }
+  // A list of numbers.
+  NodeId realList(const std::vector<double>& values);
+  // 0.5 J w^2, evaluated as ((0.5 J) w) w.
+  NodeId kinetic(SlotId inertia, NodeId rate);
+  // A message after where its element is declared.
+  NodeId located(const Location& element, NodeId message);
+  // Which source entry the state's coordinate belongs to.
+  void coordinateSource(int coordinate, const Location& location);
+  // A guard of the program, in the order the parts add them.
+  Guard& guard(std::string name, NodeId value, NodeId label, Location source);
+  // The next output column.
+  void output(std::string name, std::string unit, double scale, rt::Statistic statistic,
+              NodeId value, std::string whenZero = {});
+
+  DriveContext& c_;
+  const ir::Model& m_;
+  Program& p_;
+  Builder& b_;
+  std::vector<PulleySlots>& pulleys_;
+  std::vector<SpanSlots>& spans_;
+};
+
+// "Crank->Alt" as an identifier: "Crank__Alt".
+std::string spanId(const ir::Span& s);
+
+}  // namespace beltc::eq

@@ -1,0 +1,99 @@
+// The elements' own parts of a drive's equations (drive_parts.hpp), called by
+// the driver (compiler/drive_equations.cpp) in the order of the model
+// functions' statements.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compiler/drive_parts.hpp"
+
+namespace beltc::eq {
+
+// The crank's excitation (physics.md §8): engine orders or a measured cycle,
+// and the crank's motion from it (compiler/elements/excitation_equations.cpp).
+class ExcitationEquations : public DrivePart {
+ public:
+  explicit ExcitationEquations(DriveContext& c) : DrivePart(c) {}
+
+  // The orders' amplitudes and phases (or the series' spline over the
+  // engine cycle of `cycleAngle`).
+  void constants(SlotId cycleAngle);
+  // The orders at the operating point's speed.
+  void operatingPoint(Block& op);
+  // The crank's deviation from uniform rotation (an rt::CrankMotion).
+  NodeId crankMotion();
+
+ private:
+  // The excitation of the crank, or none (uniform rotation).
+  const ir::Excitation* excitation() const;
+  // A speed-dependent value at the operating point: a constant, or a table
+  // over speed interpolated there.
+  NodeId speedDependent(const std::string& name, const ir::SpeedDependent& v, const char* unit);
+
+  SlotId harmonics_ = -1, series_ = -1;
+  std::vector<double> harmonicOrders_;
+  std::vector<NodeId> harmonicAmplitudes_, harmonicPhases_;
+};
+
+// The tensioners' arms (physics.md §3-4): the mechanical arm's spring and
+// stick-slip friction, the hydraulic arm's strut and check valve, the end
+// stops, and the contacts and clearances whose guards end a run
+// (compiler/elements/tensioner_equations.cpp).
+class TensionerEquations : public DrivePart {
+ public:
+  explicit TensionerEquations(DriveContext& c) : DrivePart(c) {}
+
+  // What the static equilibrium leaves out for these arms, in the static
+  // flag's comment ("no friction on the arms", ...).
+  std::vector<std::string> staticOmissions() const;
+  // Whether a guard of theirs ends a run (a contact or a clearance).
+  bool halts() const;
+  // Whether a clearance guard needs the span that leaves pulley `pulley`.
+  bool guardsSpanLeaving(int pulley) const;
+  void coordinateSources();
+  void constants();
+  void states();
+  void modes();
+  // The arms' angle, rate, direction and position: before the spans'.
+  void kinematics();
+  // The torques on the arms: after the spans'.
+  void torques();
+  void rhs(Block& r);
+  void guards();
+  void afterSwitch();
+  // The stop modes from the angles: before the span modes.
+  void resetStops(Block& r);
+  // The friction and valve modes, with the span modes set.
+  void resetModes(Block& r);
+  void outputs();
+  void energy(Block& e, SlotId sum);
+  void dissipation(Block& d, SlotId sum);
+  void infeasibility();
+
+ private:
+  struct ArmSlots {
+    bool hydraulic = false;
+    SlotId pivot = -1, armLength = -1, nominalAngle = -1, nominalDirection = -1, inertia = -1,
+           intoBelt = -1, strutAttachment = -1, strutAnchor = -1, strut = -1, springTorque = -1,
+           springRate = -1, friction = -1, stops = -1;
+    SlotId angleState = -1, rateState = -1, damperState = -1;
+    SlotId armMode = -1, stopMode = -1, valveMode = -1;
+    SlotId angle = -1, rate = -1, direction = -1, position = -1, belt = -1, stop = -1,
+           strutGeometry = -1, strutForce = -1, hydraulicForce = -1, spring = -1, other = -1;
+  };
+  ArmSlots& arm(const ir::Tensioner& t) {
+    return arms_[static_cast<std::size_t>(&t - m_.tensioners.data())];
+  }
+  void armConstants(const ir::Tensioner& t);
+  void armTorques(const ir::Tensioner& t);
+  void armGuards(const ir::Tensioner& t);
+  // The angle of an arm as the messages give it: nominal plus deviation.
+  NodeId armAngleNow(const ArmSlots& a);
+  // The strut's rate of lengthening.
+  NodeId strutRate(const ArmSlots& a);
+
+  std::vector<ArmSlots> arms_;
+};
+
+}  // namespace beltc::eq
