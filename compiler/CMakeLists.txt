@@ -20,6 +20,8 @@ add_library(beltc_compiler STATIC
   elements/rig.cpp
   elements/tensioner_equations.cpp
   elements/excitation_equations.cpp
+  elements/pulley_equations.cpp
+  elements/span_equations.cpp
   elements/documentation.cpp
   timeseries.cpp
   lower.cpp

@@ -9,6 +9,7 @@
 #include <initializer_list>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "compiler/equation_builder.hpp"
@@ -46,6 +47,8 @@ struct DriveContext {
   std::vector<PulleySlots> pulleys;     // by the model's pulley index
   std::vector<SpanSlots> spans;         // by the model's span index
   std::vector<SourceElement> elements;  // the source table's entries (sourceTable)
+  SlotId beltSpeed = -1;                // the operating point's belt speed, m/s
+  SlotId crank = -1;                    // the crank's motion (an rt::CrankMotion)
 };
 
 class DrivePart {
@@ -72,6 +75,13 @@ class DrivePart {
   // The centre of a pulley: fixed, or where its arm has it.
   NodeId center(const ir::Pulley& p);
   NodeId center(int p) { return center(pulley(p)); }
+  // Whether an end of span s moves with an arm.
+  bool spanMoves(const ir::Span& s) const {
+    return pulley(s.from).tensioner >= 0 || pulley(s.to).tensioner >= 0;
+  }
+  // The unit vector of a span's belt travel: the current one where an end
+  // moves, else the nominal one.
+  std::pair<NodeId, NodeId> spanDirection(std::size_t span);
   // A list of numbers.
   NodeId realList(const std::vector<double>& values);
   // 0.5 J w^2, evaluated as ((0.5 J) w) w.

@@ -10,6 +10,61 @@
 
 namespace beltc::eq {
 
+// The pulleys (physics.md §1-2): radius, centre, inertia and load; the
+// rotation as state or from the crank; the equation of motion; speed and hub
+// load outputs; kinetic energy (compiler/elements/pulley_equations.cpp).
+class PulleyEquations : public DrivePart {
+ public:
+  explicit PulleyEquations(DriveContext& c) : DrivePart(c) {}
+
+  // Whether a load is taken at its mean in the static equilibrium.
+  bool loadsAtMean() const;
+  void coordinateSources();
+  // `clearanceFrom[i]`: a clearance guard needs the span leaving pulley i.
+  void constants(std::vector<bool> clearanceFrom);
+  void states();
+  // The nominal speeds, from the belt speed.
+  void operatingPoint(Block& op);
+  // The belt displacement at each pulley, from the crank's motion.
+  void kinematics();
+  void rhs(Block& r);
+  void outputSpeeds();
+  // The hub loads, with `centrifugal` the belt's m' v^2.
+  void outputHubLoads(SlotId centrifugal);
+  void energy(Block& e, SlotId sum);
+
+ private:
+  void pulleyConstants(const ir::Pulley& p);
+  bool nextToAMovingSpan(const ir::Pulley& p) const;
+
+  std::vector<bool> clearanceFrom_;
+};
+
+// The spans (physics.md §2, eqs 1-6): parameters and nominal geometry, the
+// taut/slack mode and its guard, stretch, rate and tension, force outputs,
+// strain energy and damping (compiler/elements/span_equations.cpp).
+class SpanEquations : public DrivePart {
+ public:
+  explicit SpanEquations(DriveContext& c) : DrivePart(c) {}
+
+  void constants();
+  void modes();
+  // After the pulleys' and the arms' kinematics.
+  void kinematics();
+  void guards();
+  // The span modes from their tensions.
+  void reset(Block& r);
+  void outputs();
+  void energy(Block& e, SlotId sum);
+  void dissipation(Block& d, SlotId sum);
+
+ private:
+  void spanConstants(std::size_t k);
+  void spanKinematics(std::size_t k);
+  // d(stretch)/d(centre) times the centre's velocity, for an end on an arm.
+  NodeId plusCenterVelocity(NodeId sum, SlotId partials, const ir::Pulley& p, bool leaving);
+};
+
 // The crank's excitation (physics.md §8): engine orders or a measured cycle,
 // and the crank's motion from it (compiler/elements/excitation_equations.cpp).
 class ExcitationEquations : public DrivePart {

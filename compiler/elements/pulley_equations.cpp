@@ -1,0 +1,163 @@
+// The pulleys' part of a drive's equations (physics.md §1-2): each pulley's
+// radius, centre, inertia and load torque, its rotation as state (a free
+// pulley) or from the crank (the driven one), its nominal speed, the belt
+// displacement at it, its equation of motion under the spans' forces and
+// its load, its speed and hub load as outputs, and its kinetic energy.
+#include "compiler/elements/equations.hpp"
+
+namespace beltc::eq {
+
+bool PulleyEquations::loadsAtMean() const {
+  bool loads = false;
+  for (const ir::Pulley& p : m_.pulleys)
+    loads = loads || p.load.kind == ir::LoadTorque::Kind::OverTime ||
+            p.load.kind == ir::LoadTorque::Kind::OverAngle;
+  return loads;
+}
+
+void PulleyEquations::coordinateSources() {
+  for (const ir::Pulley& p : m_.pulleys)
+    if (p.coordinate >= 0) coordinateSource(p.coordinate, p.location);
+}
+
+void PulleyEquations::constants(std::vector<bool> clearanceFrom) {
+  clearanceFrom_ = std::move(clearanceFrom);
+  pulleys_.resize(m_.pulleys.size());
+  for (const ir::Pulley& p : m_.pulleys) pulleyConstants(p);
+}
+
+bool PulleyEquations::nextToAMovingSpan(const ir::Pulley& p) const {
+  const int i = static_cast<int>(index(p));
+  for (const ir::Span& s : m_.spans)
+    if ((s.from == i || s.to == i) && spanMoves(s)) return true;
+  return clearanceFrom_[index(p)];
+}
+
+void PulleyEquations::pulleyConstants(const ir::Pulley& p) {
+  PulleySlots& s = slots(p);
+  std::string what = "pulley " + p.name + ": " + (p.side == ir::Side::Inner ? "inner" : "back") +
+                     " side, turns " + (p.rotationSense > 0 ? "counter-clockwise" : "clockwise");
+  if (p.prescribed) what += ", driven";
+  if (p.tensioner >= 0)
+    what += ", on the arm of " + m_.tensioners[static_cast<std::size_t>(p.tensioner)].name;
+  s.radius = b_.constant("kRadius_" + p.name, p.radius, "m", what, p.location);
+  // Where a span moves, eqs (1)-(3) need the signed radius and the fixed
+  // centre; so do the clearance guards, at the pulley a guarded span leaves.
+  if (nextToAMovingSpan(p))
+    s.signedRadius = b_.constant("kSignedRadius_" + p.name, p.rotationSense * p.radius, "m",
+                                 "sense of rotation times radius");
+  // Fixed centres enter where arms move: the moving spans and the check for
+  // pulleys an arm would run into.
+  if (p.tensioner < 0 && !m_.tensioners.empty())
+    s.center = b_.constant("kCenter_" + p.name,
+                           call(Kernel::MakePoint, {num(p.center.x), num(p.center.y)}), "m");
+  if (p.prescribed) return;
+  s.inertia = b_.constant("kInertia_" + p.name, p.inertia, "kg*m^2");
+  const ir::LoadTorque& l = p.load;
+  const bool table = l.kind == ir::LoadTorque::Kind::OverTime ||
+                     l.kind == ir::LoadTorque::Kind::OverAngle ||
+                     l.kind == ir::LoadTorque::Kind::OverSpeed;
+  const int kind = static_cast<int>(l.kind);  // ir and rt list the kinds alike
+  NodeId keys, values;
+  if (table) {
+    keys = ref(b_.constant("kLoadKeys_" + p.name, realList(l.table.keys),
+                           l.kind == ir::LoadTorque::Kind::OverTime    ? "s"
+                           : l.kind == ir::LoadTorque::Kind::OverAngle ? "rad"
+                                                                       : "rad/s"));
+    values = ref(b_.constant("kLoadValues_" + p.name, realList(l.table.values), "N*m"));
+  } else {
+    keys = b_.list(Type::RealList, {});
+    values = b_.list(Type::RealList, {});
+  }
+  s.load = b_.constant("kLoad_" + p.name,
+                       call(Kernel::MakeLoadTorque, {b_.number(kind, Type::LoadKind),
+                                                     num(table ? 0.0 : l.constant), keys, values}),
+                       "N*m", "its load torque");
+}
+
+void PulleyEquations::states() {
+  const int q = m_.coordinateCount;
+  for (const ir::Pulley& p : m_.pulleys) {
+    if (p.coordinate < 0) continue;
+    slots(p).angle = b_.state("kAngle_" + p.name, p.coordinate, "rad",
+                              p.name + " rotation deviation", p.location);
+    slots(p).rate = b_.state("kRate_" + p.name, q + p.coordinate, "rad/s",
+                             p.name + " rotation rate", p.location);
+  }
+}
+
+void PulleyEquations::operatingPoint(Block& op) {
+  for (const ir::Pulley& p : m_.pulleys) {
+    PulleySlots& s = slots(p);
+    s.nominalSpeed = b_.slot("nominalSpeed_" + p.name, Type::Real, Storage::Parameter, "rad/s",
+                             "nominal speed of " + p.name);
+    b_.set(op, s.nominalSpeed, call(Kernel::Divide, {ref(c_.beltSpeed), ref(s.radius)}));
+  }
+}
+
+void PulleyEquations::kinematics() {
+  for (const ir::Pulley& p : m_.pulleys) {
+    PulleySlots& s = slots(p);
+    const NodeId angle = p.prescribed ? call(Kernel::CrankAngle, {ref(c_.crank)}) : ref(s.angle);
+    const NodeId rate = p.prescribed ? call(Kernel::CrankRate, {ref(c_.crank)}) : ref(s.rate);
+    s.u = b_.kinematic("u_" + p.name, call(Kernel::Multiply, {ref(s.radius), angle}), "m",
+                       "belt displacement at " + p.name + ": u = r * rotation deviation");
+    s.du = b_.kinematic("du_" + p.name, call(Kernel::Multiply, {ref(s.radius), rate}), "m/s");
+  }
+}
+
+void PulleyEquations::rhs(Block& r) {
+  for (const ir::Pulley& p : m_.pulleys) {
+    if (p.prescribed) continue;
+    const PulleySlots& s = slots(p);
+    const std::size_t leaving = spanIndexOf(p, false), arriving = spanIndexOf(p, true);
+    b_.derivative(r, s.angle, ref(s.rate),
+                  p.name + ": J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)", p.location);
+    // A load over the pulley's own speed is taken at it (in the static
+    // equilibrium, with the rates zero, at the nominal speed); the others at
+    // the time and the absolute angle, or at their mean.
+    const NodeId load =
+        p.load.kind == ir::LoadTorque::Kind::OverSpeed
+            ? call(Kernel::LoadAtSpeed,
+                   {ref(s.load), call(Kernel::Add, {ref(s.nominalSpeed), ref(s.rate)})})
+            : b_.select(isStatic(), call(Kernel::LoadMean, {ref(s.load)}),
+                        call(Kernel::LoadAt,
+                             {ref(s.load), ref(p_.time),
+                              call(Kernel::Add,
+                                   {call(Kernel::Multiply, {ref(s.nominalSpeed), ref(p_.time)}),
+                                    ref(s.angle)})}));
+    b_.derivative(r, s.rate,
+                  call(Kernel::CoordinateAcceleration,
+                       {ref(s.inertia),
+                        call(Kernel::BeltTorque,
+                             {ref(s.radius), force(leaving), num(-1.0), force(arriving), num(1.0)}),
+                        load}));
+  }
+}
+
+void PulleyEquations::outputSpeeds() {
+  for (const ir::Pulley& p : m_.pulleys) {
+    const NodeId rate =
+        p.prescribed ? call(Kernel::CrankRate, {ref(c_.crank)}) : ref(slots(p).rate);
+    output(p.name + ".speed", "rpm", kRpm, rt::Statistic::Irregularity,
+           call(Kernel::Add, {ref(slots(p).nominalSpeed), rate}));
+  }
+}
+
+void PulleyEquations::outputHubLoads(SlotId centrifugal) {
+  for (const ir::Pulley& p : m_.pulleys) {
+    const std::size_t in = spanIndexOf(p, true), out = spanIndexOf(p, false);
+    const auto [inX, inY] = spanDirection(in);
+    const auto [outX, outY] = spanDirection(out);
+    output(p.name + ".hub_load", "N", 1.0, rt::Statistic::MinMax,
+           call(Kernel::HubLoad, {force(in), inX, inY, force(out), outX, outY, ref(centrifugal)}),
+           "the hub of " + p.name + " is unloaded throughout the recording");
+  }
+}
+
+void PulleyEquations::energy(Block& e, SlotId sum) {
+  for (const ir::Pulley& p : m_.pulleys)
+    if (!p.prescribed) b_.accumulate(e, sum, kinetic(slots(p).inertia, ref(slots(p).rate)));
+}
+
+}  // namespace beltc::eq
