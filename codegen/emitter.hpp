@@ -4,13 +4,15 @@
 // (print_cpp.hpp).
 #pragma once
 
-#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "beltc/runtime/model.hpp"
+#include "codegen/cpp_writer.hpp"
 #include "compiler/equations.hpp"
 #include "compiler/ir.hpp"
+#include "compiler/results.hpp"
 
 namespace beltc::codegen {
 
@@ -29,9 +31,15 @@ class Emitter {
   std::string run();
 
  private:
+  void generatedBy();
   void header(const eq::Program& program);
+  void openNamespace();
   void programInfo();
-  std::string interface() const;
+  void interface(CppWriter& w) const;
+  // `function`, returning the list of `type` it holds: each spec's fields
+  // under its comment.
+  void specList(const std::string& type, const std::string& function,
+                const std::vector<std::pair<std::string, std::vector<Field>>>& specs);
   void analysesFunction();
   void rigsFunction(const std::string& scope);
   std::string runRigsOnly();
@@ -39,7 +47,7 @@ class Emitter {
 
   const ir::Model& m_;
   const std::string sourceFile_;  // the drive file's name, for comments
-  std::ostringstream out_;
+  CppWriter w_;
 };
 
 }  // namespace beltc::codegen

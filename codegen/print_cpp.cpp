@@ -1,5 +1,6 @@
 #include "codegen/print_cpp.hpp"
 
+#include <algorithm>
 #include <set>
 #include <vector>
 
@@ -8,31 +9,7 @@
 namespace beltc::codegen {
 
 namespace {
-constexpr int kWidth = 100;
 constexpr int kCall = 9, kProduct = 5, kSum = 4, kSelection = 1;
-
-std::string spaces(int n) {
-  return std::string(static_cast<std::size_t>(n), ' ');
-}
-
-// A `//` comment at `indent`, its words wrapped within 100 columns.
-void comment(std::ostream& out, int indent, const std::string& text) {
-  std::string line;
-  std::size_t start = 0;
-  const std::string words = commentText(text);
-  while (start < words.size()) {
-    std::size_t end = words.find(' ', start);
-    if (end == std::string::npos) end = words.size();
-    const std::string word = words.substr(start, end - start);
-    if (!line.empty() && indent + 3 + static_cast<int>(line.size() + 1 + word.size()) > kWidth) {
-      out << spaces(indent) << "// " << line << "\n";
-      line.clear();
-    }
-    line += (line.empty() ? "" : " ") + word;
-    start = end + 1;
-  }
-  if (!line.empty()) out << spaces(indent) << "// " << line << "\n";
-}
 
 // The slots a block accumulates into (declared without const).
 void accumulated(const eq::Block& block, std::set<eq::SlotId>& slots) {
@@ -209,80 +186,84 @@ std::string ProgramPrinter::laidOut(eq::NodeId id, int column, int reserve) cons
   return text;
 }
 
-void ProgramPrinter::assignment(std::ostream& out, const std::string& target, const char* op,
-                                eq::NodeId value, int indent) const {
+void ProgramPrinter::assignment(CppWriter& w, const std::string& target, const char* op,
+                                eq::NodeId value) const {
+  const int indent = w.column();
   indent_ = indent;
-  const std::string head = spaces(indent) + target + " " + op + " ";
+  const std::string head = target + " " + op + " ";
   const std::string one = flat(value);
-  if (static_cast<int>(head.size() + one.size()) + 1 <= kWidth) {
-    out << head << one << ";\n";
+  if (indent + static_cast<int>(head.size() + one.size()) + 1 <= kWidth) {
+    w.line(head + one + ";");
     return;
   }
   // Broken after the `=` where the expression alone fits on the next line.
   if (indent + 4 + static_cast<int>(one.size()) + 1 <= kWidth) {
-    out << spaces(indent) << target << " " << op << "\n" << spaces(indent + 4) << one << ";\n";
+    w.line(target + " " + op + "\n" + spaces(indent + 4) + one + ";");
     return;
   }
-  out << head << laidOut(value, static_cast<int>(head.size()), 1) << ";\n";
+  w.line(head + laidOut(value, indent + static_cast<int>(head.size()), 1) + ";");
 }
 
-void ProgramPrinter::statement(std::ostream& out, const eq::Statement& s, int indent,
-                               bool& computed) const {
-  if (!s.comment.empty()) comment(out, indent, s.comment);
+void ProgramPrinter::statement(CppWriter& w, const eq::Statement& s, bool& computed) const {
+  if (!s.comment.empty()) w.comment(s.comment);
   switch (s.kind) {
     case eq::Statement::Kind::Set: {
       const eq::Slot& slot = p_.slot(s.target);
       if (slot.storage == eq::Storage::Local)
-        assignment(out, "const " + typeName(slot.type, 0) + " " + slot.name, "=", s.value, indent);
+        assignment(w, "const " + typeName(slot.type, 0) + " " + slot.name, "=", s.value);
       else
-        assignment(out, name(s.target), "=", s.value, indent);
+        assignment(w, name(s.target), "=", s.value);
       break;
     }
     case eq::Statement::Kind::Accumulate:
-      assignment(out, name(s.target), "+=", s.value, indent);
+      assignment(w, name(s.target), "+=", s.value);
       break;
     case eq::Statement::Kind::Derivative:
-      assignment(out, "dy[" + p_.slot(s.target).name + "]", "=", s.value, indent);
+      assignment(w, "dy[" + p_.slot(s.target).name + "]", "=", s.value);
       break;
     case eq::Statement::Kind::Compute:
-      out << spaces(indent) << "const Kinematics k = kinematics(t, y);\n";
+      w.line("const Kinematics k = kinematics(t, y);");
       computed = true;
       break;
-    case eq::Statement::Kind::ReturnIfAny:
+    case eq::Statement::Kind::ReturnIfAny: {
+      const int indent = w.column();
       indent_ = indent + 8;
-      out << spaces(indent) << "if (const std::string why =\n"
-          << spaces(indent + 8) << laidOut(s.value, indent + 8, 1) << ";\n"
-          << spaces(indent + 8) << "!why.empty())\n"
-          << spaces(indent + 2) << "return why;\n";
+      w.line("if (const std::string why =");
+      w.indent(8);
+      w.line(laidOut(s.value, indent + 8, 1) + ";");
+      w.line("!why.empty())");
+      w.outdent(6);
+      w.line("return why;");
+      w.outdent(2);
       break;
+    }
     case eq::Statement::Kind::Output:
-      assignment(out, "out[" + p_.outputNames[static_cast<std::size_t>(s.target)] + "]", "=",
-                 s.value, indent);
+      assignment(w, "out[" + p_.outputNames[static_cast<std::size_t>(s.target)] + "]", "=",
+                 s.value);
       break;
   }
 }
 
-void ProgramPrinter::block(std::ostream& out, const eq::Block& b, int indent) const {
+void ProgramPrinter::block(CppWriter& w, const eq::Block& b) const {
   std::set<eq::SlotId> mutableLocals;
   accumulated(b, mutableLocals);
   bool computed = false;
   int scopes = 0;
   for (const eq::Statement& s : b.statements) {
     if (s.kind == eq::Statement::Kind::Compute && computed) {
-      out << spaces(indent + 2 * scopes) << "{\n";
+      w.open("{");
       ++scopes;
-      out << spaces(indent + 2 * scopes) << "const Kinematics k = kinematics(t, y);\n";
+      w.line("const Kinematics k = kinematics(t, y);");
       continue;
     }
-    const int at = indent + 2 * scopes;
     if (s.kind == eq::Statement::Kind::Set && mutableLocals.count(s.target)) {
       const eq::Slot& slot = p_.slot(s.target);
-      assignment(out, typeName(slot.type, 0) + " " + slot.name, "=", s.value, at);
+      assignment(w, typeName(slot.type, 0) + " " + slot.name, "=", s.value);
       continue;
     }
-    statement(out, s, at, computed);
+    statement(w, s, computed);
   }
-  for (; scopes > 0; --scopes) out << spaces(indent + 2 * (scopes - 1)) << "}\n";
+  for (; scopes > 0; --scopes) w.close();
 }
 
 std::string ProgramPrinter::listSize(eq::SlotId slot) const {
@@ -293,179 +274,221 @@ std::string ProgramPrinter::listSize(eq::SlotId slot) const {
   return "0";
 }
 
-void ProgramPrinter::constants(std::ostream& out) {
+void ProgramPrinter::constants(CppWriter& w) {
   for (const eq::Statement& s : p_.constants.statements) {
     const eq::Slot& slot = p_.slot(s.target);
     if (slot.type == eq::Type::Spline) continue;  // not a literal type: a member
-    if (slot.source.valid()) out << "\n";         // an element's first constant
-    if (!slot.comment.empty()) comment(out, 0, slot.comment);
+    if (slot.source.valid()) w.line();            // an element's first constant
+    if (!slot.comment.empty()) w.comment(slot.comment);
     const eq::Node& n = p_.node(s.value);
     if (eq::isList(slot.type)) {
-      // Numbers four to a line, anything else one a line.
+      // Numbers four to a line (an entry changed changes one line), anything
+      // else one a line.
       const std::size_t perLine = slot.type == eq::Type::RealList ? 4 : 1;
-      out << "constexpr " << typeName(slot.type, n.args.size()) << " " << slot.name << " = {"
-          << (slot.unit.empty() ? "" : "  // " + slot.unit);
-      for (std::size_t i = 0; i < n.args.size(); ++i)
-        out << (i % perLine == 0 ? "\n    " : " ") << flat(n.args[i])
-            << (i + 1 < n.args.size() ? "," : "");
-      out << "};\n";
+      w.line("constexpr " + typeName(slot.type, n.args.size()) + " " + slot.name + " = {" +
+             (slot.unit.empty() ? "" : "  // " + slot.unit));
+      w.indent(4);
+      for (std::size_t i = 0; i < n.args.size(); i += perLine) {
+        std::string line;
+        for (std::size_t j = i; j < std::min(i + perLine, n.args.size()); ++j)
+          line += (j > i ? " " : "") + flat(n.args[j]) + (j + 1 < n.args.size() ? "," : "");
+        w.line(line + (i + perLine >= n.args.size() ? "};" : ""));
+      }
+      w.outdent(4);
+      if (n.args.empty()) w.line("};");
       continue;
     }
-    std::ostringstream line;
-    assignment(line, "constexpr " + typeName(slot.type, 0) + " " + slot.name, "=", s.value, 0);
-    std::string text = line.str();
+    CppWriter line;
+    assignment(line, "constexpr " + typeName(slot.type, 0) + " " + slot.name, "=", s.value);
+    std::string text = line.text();
     if (!slot.unit.empty() && text.find('\n') == text.size() - 1 &&
-        text.size() + slot.unit.size() + 4 <= kWidth)
+        static_cast<int>(text.size() + slot.unit.size()) + 4 <= kWidth)
       text.insert(text.size() - 1, "  // " + slot.unit);
-    out << text;
+    text.pop_back();  // the writer's newline
+    w.line(text);
   }
-  out << "\n";
+  w.line();
 }
 
-void ProgramPrinter::driveClass(std::ostream& out, const std::string& interface) {
-  out << "class Drive {\n public:\n"
-      << "  static constexpr int kStateSize = " << p_.stateSize << ";\n"
-      << "  static constexpr int kCoordinates = " << p_.coordinateCount << ";\n"
-      << "  using State = Eigen::Matrix<double, kStateSize, 1>;\n"
-      << interface << "\n";
+void ProgramPrinter::driveClass(CppWriter& w, const std::function<void(CppWriter&)>& interface) {
+  w.open("class Drive {");
+  w.access(" public:");
+  w.line("static constexpr int kStateSize = " + std::to_string(p_.stateSize) + ";");
+  w.line("static constexpr int kCoordinates = " + std::to_string(p_.coordinateCount) + ";");
+  w.line("using State = Eigen::Matrix<double, kStateSize, 1>;");
+  interface(w);
+  w.line();
   // The state, guards and outputs by name.
   std::vector<const eq::Slot*> states(static_cast<std::size_t>(p_.stateSize), nullptr);
   for (const eq::Slot& s : p_.slots)
     if (s.storage == eq::Storage::State) states[static_cast<std::size_t>(s.stateIndex)] = &s;
-  out << "  // The state: " << stateLayout(p_) << ".\n  enum StateSlot : int {\n";
-  for (const eq::Slot* s : states) out << "    " << s->name << ",  // " << s->unit << "\n";
-  out << "  };\n  enum GuardSlot : int {\n";
-  for (const eq::Guard& g : p_.guards) out << "    " << g.name << ",\n";
-  out << "    kGuardCount\n  };\n  enum OutputSlot : int {  // in the order of outputColumns()\n";
-  for (const std::string& name : p_.outputNames) out << "    " << name << ",\n";
-  out << "  };\n\n";
+  w.comment("The state: " + stateLayout(p_) + ".");
+  w.open("enum StateSlot : int {");
+  for (const eq::Slot* s : states) w.line(s->name + ",  // " + s->unit);
+  w.close("};");
+  w.open("enum GuardSlot : int {");
+  for (const eq::Guard& g : p_.guards) w.line(g.name + ",");
+  w.line("kGuardCount");
+  w.close("};");
+  w.open("enum OutputSlot : int {  // in the order of outputColumns()");
+  for (const std::string& name : p_.outputNames) w.line(name + ",");
+  w.close("};");
+  w.line();
 
   // Constructor: the constants that are no literal types.
-  out << "  Drive() {";
-  bool any = false;
+  std::vector<const eq::Statement*> members;
   for (const eq::Statement& s : p_.constants.statements)
-    if (p_.slot(s.target).type == eq::Type::Spline) {
-      out << "\n";
-      assignment(out, p_.slot(s.target).name, "=", s.value, 4);
-      any = true;
-    }
-  out << (any ? "  " : "") << "}\n\n";
+    if (p_.slot(s.target).type == eq::Type::Spline) members.push_back(&s);
+  if (members.empty()) {
+    w.line("Drive() {}");
+  } else {
+    w.open("Drive() {");
+    for (const eq::Statement* s : members) assignment(w, p_.slot(s->target).name, "=", s->value);
+    w.close();
+  }
+  w.line();
   // Where the elements are declared, and what each coordinate's equation
   // balances there (for the messages of the static equilibrium).
-  out << "  rt::SourceTable sources() const { return " << name(p_.sources) << "; }\n"
-      << "  std::string coordinateName(int i) const {\n"
-      << "    static constexpr std::array<std::string_view, kCoordinates> names = {\n";
-  for (const std::string& n : p_.coordinateNames) out << "        " << quoted(n) << ",\n";
-  out << "    };\n    static constexpr std::array<int, kCoordinates> elements = {";
-  for (std::size_t i = 0; i < p_.coordinateSources.size(); ++i)
-    out << (i ? ", " : "") << p_.coordinateSources[i];
-  out << "};\n"
-      << "    const std::size_t k = static_cast<std::size_t>(i);\n"
-      << "    return std::string(names[k]) + \" (\" + rt::where(" << name(p_.sources)
-      << ", elements[k]) + \")\";\n  }\n\n";
+  w.line("rt::SourceTable sources() const { return " + name(p_.sources) + "; }");
+  w.open("std::string coordinateName(int i) const {");
+  w.open("static constexpr std::array<std::string_view, kCoordinates> names = {", 4);
+  for (const std::string& n : p_.coordinateNames) w.line(quoted(n) + ",");
+  w.close("};");
+  std::vector<std::string> elements;
+  for (const int e : p_.coordinateSources) elements.push_back(std::to_string(e));
+  w.list("static constexpr std::array<int, kCoordinates> elements = {", elements, "};");
+  w.line("const std::size_t k = static_cast<std::size_t>(i);");
+  w.line("return std::string(names[k]) + \" (\" + rt::where(" + name(p_.sources) +
+         ", elements[k]) + \")\";");
+  w.close();
+  w.line();
 
-  out << "  void setOperatingPoint(double crankSpeed) {\n"
-      << "    crankSpeed_ = crankSpeed;\n";
-  block(out, p_.operatingPoint, 4);
-  out << "  }\n"
-      << "  // Switches static_ on or off.\n"
-      << "  void setStaticMode(bool on) { static_ = on; }\n\n";
+  w.open("void setOperatingPoint(double crankSpeed) {");
+  w.line("crankSpeed_ = crankSpeed;");
+  block(w, p_.operatingPoint);
+  w.close();
+  w.comment("Switches static_ on or off.");
+  w.line("void setStaticMode(bool on) { static_ = on; }");
+  w.line();
 
-  out << "  // Equations of motion.\n"
-      << "  void rhs(double t, const State& y, State& dy) const {\n";
-  block(out, p_.rhs, 4);
-  out << "  }\n\n";
+  w.comment("Equations of motion.");
+  w.open("void rhs(double t, const State& y, State& dy) const {");
+  block(w, p_.rhs);
+  w.close();
+  w.line();
 
-  out << "  // Events: each guard is >= 0 while its mode holds.\n"
-      << "  int guardCount() const { return kGuardCount; }\n"
-      << "  void guards(double t, const State& y, double* g) const {\n"
-      << "    const Kinematics k = kinematics(t, y);\n";
-  for (const eq::Guard& g : p_.guards) assignment(out, "g[" + g.name + "]", "=", g.value, 4);
-  out << "  }\n"
-      << "  std::string guardName(int g) const {\n"
-      << "    switch (g) {\n";
+  w.comment("Events: each guard is >= 0 while its mode holds.");
+  w.line("int guardCount() const { return kGuardCount; }");
+  w.open("void guards(double t, const State& y, double* g) const {");
+  w.line("const Kinematics k = kinematics(t, y);");
+  for (const eq::Guard& g : p_.guards) assignment(w, "g[" + g.name + "]", "=", g.value);
+  w.close();
+  w.open("std::string guardName(int g) const {");
+  w.open("switch (g) {");
   for (const eq::Guard& g : p_.guards) {
-    indent_ = 8;
-    out << "      case " << g.name << ":\n"
-        << "        return " << laidOut(g.label, 15, 1) << ";\n";
+    w.line("case " + g.name + ":");
+    w.indent();
+    indent_ = w.column();
+    w.line("return " + laidOut(g.label, w.column() + 7, 1) + ";");
+    w.outdent();
   }
-  out << "    }\n    return \"guard \" + std::to_string(g);\n  }\n";
-  out << "  void switchModes(const std::vector<int>& fired, [[maybe_unused]] double t,\n"
-      << "                   [[maybe_unused]] State& y) {\n";
-  if (p_.halt >= 0)
-    out << "    " << name(p_.halt) << ".clear();  // says whether a switch ends the run\n";
-  out << "    for (const int g : fired) {\n      switch (g) {\n";
+  w.close();
+  w.line("return \"guard \" + std::to_string(g);");
+  w.close();
+  w.line("void switchModes(const std::vector<int>& fired, [[maybe_unused]] double t,");
+  w.line("                 [[maybe_unused]] State& y) {");
+  w.indent();
+  if (p_.halt >= 0) w.line(name(p_.halt) + ".clear();  // says whether a switch ends the run");
+  w.open("for (const int g : fired) {");
+  w.open("switch (g) {");
   for (const eq::Guard& g : p_.guards) {
-    out << "        case " << g.name << ":" << (g.halts ? "  // the simulation ends" : "") << "\n";
-    block(out, g.onSwitch, 10);
-    out << "          break;\n";
+    w.line("case " + g.name + ":" + (g.halts ? "  // the simulation ends" : ""));
+    w.indent();
+    block(w, g.onSwitch);
+    w.line("break;");
+    w.outdent();
   }
-  out << "      }\n    }\n";
-  block(out, p_.afterSwitch, 4);
-  out << "  }\n"
-      << "  void resetModes([[maybe_unused]] double t, [[maybe_unused]] const State& y) {\n";
-  block(out, p_.reset, 4);
-  out << "  }\n";
-  if (p_.halt >= 0)
-    out << "  // Set when a guard ends the simulation (hybrid.hpp).\n"
-        << "  std::string haltReason() const { return " << name(p_.halt) << "; }\n";
-  out << "\n  // Outputs, in the order of outputColumns() (SI units).\n"
-      << "  void outputs(double t, const State& y, double* out) const {\n";
-  block(out, p_.outputs, 4);
-  out << "  }\n\n"
-      << "  // Energy of the deviation motion, and the power taken and not stored.\n"
-      << "  double energy(double t, const State& y) const {\n";
-  block(out, p_.energy, 4);
-  out << "    return " << name(p_.energy.result) << ";\n  }\n"
-      << "  double dissipatedPower(double t, const State& y) const {\n";
-  block(out, p_.dissipation, 4);
-  out << "    return " << name(p_.dissipation.result) << ";\n  }\n\n"
-      << "  // Why the state is not a position the drive can take; empty when it is one.\n"
-      << "  std::string infeasibility([[maybe_unused]] double t,\n"
-      << "                            [[maybe_unused]] const State& y) const {\n";
-  block(out, p_.infeasibility, 4);
-  out << "    return {};\n  }\n\n";
+  w.close();
+  w.close();
+  block(w, p_.afterSwitch);
+  w.outdent();
+  w.line("}");
+  w.open("void resetModes([[maybe_unused]] double t, [[maybe_unused]] const State& y) {");
+  block(w, p_.reset);
+  w.close();
+  if (p_.halt >= 0) {
+    w.comment("Set when a guard ends the simulation (hybrid.hpp).");
+    w.line("std::string haltReason() const { return " + name(p_.halt) + "; }");
+  }
+  w.line();
+  w.comment("Outputs, in the order of outputColumns() (SI units).");
+  w.open("void outputs(double t, const State& y, double* out) const {");
+  block(w, p_.outputs);
+  w.close();
+  w.line();
+  w.comment("Energy of the deviation motion, and the power taken and not stored.");
+  w.open("double energy(double t, const State& y) const {");
+  block(w, p_.energy);
+  w.line("return " + name(p_.energy.result) + ";");
+  w.close();
+  w.open("double dissipatedPower(double t, const State& y) const {");
+  block(w, p_.dissipation);
+  w.line("return " + name(p_.dissipation.result) + ";");
+  w.close();
+  w.line();
+  w.comment("Why the state is not a position the drive can take; empty when it is one.");
+  w.line("std::string infeasibility([[maybe_unused]] double t,");
+  w.line("                          [[maybe_unused]] const State& y) const {");
+  w.indent();
+  block(w, p_.infeasibility);
+  w.line("return {};");
+  w.outdent();
+  w.line("}");
+  w.line();
 
   // The kinematics: what every function starts from.
-  out << " private:\n  struct Kinematics {\n";
+  w.access(" private:");
+  w.open("struct Kinematics {");
   for (const eq::Slot& s : p_.slots)
     if (s.storage == eq::Storage::Kinematic)
-      out << "    " << typeName(s.type, 0) << " " << s.name << ";"
-          << (s.unit.empty() ? "" : "  // " + s.unit) << "\n";
-  out << "  };\n\n"
-      << "  Kinematics kinematics([[maybe_unused]] double t, const State& y) const {\n"
-      << "    Kinematics k;\n";
+      w.line(typeName(s.type, 0) + " " + s.name + ";" + (s.unit.empty() ? "" : "  // " + s.unit));
+  w.close("};");
+  w.line();
+  w.open("Kinematics kinematics([[maybe_unused]] double t, const State& y) const {");
+  w.line("Kinematics k;");
   bool computed = true;
   for (const eq::Statement& s : p_.kinematics.statements) {
     const eq::Slot& slot = p_.slot(s.target);
-    if (!slot.comment.empty()) comment(out, 4, slot.comment);
-    statement(out, s, 4, computed);
+    if (!slot.comment.empty()) w.comment(slot.comment);
+    statement(w, s, computed);
   }
-  out << "    return k;\n  }\n\n";
+  w.line("return k;");
+  w.close();
+  w.line();
 
   // Members: the operating point, the modes, the constants of no literal type.
   for (const eq::Slot& s : p_.slots) {
     const eq::SlotId id = static_cast<eq::SlotId>(&s - p_.slots.data());
     switch (s.storage) {
       case eq::Storage::Parameter:
-        if (!s.comment.empty()) comment(out, 2, s.comment);
-        out << "  " << typeName(s.type, std::stoul(listSize(id))) << " " << s.name
-            << (s.type == eq::Type::Flag ? " = false" : "{}") << ";\n";
+        if (!s.comment.empty()) w.comment(s.comment);
+        w.line(typeName(s.type, std::stoul(listSize(id))) + " " + s.name +
+               (s.type == eq::Type::Flag ? " = false" : "{}") + ";");
         break;
       case eq::Storage::Mode:
-        out << "  " << typeName(s.type, 0) << " " << s.name;
-        if (!eq::enumerators(s.type).empty()) out << " = " << eq::enumerators(s.type).front();
-        out << ";\n";
+        w.line(typeName(s.type, 0) + " " + s.name +
+               (eq::enumerators(s.type).empty() ? "" : " = " + eq::enumerators(s.type).front()) +
+               ";");
         break;
       case eq::Storage::Constant:
-        if (s.type == eq::Type::Spline)
-          out << "  " << typeName(s.type, 0) << " " << s.name << ";\n";
+        if (s.type == eq::Type::Spline) w.line(typeName(s.type, 0) + " " + s.name + ";");
         break;
       default:
         break;
     }
   }
-  out << "};\n\n";
+  w.close("};");
+  w.line();
 }
 
 }  // namespace beltc::codegen

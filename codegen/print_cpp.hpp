@@ -4,9 +4,10 @@
 // program says what is computed, the kernel table how a call is written.
 #pragma once
 
-#include <sstream>
+#include <functional>
 #include <string>
 
+#include "codegen/cpp_writer.hpp"
 #include "compiler/equations.hpp"
 
 namespace beltc::codegen {
@@ -20,10 +21,10 @@ class ProgramPrinter {
   explicit ProgramPrinter(const eq::Program& program) : p_(program) {}
 
   // The drive's constants, at namespace scope.
-  void constants(std::ostream& out);
+  void constants(CppWriter& w);
   // The model class `Drive` from its enumerations to its members, given the
   // lines of its interface that are not equations (sizes, analyses, ...).
-  void driveClass(std::ostream& out, const std::string& interface);
+  void driveClass(CppWriter& w, const std::function<void(CppWriter&)>& interface);
 
  private:
   // How a slot is named where it is read.
@@ -36,10 +37,9 @@ class ProgramPrinter {
   std::string laidOut(eq::NodeId node, int column, int reserve) const;
   std::string operand(eq::NodeId node, int minimum) const;
   // `target = value;` and the like, with the statement's comment above it.
-  void statement(std::ostream& out, const eq::Statement& s, int indent, bool& inScope) const;
-  void block(std::ostream& out, const eq::Block& block, int indent) const;
-  void assignment(std::ostream& out, const std::string& target, const char* op, eq::NodeId value,
-                  int indent) const;
+  void statement(CppWriter& w, const eq::Statement& s, bool& inScope) const;
+  void block(CppWriter& w, const eq::Block& block) const;
+  void assignment(CppWriter& w, const std::string& target, const char* op, eq::NodeId value) const;
   std::string typeName(eq::Type type, std::size_t size) const;
   std::string listSize(eq::SlotId slot) const;
 

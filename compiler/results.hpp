@@ -50,7 +50,8 @@ std::vector<rt::RigSpec> runtimeRigs(const ir::Model& model);
 // (designated initialisers): what the code generator prints of a rig without
 // knowing what a rig is.
 struct Field {
-  enum class Kind { Real, Integer, Flag, Text, Reals, Point, Structure } kind = Kind::Real;
+  // Name: an enumerator or other expression, written as its text is.
+  enum class Kind { Real, Integer, Flag, Text, Name, Reals, Point, Structure } kind = Kind::Real;
   std::string name;
   double number = 0;
   double y = 0;  // a Point's second coordinate

@@ -1,3 +1,4 @@
 beltc_add_gtest(unit_tests
   SOURCES units_test.cpp parser_test.cpp checker_test.cpp geometry_test.cpp kernels_test.cpp
-  LIBS beltc_interpreter)
+          cpp_writer_test.cpp
+  LIBS beltc_codegen beltc_interpreter)
