@@ -98,6 +98,32 @@ void buildList(Frame& f, const Instruction& ins) {
   for (int i = 1; i <= operands[0]; ++i) list.push_back(f.at<T>(operands[i]));
 }
 
+// Whether a stored type is a list (std::vector) of items.
+template <class T>
+struct ListItem {
+  using type = void;
+};
+template <class T>
+struct ListItem<std::vector<T>> {
+  using type = T;
+};
+
+// A literal into its slot: a number, a flag, a text, or an enumerator of a
+// mode or kind by its value.
+template <class T>
+void setLiteral(Frame& f, int index, const eq::Node& n) {
+  if constexpr (std::is_same_v<T, std::string>)
+    f.at<T>(index) = n.text;
+  else if constexpr (std::is_same_v<T, bool>)
+    f.at<T>(index) = n.number != 0;
+  else if constexpr (std::is_arithmetic_v<T>)
+    f.at<T>(index) = static_cast<T>(n.number);
+  else if constexpr (std::is_enum_v<T>)
+    f.at<T>(index) = static_cast<T>(static_cast<std::underlying_type_t<T>>(n.number));
+  else
+    throw std::logic_error("equation IR: no literal of this type");
+}
+
 template <class T>
 int allocateOf(Frame& f) {
   return f.allocate<T>();
@@ -151,35 +177,12 @@ int Evaluator::literalIndex(const eq::Node& n) {
   const int index = allocate(n.type);
   literals_.emplace(key, index);
   switch (n.type) {
-    case eq::Type::Real:
-      frame_.at<double>(index) = n.number;
-      break;
-    case eq::Type::Integer:
-      frame_.at<int>(index) = static_cast<int>(n.number);
-      break;
-    case eq::Type::Flag:
-      frame_.at<bool>(index) = n.number != 0;
-      break;
-    case eq::Type::Text:
-      frame_.at<std::string>(index) = n.text;
-      break;
-    case eq::Type::LoadKind:
-      frame_.at<rt::LoadKind>(index) = static_cast<rt::LoadKind>(n.number);
-      break;
-    case eq::Type::SpanMode:
-      frame_.at<rt::SpanMode>(index) = static_cast<rt::SpanMode>(n.number);
-      break;
-    case eq::Type::ArmMode:
-      frame_.at<rt::ArmMode>(index) = static_cast<rt::ArmMode>(n.number);
-      break;
-    case eq::Type::StopMode:
-      frame_.at<rt::StopMode>(index) = static_cast<rt::StopMode>(n.number);
-      break;
-    case eq::Type::ValveMode:
-      frame_.at<rt::ValveMode>(index) = static_cast<rt::ValveMode>(n.number);
-      break;
-    default:
-      throw std::logic_error("equation IR: no literal of this type");
+#define BELTC_EQ_LITERAL(id, storage, spelling) \
+  case eq::Type::id:                            \
+    setLiteral<storage>(frame_, index, n);      \
+    break;
+    BELTC_EQ_TYPES(BELTC_EQ_LITERAL)
+#undef BELTC_EQ_LITERAL
   }
   return index;
 }
@@ -273,33 +276,23 @@ int Evaluator::compile(eq::NodeId id, Tape& tape, int destination) {
     }
     case eq::Node::Kind::List: {
       std::vector<int> items;
-      eq::Type item = eq::Type::Real;
-      for (const eq::NodeId a : n.args) {
-        items.push_back(compile(a, tape));
-        item = program_.node(a).type;
-      }
+      for (const eq::NodeId a : n.args) items.push_back(compile(a, tape));
       Instruction ins;
       ins.result = destination >= 0 ? destination : allocate(n.type);
       ins.first = static_cast<int>(frame_.operandList().size());
       frame_.operandList().push_back(static_cast<int>(items.size()));
       for (const int i : items) frame_.operandList().push_back(i);
       switch (n.type) {
-        case eq::Type::RealList:
-          ins.run = &buildList<double>;
-          break;
-        case eq::Type::HarmonicList:
-          ins.run = &buildList<rt::HarmonicCoefficients>;
-          break;
-        case eq::Type::PulleyDiscList:
-          ins.run = &buildList<rt::PulleyDisc>;
-          break;
-        case eq::Type::SourcePositionList:
-          ins.run = &buildList<rt::SourcePosition>;
-          break;
-        default:
-          throw std::logic_error("equation IR: no list of this type");
+#define BELTC_EQ_LIST(id, storage, spelling)                         \
+  case eq::Type::id:                                                 \
+    if constexpr (!std::is_void_v<typename ListItem<storage>::type>) \
+      ins.run = &buildList<typename ListItem<storage>::type>;        \
+    else                                                             \
+      throw std::logic_error("equation IR: no list of this type");   \
+    break;
+        BELTC_EQ_TYPES(BELTC_EQ_LIST)
+#undef BELTC_EQ_LIST
       }
-      (void)item;
       tape.code.push_back(ins);
       return ins.result;
     }

@@ -27,21 +27,10 @@ template <>
 struct StorageOf<std::string_view> {
   using type = std::string;
 };
-template <>
-struct StorageOf<std::span<const double>> {
-  using type = std::vector<double>;
-};
-template <>
-struct StorageOf<std::span<const rt::HarmonicCoefficients>> {
-  using type = std::vector<rt::HarmonicCoefficients>;
-};
-template <>
-struct StorageOf<std::span<const rt::PulleyDisc>> {
-  using type = std::vector<rt::PulleyDisc>;
-};
-template <>
-struct StorageOf<std::span<const rt::SourcePosition>> {
-  using type = std::vector<rt::SourcePosition>;
+// A list the runtime takes as a span is kept as a vector of its items.
+template <class T>
+struct StorageOf<std::span<const T>> {
+  using type = std::vector<T>;
 };
 // bool has no vector of its own elements.
 template <class T>
