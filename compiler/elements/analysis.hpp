@@ -1,0 +1,27 @@
+// An analysis' record in the model IR (compiler/ir.hpp). Its checks:
+// analysis.cpp.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compiler/ir_values.hpp"
+#include "compiler/source.hpp"
+
+namespace beltc::ir {
+
+enum class IntegratorKind { DormandPrince, BulirschStoer, Cvode };
+
+struct Analysis {
+  std::string name;
+  Location location;
+  std::vector<double> speeds;  // crank speeds, rad/s
+  Location speedLocation;      // where they are given (the closing brace when not)
+  Duration settle, record;
+  double outputInterval = 1e-4;  // s
+  IntegratorKind integrator = IntegratorKind::DormandPrince;
+  double relativeTolerance = 1e-6;
+  double absoluteTolerance = 1e-8;
+};
+
+}  // namespace beltc::ir

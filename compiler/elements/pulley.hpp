@@ -1,0 +1,46 @@
+// A pulley's record in the model IR (compiler/ir.hpp): what its declaration
+// says and what lowering adds. Its checks: pulley.cpp; its equations:
+// pulley_equations.cpp.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compiler/ir_values.hpp"
+#include "compiler/source.hpp"
+
+namespace beltc::ir {
+
+struct LoadTorque {
+  // In the order of rt::LoadKind.
+  enum class Kind { None, Constant, OverTime, OverAngle, OverSpeed };
+  Kind kind = Kind::None;
+  double constant = 0;  // N*m, opposing the nominal rotation
+  // keys: s (OverTime), rad in [0, 2*pi) (OverAngle), rad/s (OverSpeed: the
+  // pulley's own absolute speed)
+  Table table;
+  Location location;
+};
+
+enum class Side { Inner, Back };
+
+struct Pulley {
+  std::string name;
+  Location location;
+  Vec2 center;    // m
+  double radius;  // m (pitch radius)
+  Side side = Side::Inner;
+  bool prescribed = false;  // the crank: rotation prescribed by the excitation
+  int excitation = -1;      // index into Model::excitations, -1: uniform rotation
+  double inertia = 0;       // kg*m^2 (free pulleys)
+  LoadTorque load;
+  int tensioner = -1;  // the arm it turns on (index into Model::tensioners), -1: fixed centre
+  // Lowering:
+  int coordinate = -1;     // index of the rotation deviation in the state, -1 if prescribed
+  int routePosition = -1;  // position in Model::route
+  Location routeLocation;  // where the route names it
+  int rotationSense = 0;   // +1 counter-clockwise, -1 clockwise (nominal rotation)
+  double wrapAngle = 0;    // rad, nominal layout
+};
+
+}  // namespace beltc::ir
