@@ -127,8 +127,13 @@ class TensionerEquations : public DrivePart {
   void infeasibility();
 
  private:
+  // Whether a mechanical arm's friction can hold it (stick-slip modes and
+  // guards); without friction it slides freely: no modes, no events.
+  static bool sticks(const ir::Tensioner& t);
+
   struct ArmSlots {
     bool hydraulic = false;
+    bool sticks = false;
     SlotId pivot = -1, armLength = -1, nominalAngle = -1, nominalDirection = -1, inertia = -1,
            intoBelt = -1, strutAttachment = -1, strutAnchor = -1, strut = -1, springTorque = -1,
            springRate = -1, friction = -1, stops = -1;

@@ -34,7 +34,8 @@ const std::vector<PropertySchema>& mechanicalProperties() {
        .unit = "N*m",
        .sign = Bound::Sign::NonNegative,
        .fallback = "`0`",
-       .meaning = "Coulomb friction torque, the same both ways",
+       .meaning = "Coulomb friction torque, the same both ways; 0: the arm slides freely (no "
+                  "stick-slip)",
        .variant = "mechanical"},
       {.key = "friction_loading",
        .unit = "N*m",

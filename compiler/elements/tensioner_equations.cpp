@@ -10,7 +10,7 @@ namespace beltc::eq {
 std::vector<std::string> TensionerEquations::staticOmissions() const {
   bool friction = false, valves = false, stops = false;
   for (const ir::Tensioner& t : m_.tensioners) {
-    friction = friction || !t.hydraulic();
+    friction = friction || sticks(t);
     valves = valves || t.hydraulic();
     stops = stops || t.stops;
   }
@@ -34,6 +34,11 @@ bool TensionerEquations::guardsSpanLeaving(int pulley) const {
   return false;
 }
 
+bool TensionerEquations::sticks(const ir::Tensioner& t) {
+  const ir::TorsionSpring* spring = t.spring();
+  return spring && (spring->frictionLoading > 0 || spring->frictionUnloading > 0);
+}
+
 void TensionerEquations::coordinateSources() {
   for (const ir::Tensioner& t : m_.tensioners) coordinateSource(t.coordinate, t.location);
 }
@@ -47,6 +52,7 @@ void TensionerEquations::armConstants(const ir::Tensioner& t) {
   ArmSlots& a = arm(t);
   const std::string& n = t.name;
   a.hydraulic = t.hydraulic();
+  a.sticks = sticks(t);
   const rt::TensionerParameters r = runtimeTensioner(t);  // as the rigs have them
   const auto pointOf = [&](rt::Point v) { return call(Kernel::MakePoint, {num(v.x), num(v.y)}); };
   a.pivot = b_.constant("kPivot_" + n, pointOf(r.pivot), "m",
@@ -79,10 +85,11 @@ void TensionerEquations::armConstants(const ir::Tensioner& t) {
     a.springTorque = b_.constant("kSpringTorque_" + n, r.springTorque, "N*m",
                                  "at the nominal angle, into the belt");
     a.springRate = b_.constant("kSpringRate_" + n, r.springRate, "N*m/rad");
-    a.friction = b_.constant(
-        "kFriction_" + n,
-        call(Kernel::MakeFriction, {num(r.friction.loading), num(r.friction.unloading)}), "",
-        "N*m loading, unloading");
+    if (a.sticks)
+      a.friction = b_.constant(
+          "kFriction_" + n,
+          call(Kernel::MakeFriction, {num(r.friction.loading), num(r.friction.unloading)}), "",
+          "N*m loading, unloading");
   }
   if (t.stops)
     a.stops = b_.constant(
@@ -109,7 +116,7 @@ void TensionerEquations::states() {
 void TensionerEquations::modes() {
   for (const ir::Tensioner& t : m_.tensioners) {
     ArmSlots& a = arm(t);
-    if (!a.hydraulic)
+    if (a.sticks)
       a.armMode =
           b_.slot("armMode_" + t.name, Type::ArmMode, Storage::Mode, "", "stuck or sliding");
     if (t.stops)
@@ -204,12 +211,14 @@ void TensionerEquations::rhs(Block& r) {
     const ArmSlots& a = arm(t);
     b_.derivative(r, a.angleState, ref(a.rateState),
                   t.name + ": J d2(angle)/dt2 = belt + " +
-                      (a.hydraulic ? "strut + stop" : "spring + stop + friction"),
+                      (a.hydraulic ? "strut + stop"
+                       : a.sticks  ? "spring + stop + friction"
+                                   : "spring + stop (no friction: it slides freely)"),
                   t.location);
     const NodeId free =
         call(Kernel::CoordinateAcceleration, {ref(a.inertia), ref(a.other), num(0.0)});
+    if (!a.sticks) b_.derivative(r, a.rateState, free);
     if (a.hydraulic) {
-      b_.derivative(r, a.rateState, free);
       // eqs (11)-(12): the damper force through the check valve
       b_.derivative(
           r, a.damperState,
@@ -217,7 +226,7 @@ void TensionerEquations::rhs(Block& r) {
                     call(Kernel::HydraulicForceRate,
                          {ref(a.strut), ref(a.valveMode), ref(a.hydraulicForce), strutRate(a)})),
           "eqs (11)-(12): the damper force through the check valve");
-    } else {
+    } else if (a.sticks) {
       b_.derivative(
           r, a.rateState,
           b_.select(isStatic(), free,
@@ -244,7 +253,7 @@ void TensionerEquations::armGuards(const ir::Tensioner& t) {
     b_.set(g.onSwitch, a.valveMode, call(Kernel::SwitchValve, {ref(a.valveMode)}));
     b_.set(g.onSwitch, a.damperState,
            call(Kernel::DamperAfterSwitch, {ref(a.valveMode), ref(a.damperState)}));
-  } else {
+  } else if (a.sticks) {
     for (int side = 0; side < 2; ++side) {
       Guard& g = guard("kGuard_" + n + "_Friction" + std::to_string(side),
                        call(Kernel::FrictionGuard, {ref(a.friction), ref(a.armMode), integer(side),
@@ -314,12 +323,12 @@ void TensionerEquations::armGuards(const ir::Tensioner& t) {
 // An arm that came to rest sticks only if friction can hold it.
 void TensionerEquations::afterSwitch() {
   Block& after = p_.afterSwitch;
-  bool mechanical = false;
-  for (const ArmSlots& a : arms_) mechanical = mechanical || !a.hydraulic;
-  if (!mechanical) return;
+  bool sticking = false;
+  for (const ArmSlots& a : arms_) sticking = sticking || a.sticks;
+  if (!sticking) return;
   b_.compute(after);
   for (const ArmSlots& a : arms_)
-    if (!a.hydraulic)
+    if (a.sticks)
       b_.set(after, a.armMode,
              call(Kernel::ArmModeAtRest, {ref(a.armMode), ref(a.rateState), ref(a.friction),
                                           ref(a.intoBelt), ref(a.other)}));
@@ -333,12 +342,14 @@ void TensionerEquations::resetStops(Block& r) {
 }
 
 void TensionerEquations::resetModes(Block& r) {
-  if (arms_.empty()) return;
+  bool moded = false;
+  for (const ArmSlots& a : arms_) moded = moded || a.hydraulic || a.sticks;
+  if (!moded) return;
   b_.compute(r);
   for (const ArmSlots& a : arms_) {
     if (a.hydraulic)
       b_.set(r, a.valveMode, call(Kernel::ValveModeOf, {ref(a.hydraulicForce), strutRate(a)}));
-    else
+    else if (a.sticks)
       b_.set(
           r, a.armMode,
           call(Kernel::ModeOfRate, {ref(a.friction), ref(a.intoBelt), ref(a.rate), ref(a.other)}));
@@ -356,9 +367,9 @@ void TensionerEquations::outputs() {
     if (a.hydraulic)
       output(t.name + ".strut_force", "N", 1.0, rt::Statistic::MinMax,
              call(Kernel::Add, {ref(a.strutForce), ref(a.hydraulicForce)}));
-    else
+    else  // a frictionless arm is never locked
       output(t.name + ".locked", "1", 1.0, rt::Statistic::Fraction,
-             call(Kernel::LockedFraction, {ref(a.armMode)}));
+             a.sticks ? call(Kernel::LockedFraction, {ref(a.armMode)}) : num(0.0));
   }
 }
 
@@ -395,7 +406,7 @@ void TensionerEquations::dissipation(Block& d, SlotId sum) {
       b_.accumulate(d, sum,
                     call(Kernel::HydraulicDissipation,
                          {ref(a.strut), ref(a.valveMode), ref(a.hydraulicForce)}));
-    else
+    else if (a.sticks)
       b_.accumulate(
           d, sum,
           call(Kernel::FrictionDissipation, {ref(a.friction), ref(a.armMode), ref(a.rate)}));

@@ -102,6 +102,44 @@ TEST(Tensioner, StaticEquilibriumMatchesTheMomentBalance) {
             << " deg), belt force " << F << " N\n";
 }
 
+// An arm without friction slides freely: no stick-slip modes, no events.
+// Driven uniformly with no loads, the drive stays in its static equilibrium
+// (the closed form: nothing moves), where a stuck mode with an empty band
+// made the arm come to rest and break loose at every step (2.65 million
+// events for 4 engine cycles before; issue 10's bad input).
+TEST(Tensioner, AFrictionlessArmSlidesFreely) {
+  const auto ir = compileOrFail(drive(-90, "0 N*m", "friction = 0 N*m"));
+  ASSERT_TRUE(ir);
+  InterpretedModel model(*ir);
+  EXPECT_EQ(model.guardCount(), 3);  // the spans' slack guards only
+  model.setOperatingPoint(100);
+  InterpretedModel::State y(model.stateSize());
+  std::string message;
+  ASSERT_TRUE(rt::staticEquilibrium(model, y, message)) << message;
+  const InterpretedModel::State start = y;
+  const std::size_t locked = column(model, "T.locked");
+  std::vector<double> out(model.outputColumns().size());
+  double largestLocked = 0;
+  rt::DormandPrince54<InterpretedModel> integrator(model, rt::Tolerances{1e-9, 1e-12});
+  model.resetModes(0, y);
+  const rt::SimulationResult r =
+      rt::simulate(integrator, model, 0.0, y, 1.0, rt::OutputGrid{0, 1e-3, 1001},
+                   [&](double time, const InterpretedModel::State& state) {
+                     model.outputs(time, state, out.data());
+                     largestLocked = std::max(largestLocked, out[locked]);
+                   });
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.events, 0);
+  // The steps are bounded by the belt's stiffness (the explicit method's
+  // stability limit, about 2 000 for this second), not by events: before,
+  // every step ended at one.
+  EXPECT_LT(r.stats.steps, 20000);
+  EXPECT_EQ(largestLocked, 0);
+  // The static equilibrium is found to about 1e-12 of the residual; from
+  // there the motion stays within that of rest.
+  for (int i = 0; i < model.stateSize(); ++i) EXPECT_NEAR(y[i], start[i], 1e-9) << i;
+}
+
 // An arm whose equilibrium lies beyond its stop (the drive of test (a) puts it
 // 7.8 deg above the nominal angle, the stop is at 5 deg): every operating
 // point reports it, naming the tensioner and the angles, and the run goes on.
@@ -148,10 +186,10 @@ RunToTheEnd runAt800Rpm(const ir::Model& ir, double duration) {
   EXPECT_TRUE(rt::staticEquilibrium(model, y, why)) << why;
   rt::DormandPrince54<InterpretedModel> integrator(model, rt::Tolerances{1e-9, 1e-12});
   const long samples = std::lround(duration / 1e-3) + 1;
-  RunToTheEnd run{rt::simulate(integrator, model, 0.0, y, duration,
-                               rt::OutputGrid{0, 1e-3, samples},
-                               [](double, const InterpretedModel::State&) {}),
-                  y};
+  RunToTheEnd run{
+      rt::simulate(integrator, model, 0.0, y, duration, rt::OutputGrid{0, 1e-3, samples},
+                   [](double, const InterpretedModel::State&) {}),
+      y};
   integrator.denseOutput(run.result.timeReached, run.state);
   return run;
 }
@@ -162,8 +200,8 @@ RunToTheEnd runAt800Rpm(const ir::Model& ir, double duration) {
 // tests/differential/drives/arm-contact.belt). Without the load step the arm
 // stays clear and the run goes to its end.
 TEST(Tensioner, PulleyTouchingAnotherEndsTheRunWhereTheyTouch) {
-  const std::string text = testing::readFile(
-      testing::sourcePath("tests/differential/drives/arm-contact.belt"));
+  const std::string text =
+      testing::readFile(testing::sourcePath("tests/differential/drives/arm-contact.belt"));
   for (const bool step : {true, false}) {
     std::string drive = text;
     if (!step) drive.replace(drive.find("25 ms: 40 N*m"), 13, "25 ms: 2 N*m");
@@ -197,8 +235,8 @@ TEST(Tensioner, PulleyTouchingAnotherEndsTheRunWhereTheyTouch) {
 // tests/differential/drives/span-contact.belt). Without the load step the
 // arm stays clear and the run goes to its end.
 TEST(Tensioner, PulleyPressedThroughASpanEndsTheRunWhereItTouches) {
-  const std::string text = testing::readFile(
-      testing::sourcePath("tests/differential/drives/span-contact.belt"));
+  const std::string text =
+      testing::readFile(testing::sourcePath("tests/differential/drives/span-contact.belt"));
   for (const bool step : {true, false}) {
     std::string drive = text;
     if (!step) drive.replace(drive.find("25 ms: 12 N*m"), 13, "25 ms: .5 N*m");
@@ -213,8 +251,9 @@ TEST(Tensioner, PulleyPressedThroughASpanEndsTheRunWhereItTouches) {
       continue;
     }
     ASSERT_FALSE(r.ok);
-    EXPECT_NE(r.message.find("span Alt->Crank touches pulley Idler, moved by the arm of tensioner T"),
-              std::string::npos)
+    EXPECT_NE(
+        r.message.find("span Alt->Crank touches pulley Idler, moved by the arm of tensioner T"),
+        std::string::npos)
         << r.message;
     EXPECT_GT(r.timeReached, 0.04);
     EXPECT_LT(r.timeReached, 0.05);
@@ -258,10 +297,8 @@ TEST(Tensioner, FrictionArmShowsAHysteresisLoopOfTheFrictionBand) {
         const double a = out[angle];
         samples.push_back(
             {time, out[belt],
-             rt::springTorque(t.spring()->torque, t.spring()->rate, t.intoBelt, a,
-                              t.nominalAngle),
-             a,
-             out[locked] > 0.5});
+             rt::springTorque(t.spring()->torque, t.spring()->rate, t.intoBelt, a, t.nominalAngle),
+             a, out[locked] > 0.5});
       });
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_GT(r.events, 3);
@@ -331,6 +368,14 @@ TEST(Tensioner, EnergyLostIsFrictionStopAndBeltDissipation) {
   checkEnergyBalance(R"(  tensioner T { pivot = (-70, 200) mm  arm = 50 mm  angle = -90 deg
                 inertia = 1e-4 kg*m^2  pulley_mass = 0.1 kg
                 spring_rate = 10 N*m/rad  spring_torque = 5 N*m  friction = 1 N*m
+                stops = [-95, -80] deg  stop_stiffness = 2000 N*m/rad  stop_damping = 50 N*m*s/rad^2 })",
+                     30);
+}
+
+TEST(Tensioner, EnergyLostIsStopAndBeltDissipationWithoutFriction) {
+  checkEnergyBalance(R"(  tensioner T { pivot = (-70, 200) mm  arm = 50 mm  angle = -90 deg
+                inertia = 1e-4 kg*m^2  pulley_mass = 0.1 kg
+                spring_rate = 10 N*m/rad  spring_torque = 5 N*m  friction = 0 N*m
                 stops = [-95, -80] deg  stop_stiffness = 2000 N*m/rad  stop_damping = 50 N*m*s/rad^2 })",
                      30);
 }
