@@ -395,6 +395,17 @@ void ProgramPrinter::driveClass(CppWriter& w, const std::function<void(CppWriter
   w.close();
   w.line("return \"guard \" + std::to_string(g);");
   w.close();
+  if (!p_.guards.empty()) {
+    // Where each guard's element is declared (a chattering guard is named
+    // there; -1: a span's, named by its route).
+    w.comment("Where each guard's element is declared (-1: a span's, named by the route).");
+    w.open("std::string guardPlace(int g) const {");
+    std::vector<std::string> elements;
+    for (const int e : p_.guardSources) elements.push_back(std::to_string(e));
+    w.list("static constexpr std::array<int, kGuardCount> elements = {", elements, "};");
+    w.line("return rt::where(" + name(p_.sources) + ", elements[static_cast<std::size_t>(g)]);");
+    w.close();
+  }
   w.line("void switchModes(const std::vector<int>& fired, [[maybe_unused]] double t,");
   w.line("                 [[maybe_unused]] State& y) {");
   w.indent();

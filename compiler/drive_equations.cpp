@@ -54,6 +54,7 @@ Guard& DrivePart::guard(std::string name, NodeId value, NodeId label, Location s
   g.label = label;
   g.source = source;
   p_.guards.push_back(std::move(g));
+  p_.guardSources.push_back(sourceIndex(c_.elements, source));
   return p_.guards.back();
 }
 

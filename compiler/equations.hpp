@@ -113,6 +113,7 @@ struct Program {
   int stateSize = 0, coordinateCount = 0;
   std::vector<std::string> coordinateNames;  // what each coordinate's equation balances
   std::vector<int> coordinateSources;        // and its element's entry in `sources`
+  std::vector<int> guardSources;             // each guard's element's entry in `sources` (-1: none)
 
   const Slot& slot(SlotId s) const { return slots[static_cast<std::size_t>(s)]; }
   const Node& node(NodeId n) const { return nodes[static_cast<std::size_t>(n)]; }

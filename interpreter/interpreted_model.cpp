@@ -12,6 +12,7 @@ InterpretedModel::InterpretedModel(const ir::Model& model) : ir_(model) {
   columns_ = program.columns;
   coordinateNames_ = program.coordinateNames;
   coordinateSources_ = program.coordinateSources;
+  guardSources_ = program.guardSources;
   evaluator_ = std::make_unique<Evaluator>(program);
 }
 

@@ -38,6 +38,9 @@ class InterpretedModel {
   int guardCount() const { return guardCount_; }
   void guards(double t, const State& y, double* g) const { evaluator_->guards(t, y.data(), g); }
   std::string guardName(int k) const { return evaluator_->guardName(k); }
+  std::string guardPlace(int k) const {
+    return rt::where(sources(), guardSources_[static_cast<std::size_t>(k)]);
+  }
   void switchModes(const std::vector<int>& fired, double t, State& y) {
     evaluator_->switchModes(fired, t, y.data());
   }
@@ -67,6 +70,7 @@ class InterpretedModel {
   std::vector<rt::OutputColumn> columns_;
   std::vector<std::string> coordinateNames_;
   std::vector<int> coordinateSources_;
+  std::vector<int> guardSources_;
   // Its frame changes in const functions (the values of an evaluation).
   std::unique_ptr<Evaluator> evaluator_;
 };

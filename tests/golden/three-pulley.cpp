@@ -212,6 +212,11 @@ class Drive {
     }
     return "guard " + std::to_string(g);
   }
+  // Where each guard's element is declared (-1: a span's, named by the route).
+  std::string guardPlace(int g) const {
+    static constexpr std::array<int, kGuardCount> elements = {-1, -1, -1};
+    return rt::where(kSources, elements[static_cast<std::size_t>(g)]);
+  }
   void switchModes(const std::vector<int>& fired, [[maybe_unused]] double t,
                    [[maybe_unused]] State& y) {
     for (const int g : fired) {

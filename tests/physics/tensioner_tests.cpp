@@ -140,6 +140,35 @@ TEST(Tensioner, AFrictionlessArmSlidesFreely) {
   for (int i = 0; i < model.stateSize(); ++i) EXPECT_NEAR(y[i], start[i], 1e-9) << i;
 }
 
+// A chattering guard is named with the place of its element in the drive
+// file (issue 10's bad input). The detection is made strict here (a second
+// event within 10 s counts as chattering), so that the friction arm's first
+// ordinary stick-slip events trip it.
+TEST(Tensioner, AChatteringGuardIsNamedWhereItsElementIsDeclared) {
+  const auto ir =
+      compileOrFail(drive(-90, "table(time) { 0 s: 0 N*m  1 s: 10 N*m  2 s: 0 N*m  3 s: 10 N*m }",
+                          "friction_loading = 0.3 N*m  friction_unloading = 0.2 N*m", 50));
+  ASSERT_TRUE(ir);
+  InterpretedModel model(*ir);
+  model.setOperatingPoint(100);
+  InterpretedModel::State y(model.stateSize());
+  std::string message;
+  ASSERT_TRUE(rt::staticEquilibrium(model, y, message)) << message;
+  rt::DormandPrince54<InterpretedModel> integrator(model, rt::Tolerances{1e-9, 1e-12});
+  model.resetModes(0, y);
+  rt::EventOptions strict;
+  strict.maxEventsPerInterval = 1;
+  strict.chatteringInterval = 10;
+  const rt::SimulationResult r = rt::simulate(
+      integrator, model, 0.0, y, 3.0, rt::OutputGrid{0, 1e-3, 3001},
+      [](double, const InterpretedModel::State&) {}, strict);
+  ASSERT_FALSE(r.ok) << r.events << " events";
+  EXPECT_NE(r.message.find("chattering"), std::string::npos) << r.message;
+  // The tensioner T is declared at line 5, column 13 of the drive.
+  EXPECT_NE(r.message.find("' (test.belt:5:13) at t = "), std::string::npos) << r.message;
+  std::cout << r.message << "\n";
+}
+
 // An arm whose equilibrium lies beyond its stop (the drive of test (a) puts it
 // 7.8 deg above the nominal angle, the stop is at 5 deg): every operating
 // point reports it, naming the tensioner and the angles, and the run goes on.

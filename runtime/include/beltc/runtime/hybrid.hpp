@@ -173,7 +173,7 @@ class EventMonitor {
       }
       if (fired_.empty()) return true;
       if (switches >= options_.maxSwitchesAtOneTime) {
-        return failure("chattering: guard '" + name(fired_.front()) + "' still fires after " +
+        return failure("chattering: guard " + name(fired_.front()) + " still fires after " +
                        std::to_string(switches) + " mode switches at t = " + formatNumber(t));
       }
       if (!applySwitch(t, y)) return false;
@@ -225,9 +225,8 @@ class EventMonitor {
     if (clusterCount_ > options_.maxEventsPerInterval) {
       return failure("chattering: more than " + std::to_string(options_.maxEventsPerInterval) +
                      " events within " + formatShort(chatteringInterval_) +
-                     " s, the last of them "
-                     "guard '" +
-                     name(fired_.front()) + "' at t = " + formatNumber(t));
+                     " s, the last of them guard " + name(fired_.front()) +
+                     " at t = " + formatNumber(t));
     }
     if (!applySwitch(t, y)) return false;
     return settle(t, y, 1);
@@ -290,7 +289,7 @@ class EventMonitor {
     evaluateUnchecked(t, y, g);
     for (int k = 0; k < guardCount_; ++k) {
       if (!std::isfinite(g[k])) {
-        return failure("guard '" + name(k) + "' is not finite at t = " + formatNumber(t));
+        return failure("guard " + name(k) + " is not finite at t = " + formatNumber(t));
       }
     }
     return true;
@@ -315,9 +314,15 @@ class EventMonitor {
     return true;
   }
 
+  // The guard as messages name it: 'its name', and where its element is
+  // declared if the model says (a drive's: "'T: comes to rest' (x.belt:12:3)").
   std::string name(int k) const {
-    if constexpr (HybridModel<Model>) return model_.guardName(k);
-    return std::to_string(k);
+    if constexpr (requires { model_.guardPlace(k); }) {
+      const std::string place = model_.guardPlace(k);  // empty: a span's (by the route)
+      if (!place.empty()) return "'" + model_.guardName(k) + "' (" + place + ")";
+    }
+    if constexpr (HybridModel<Model>) return "'" + model_.guardName(k) + "'";
+    return "'" + std::to_string(k) + "'";
   }
 
   bool failure(std::string message) {
