@@ -24,6 +24,7 @@ inline constexpr double kRpm = 30 / std::numbers::pi;
 struct PulleySlots {
   SlotId radius = -1, signedRadius = -1, center = -1, inertia = -1, load = -1;
   SlotId nominalSpeed = -1, angle = -1, rate = -1;  // angle, rate: the state, if free
+  SlotId power = -1, powerTorque = -1;  // a load given as power, and its torque at the speed
   SlotId u = -1, du = -1;
   // On an arm: the arm's position (rt::ArmPosition) and angle rate, which
   // move the pulley's centre (set by the tensioner's part).

@@ -87,6 +87,9 @@ std::string print(const Model& m, bool positions) {
         case LoadTorque::Kind::OverSpeed:
           out << "over speed " << table(p.load.table, "rad/s", "N*m");
           break;
+        case LoadTorque::Kind::Power:
+          out << roundTrip(p.load.constant) << " W (over the nominal speed)";
+          break;
       }
       out << ", coordinate " << p.coordinate;
     }

@@ -161,6 +161,26 @@ std::optional<double> PropertyReader::duration(std::string_view key, bool& inCyc
   return value;
 }
 
+std::optional<double> PropertyReader::eitherOf(std::string_view key,
+                                               const PropertySchema& alternative,
+                                               bool& isAlternative) {
+  const std::vector<Dimension> dims = {schema_[key].dimension(), alternative.dimension()};
+  // The bounds of the dimension written (the alternative's if its unit is
+  // of that dimension).
+  Bound bound = schema_[key].bound();
+  if (const ast::Property* p = find(key); p && p->value) {
+    const auto* q = std::get_if<ast::Quantity>(&p->value->kind);
+    if (q && !q->unit.empty()) {
+      const UnitResult unit = evaluateUnit(q->unit.factors);
+      if (unit.scale && unit.scale->dimension == dims[1]) bound = alternative.bound();
+    }
+  }
+  int index = 0;
+  const std::optional<double> value = oneOf(key, dims, bound, index);
+  isAlternative = value && index == 1;
+  return value;
+}
+
 std::optional<double> PropertyReader::oneOf(std::string_view key,
                                             const std::vector<Dimension>& dims, const Bound& bound,
                                             int& index) {
@@ -277,8 +297,8 @@ std::optional<ir::Table> PropertyReader::table(const ast::Property& p, TableOver
   const std::vector<std::string>& allowedNames = schema_[p.key].keywords;
   std::vector<TableOver> allowed;
   for (const std::string& name : allowedNames)
-    allowed.push_back(static_cast<TableOver>(
-        std::find(overNames.begin(), overNames.end(), name) - overNames.begin()));
+    allowed.push_back(static_cast<TableOver>(std::find(overNames.begin(), overNames.end(), name) -
+                                             overNames.begin()));
   const auto it = std::find(allowedNames.begin(), allowedNames.end(), t.over);
   if (it == allowedNames.end()) {
     std::string choices;
@@ -335,9 +355,9 @@ std::optional<ir::Table> PropertyReader::table(const ast::Property& p, TableOver
 void PropertyReader::finish() {
   for (const ast::Property* p : properties_) {
     if (schema_.knows(p->key)) continue;
-    diagnostics_.report(Code::UnknownProperty, p->keyLocation,
-                        owner_ + " has no property `" + p->key + "`" +
-                            didYouMean(p->key, schema_.keys()));
+    diagnostics_.report(
+        Code::UnknownProperty, p->keyLocation,
+        owner_ + " has no property `" + p->key + "`" + didYouMean(p->key, schema_.keys()));
   }
 }
 

@@ -53,6 +53,11 @@ class PropertyReader {
   std::optional<double> quantity(std::string_view key);
   // The same, reporting a missing key.
   std::optional<double> required(std::string_view key);
+  // A quantity of the key's dimension, or of `alternative`'s with that
+  // schema's bounds (`load = 3 N*m` or `load = 1.3 kW`): `isAlternative`
+  // says which.
+  std::optional<double> eitherOf(std::string_view key, const PropertySchema& alternative,
+                                 bool& isAlternative);
   // A duration: engine cycles (`inCycles`) or a time.
   std::optional<double> duration(std::string_view key, bool& inCycles);
   std::optional<ir::Vec2> vector(std::string_view key);

@@ -108,7 +108,8 @@ std::string valueText(const PropertySchema& p) {
     case ValueShape::Keyword:
       return choices(p.keywords, "", "");
     case ValueShape::QuantityOrTable:
-      return quantity + signText(p.sign) + ", or " + choices(p.keywords, "table(", ")");
+      return quantity + signText(p.sign) + (*p.orAlso ? std::string(", ") + p.orAlso : "") +
+             ", or " + choices(p.keywords, "table(", ")");
     case ValueShape::QuantityOrList:
       return quantity + signText(p.sign) + ", or a list";
     case ValueShape::Limits:

@@ -87,6 +87,9 @@ struct PropertySchema {
   // What the documentation calls the value where its dimension has no name
   // ("contact damping" for N*m*s/rad^2); "" names the dimension.
   const char* noun = "";
+  // Another quantity the value may be, as the documentation says it
+  // ("a power (`kW`)": PropertyReader::eitherOf reads it).
+  const char* orAlso = "";
 
   Dimension dimension() const;
   Bound bound() const;

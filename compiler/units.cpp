@@ -93,6 +93,7 @@ const std::vector<NamedDimension>& namedDimensions() {
       {length() / time(), "a speed (e.g. m/s)"},
       {force() / length(), "a stiffness (e.g. N/mm)"},
       {torque() / angle(), "a torsional stiffness (e.g. N*m/rad)"},
+      {torque() / time(), "a power (e.g. W, kW)"},
   };
   return table;
 }

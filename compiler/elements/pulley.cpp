@@ -52,13 +52,22 @@ const ElementSchema& schema() {
            .range = "a load torque",
            .fallback = "none",
            .meaning = "load torque, opposing the nominal rotation; a table over time, over "
-                      "the pulley's angle (one revolution) or over its own speed",
-           .keywords = {"time", "angle", "speed"}},
+                      "the pulley's angle (one revolution) or over its own speed; or the power "
+                      "it takes (`1.3 kW`: P / ω at each operating point's nominal speed ω)",
+           .keywords = {"time", "angle", "speed"},
+           .orAlso = "power (`kW`)"},
       }};
   return s;
 }
 
 namespace {
+
+// A load given as the power the accessory takes (`load = 1.3 kW`).
+const PropertySchema& powerLoad() {
+  static const PropertySchema p{
+      .key = "load", .unit = "kW", .least = -1e6, .most = 1e6, .range = "a load power"};
+  return p;
+}
 
 ir::LoadTorque loadTorque(PropertyReader& r, const ast::Property& p) {
   ir::LoadTorque load;
@@ -73,8 +82,9 @@ ir::LoadTorque loadTorque(PropertyReader& r, const ast::Property& p) {
     }
     return load;
   }
-  if (const auto m = r.quantity("load")) {
-    load.kind = ir::LoadTorque::Kind::Constant;
+  bool power = false;
+  if (const auto m = r.eitherOf("load", powerLoad(), power)) {
+    load.kind = power ? ir::LoadTorque::Kind::Power : ir::LoadTorque::Kind::Constant;
     load.constant = *m;
   }
   return load;

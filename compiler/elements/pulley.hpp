@@ -12,10 +12,12 @@
 namespace beltc::ir {
 
 struct LoadTorque {
-  // In the order of rt::LoadKind.
-  enum class Kind { None, Constant, OverTime, OverAngle, OverSpeed };
+  // In the order of rt::LoadKind, and Power: a power taken at the operating
+  // point, P / (the pulley's nominal speed) as a torque (no rt::LoadKind: the
+  // equations divide).
+  enum class Kind { None, Constant, OverTime, OverAngle, OverSpeed, Power };
   Kind kind = Kind::None;
-  double constant = 0;  // N*m, opposing the nominal rotation
+  double constant = 0;  // N*m, opposing the nominal rotation (Power: W)
   // keys: s (OverTime), rad in [0, 2*pi) (OverAngle), rad/s (OverSpeed: the
   // pulley's own absolute speed)
   Table table;

@@ -54,6 +54,10 @@ void PulleyEquations::pulleyConstants(const ir::Pulley& p) {
   if (p.prescribed) return;
   s.inertia = b_.constant("kInertia_" + p.name, p.inertia, "kg*m^2");
   const ir::LoadTorque& l = p.load;
+  if (l.kind == ir::LoadTorque::Kind::Power) {
+    s.power = b_.constant("kLoadPower_" + p.name, l.constant, "W", "the power its load takes");
+    return;
+  }
   const bool table = l.kind == ir::LoadTorque::Kind::OverTime ||
                      l.kind == ir::LoadTorque::Kind::OverAngle ||
                      l.kind == ir::LoadTorque::Kind::OverSpeed;
@@ -92,6 +96,11 @@ void PulleyEquations::operatingPoint(Block& op) {
     s.nominalSpeed = b_.slot("nominalSpeed_" + p.name, Type::Real, Storage::Parameter, "rad/s",
                              "nominal speed of " + p.name);
     b_.set(op, s.nominalSpeed, call(Kernel::Divide, {ref(c_.beltSpeed), ref(s.radius)}));
+    if (s.power >= 0) {
+      s.powerTorque = b_.slot("loadTorque_" + p.name, Type::Real, Storage::Parameter, "N*m",
+                              "the load of " + p.name + ": its power over its nominal speed");
+      b_.set(op, s.powerTorque, call(Kernel::Divide, {ref(s.power), ref(s.nominalSpeed)}));
+    }
   }
 }
 
@@ -117,7 +126,8 @@ void PulleyEquations::rhs(Block& r) {
     // equilibrium, with the rates zero, at the nominal speed); the others at
     // the time and the absolute angle, or at their mean.
     const NodeId load =
-        p.load.kind == ir::LoadTorque::Kind::OverSpeed
+        s.powerTorque >= 0 ? ref(s.powerTorque)
+        : p.load.kind == ir::LoadTorque::Kind::OverSpeed
             ? call(Kernel::LoadAtSpeed,
                    {ref(s.load), call(Kernel::Add, {ref(s.nominalSpeed), ref(s.rate)})})
             : b_.select(isStatic(), call(Kernel::LoadMean, {ref(s.load)}),

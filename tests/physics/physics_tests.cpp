@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -59,7 +59,8 @@ TEST(Physics, ALoadOverSpeedActsAtThePulleysSpeed) {
       "  pulley Crank { center = (0, 0) mm  radius = 50 mm  driven by Engine }\n"
       "  excitation Engine { order 2 { amplitude = 0.5 deg } }\n"
       "  pulley Driven { center = (0, 300) mm  radius = 50 mm  inertia = 1e-3 kg*m^2\n"
-      "                  load = table(speed) { 0 rpm: 2 N*m  1000 rpm: 2 N*m  2000 rpm: 102 N*m } }\n"
+      "                  load = table(speed) { 0 rpm: 2 N*m  1000 rpm: 2 N*m  2000 rpm: 102 N*m } "
+      "}\n"
       "  route Crank -> Driven\n"
       "  analysis A { speed = 1000 rpm  settle = 40 cycles  record = 1 cycles\n"
       "               output every 0.01 ms  rtol = 1e-9  atol = 1e-12 }\n"
@@ -71,7 +72,8 @@ TEST(Physics, ALoadOverSpeedActsAtThePulleysSpeed) {
   std::vector<std::string> header = {"time [s]"};
   for (const rt::OutputColumn& c : model.outputColumns()) header.push_back(c.name);
   ASSERT_TRUE(series.open(path, header));
-  const rt::OperatingPointResult result = rt::runOperatingPoint(model, spec, spec.speeds[0], &series);
+  const rt::OperatingPointResult result =
+      rt::runOperatingPoint(model, spec, spec.speeds[0], &series);
   ASSERT_TRUE(result.ok) << result.message;
   ASSERT_TRUE(series.commit()) << series.error();
   const auto rows = testing::readCsv(path);
@@ -81,8 +83,8 @@ TEST(Physics, ALoadOverSpeedActsAtThePulleysSpeed) {
   double integral = 0, span = 0;
   for (std::size_t i = 2; i < rows.size(); ++i) {
     const double t0 = std::stod(rows[i - 1][0]), t1 = std::stod(rows[i][0]);
-    integral += 0.5 * (load(std::stod(rows[i - 1][speed])) + load(std::stod(rows[i][speed]))) *
-                (t1 - t0);
+    integral +=
+        0.5 * (load(std::stod(rows[i - 1][speed])) + load(std::stod(rows[i][speed]))) * (t1 - t0);
     span += t1 - t0;
   }
   const double meanLoad = integral / span;
@@ -99,21 +101,56 @@ TEST(Physics, ALoadOverSpeedActsAtThePulleysSpeed) {
   EXPECT_GT(std::abs(meanLoad - atMeanSpeed), 0.1);
 }
 
+// A load given as power (`load = 1.3 kW`) is the torque P / w at each
+// operating point, w the pulley's nominal speed: the static equilibrium
+// balances r (F_tight - F_slack) against P / w, at two speeds, and is the
+// same as that of the torque written out.
+TEST(Physics, ALoadGivenAsPowerIsItsTorqueAtTheNominalSpeed) {
+  const double power = 1300, rCrank = 0.06, rDriven = 0.04;
+  const ir::Model ir = compiledModel(twoPulleys(60, 40, "1.3 kW", 15, ""));
+  EXPECT_EQ(ir.pulleys[1].load.kind, ir::LoadTorque::Kind::Power);
+  InterpretedModel model(ir);
+  for (const double rpm : {800.0, 3000.0}) {
+    const double crankSpeed = rpm * std::numbers::pi / 30;
+    const double nominal = crankSpeed * rCrank / rDriven;  // the driven pulley's, rad/s
+    model.setOperatingPoint(crankSpeed);
+    InterpretedModel::State y(model.stateSize());
+    std::string message;
+    ASSERT_TRUE(rt::staticEquilibrium(model, y, message)) << message;
+    std::vector<double> out(model.outputColumns().size());
+    model.outputs(0, y, out.data());
+    const double tight = out[column(model, "Driven->Crank.force")];
+    const double slack = out[column(model, "Crank->Driven.force")];
+    // Newton's residual is below 1e-10 N*m here.
+    EXPECT_NEAR(rDriven * (tight - slack), power / nominal, 1e-9) << rpm << " rpm";
+
+    // The same load as a torque, written with all its digits.
+    std::ostringstream torque;
+    torque.precision(17);
+    torque << power / nominal << " N*m";
+    InterpretedModel written(compiledModel(twoPulleys(60, 40, torque.str(), 15, "")));
+    written.setOperatingPoint(crankSpeed);
+    InterpretedModel::State z(written.stateSize());
+    ASSERT_TRUE(rt::staticEquilibrium(written, z, message)) << message;
+    for (int i = 0; i < model.stateSize(); ++i) EXPECT_NEAR(y[i], z[i], 1e-12) << i;
+  }
+}
+
 // A failure of the integration names the analysis and where the drive file
 // declares it, as the checker's messages do (here tolerances that the
 // checker would refuse, set on the analysis behind its back).
 TEST(Physics, AFailedIntegrationSaysWhereItsAnalysisIs) {
-  const ir::Model ir = compiledModel(twoPulleys(
-      50, 50, "5 N*m", 15, "  analysis A { speed = 1000 rpm  settle = 1 cycles  record = 1 cycles }\n"));
+  const ir::Model ir = compiledModel(
+      twoPulleys(50, 50, "5 N*m", 15,
+                 "  analysis A { speed = 1000 rpm  settle = 1 cycles  record = 1 cycles }\n"));
   InterpretedModel model(ir);
   rt::AnalysisSpec spec = runtimeAnalyses(ir)[0];
   spec.relativeTolerance = -1;
   const rt::OperatingPointResult r = rt::runOperatingPoint(model, spec, spec.speeds[0], nullptr);
   EXPECT_FALSE(r.ok);
   const Location at = ir.analyses[0].location;
-  EXPECT_EQ(r.message.rfind("test.belt:" + std::to_string(at.line) + ":" + std::to_string(at.column) +
-                                ": ",
-                            0),
+  EXPECT_EQ(r.message.rfind(
+                "test.belt:" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": ", 0),
             0u)
       << r.message;
 }
