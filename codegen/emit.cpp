@@ -1,7 +1,5 @@
 #include "codegen/emit.hpp"
 
-#include <cmath>
-
 #include "beltc/runtime/format.hpp"
 #include "codegen/cpp_writer.hpp"
 #include "codegen/emitter.hpp"
@@ -121,8 +119,7 @@ void Emitter::generatedBy() {
 // A file of test rigs only: no drive to simulate, only the rigs' data.
 std::string Emitter::runRigsOnly() {
   generatedBy();
-  w_.comment(m_.name + ": " + std::to_string(m_.rigs.size()) + " tensioner test rig" +
-             (m_.rigs.size() == 1 ? "" : "s") + " (paper §4, Fig. 6); all numbers are SI.");
+  for (const std::string& paragraph : programDescription(m_, "")) w_.comment(paragraph);
   w_.line();
   w_.line("#include <beltc/runtime/drive.hpp>");
   w_.line();
@@ -150,14 +147,8 @@ void Emitter::programInfo() {
 
 void Emitter::header(const eq::Program& program) {
   generatedBy();
-  w_.comment("Drive " + m_.name + ": " + std::to_string(m_.pulleys.size()) + " pulleys, " +
-             std::to_string(m_.spans.size()) + " spans, belt " + m_.belt.name + " (" +
-             roundTrip(std::round(m_.belt.length * 1e4) / 10) + " mm); the belt circulates " +
-             (m_.loopSense > 0 ? "counter-clockwise" : "clockwise") + ".");
-  w_.comment(
-      "Angles are deviations from the nominal rotation, positive in each pulley's sense of "
-      "rotation; all numbers are SI. The state's layout is Drive::StateSlot: " +
-      stateLayout(program) + ".");
+  for (const std::string& paragraph : programDescription(m_, stateLayout(program)))
+    w_.comment(paragraph);
   w_.line();
 }
 
@@ -272,9 +263,7 @@ void Emitter::analysesFunction() {
 }
 
 void Emitter::rigsFunction(const std::string& scope) {
-  std::vector<std::pair<std::string, std::vector<Field>>> specs;
-  for (const rt::RigSpec& r : runtimeRigs(m_)) specs.emplace_back("rig " + r.name, rigFields(r));
-  specList("rt::RigSpec", scope + "rigs", specs);
+  specList("rt::RigSpec", scope + "rigs", labelledRigFields(m_));
 }
 
 void Emitter::columnsFunction(const std::vector<rt::OutputColumn>& columnList) {

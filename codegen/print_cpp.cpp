@@ -398,7 +398,7 @@ void ProgramPrinter::driveClass(CppWriter& w, const std::function<void(CppWriter
   if (!p_.guards.empty()) {
     // Where each guard's element is declared (a chattering guard is named
     // there; -1: a span's, named by its route).
-    w.comment("Where each guard's element is declared (-1: a span's, named by the route).");
+    w.comment("Where each guard's element is declared (-1: not in the source table).");
     w.open("std::string guardPlace(int g) const {");
     std::vector<std::string> elements;
     for (const int e : p_.guardSources) elements.push_back(std::to_string(e));

@@ -1,8 +1,10 @@
 #include "compiler/results.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
+#include "beltc/runtime/format.hpp"
 #include "beltc/runtime/tables.hpp"
 
 namespace beltc {
@@ -10,7 +12,8 @@ namespace beltc {
 std::vector<std::string> coordinateNames(const ir::Model& model) {
   std::vector<std::string> names(static_cast<std::size_t>(model.coordinateCount));
   for (const ir::Pulley& p : model.pulleys)
-    if (p.coordinate >= 0) names[static_cast<std::size_t>(p.coordinate)] = "pulley `" + p.name + "`";
+    if (p.coordinate >= 0)
+      names[static_cast<std::size_t>(p.coordinate)] = "pulley `" + p.name + "`";
   for (const ir::Tensioner& t : model.tensioners)
     if (t.coordinate >= 0)
       names[static_cast<std::size_t>(t.coordinate)] = "the arm of tensioner `" + t.name + "`";
@@ -28,11 +31,11 @@ std::vector<SourceElement> sourceElements(const ir::Model& model) {
   for (const ir::Analysis& a : model.analyses)
     elements.push_back({"analysis " + a.name, a.location});
   for (const ir::Rig& r : model.rigs) elements.push_back({"rig " + r.name, r.location});
-  std::stable_sort(elements.begin(), elements.end(),
-                   [](const SourceElement& a, const SourceElement& b) {
-                     return a.location.line != b.location.line ? a.location.line < b.location.line
-                                                               : a.location.column < b.location.column;
-                   });
+  std::stable_sort(
+      elements.begin(), elements.end(), [](const SourceElement& a, const SourceElement& b) {
+        return a.location.line != b.location.line ? a.location.line < b.location.line
+                                                  : a.location.column < b.location.column;
+      });
   return elements;
 }
 
@@ -143,35 +146,35 @@ Field structure(std::string name, std::vector<Field> fields) {
 
 std::vector<Field> rigFields(const rt::RigSpec& r) {
   const rt::TensionerParameters& t = r.tensioner;
-  return {text("name", r.name),
-          structure("tensioner",
-                    {text("name", t.name), flag("hydraulic", t.hydraulic),
-                     point("pivot", t.pivot.x, t.pivot.y), real("armLength", t.armLength),
-                     real("nominalAngle", t.nominalAngle),
-                     point("nominalDirection", t.nominalDirection.cos, t.nominalDirection.sin),
-                     real("inertia", t.inertia), integer("intoBelt", t.intoBelt),
-                     real("springTorque", t.springTorque), real("springRate", t.springRate),
-                     structure("friction", {real("loading", t.friction.loading),
-                                            real("unloading", t.friction.unloading)}),
-                     flag("hasStops", t.hasStops),
-                     structure("stops", {real("min", t.stops.min), real("max", t.stops.max),
-                                         real("stiffness", t.stops.stiffness),
-                                         real("damping", t.stops.damping)}),
-                     real("strutAttachment", t.strutAttachment),
-                     point("strutAnchor", t.strutAnchor.x, t.strutAnchor.y),
-                     structure("strut", {real("preload", t.strut.preload),
-                                         real("rate", t.strut.rate),
-                                         real("nominalLength", t.strut.nominalLength),
-                                         real("oilStiffness", t.strut.oilStiffness),
-                                         real("oilDamping", t.strut.oilDamping)})}),
-          real("direction", r.direction, "rad"),
-          reals("amplitudes", r.amplitudes, "m"),
-          reals("frequencies", r.frequencies, "Hz"),
-          real("settlePeriods", r.settlePeriods),
-          real("recordPeriods", r.recordPeriods),
-          integer("samplesPerPeriod", r.samplesPerPeriod),
-          real("relativeTolerance", r.relativeTolerance),
-          real("absoluteTolerance", r.absoluteTolerance)};
+  return {
+      text("name", r.name),
+      structure("tensioner",
+                {text("name", t.name), flag("hydraulic", t.hydraulic),
+                 point("pivot", t.pivot.x, t.pivot.y), real("armLength", t.armLength),
+                 real("nominalAngle", t.nominalAngle),
+                 point("nominalDirection", t.nominalDirection.cos, t.nominalDirection.sin),
+                 real("inertia", t.inertia), integer("intoBelt", t.intoBelt),
+                 real("springTorque", t.springTorque), real("springRate", t.springRate),
+                 structure("friction", {real("loading", t.friction.loading),
+                                        real("unloading", t.friction.unloading)}),
+                 flag("hasStops", t.hasStops),
+                 structure("stops", {real("min", t.stops.min), real("max", t.stops.max),
+                                     real("stiffness", t.stops.stiffness),
+                                     real("damping", t.stops.damping)}),
+                 real("strutAttachment", t.strutAttachment),
+                 point("strutAnchor", t.strutAnchor.x, t.strutAnchor.y),
+                 structure("strut", {real("preload", t.strut.preload), real("rate", t.strut.rate),
+                                     real("nominalLength", t.strut.nominalLength),
+                                     real("oilStiffness", t.strut.oilStiffness),
+                                     real("oilDamping", t.strut.oilDamping)})}),
+      real("direction", r.direction, "rad"),
+      reals("amplitudes", r.amplitudes, "m"),
+      reals("frequencies", r.frequencies, "Hz"),
+      real("settlePeriods", r.settlePeriods),
+      real("recordPeriods", r.recordPeriods),
+      integer("samplesPerPeriod", r.samplesPerPeriod),
+      real("relativeTolerance", r.relativeTolerance),
+      real("absoluteTolerance", r.absoluteTolerance)};
 }
 
 std::vector<rt::RigSpec> runtimeRigs(const ir::Model& model) {
@@ -191,6 +194,27 @@ std::vector<rt::RigSpec> runtimeRigs(const ir::Model& model) {
     specs.push_back(std::move(s));
   }
   return specs;
+}
+
+std::vector<std::pair<std::string, std::vector<Field>>> labelledRigFields(const ir::Model& model) {
+  std::vector<std::pair<std::string, std::vector<Field>>> specs;
+  for (const rt::RigSpec& r : runtimeRigs(model)) specs.emplace_back("rig " + r.name, rigFields(r));
+  return specs;
+}
+
+std::vector<std::string> programDescription(const ir::Model& model,
+                                            const std::string& stateLayout) {
+  if (model.rigOnly)
+    return {model.name + ": " + std::to_string(model.rigs.size()) + " tensioner test rig" +
+            (model.rigs.size() == 1 ? "" : "s") + " (paper §4, Fig. 6); all numbers are SI."};
+  return {"Drive " + model.name + ": " + std::to_string(model.pulleys.size()) + " pulleys, " +
+              std::to_string(model.spans.size()) + " spans, belt " + model.belt.name + " (" +
+              rt::roundTrip(std::round(model.belt.length * 1e4) / 10) +
+              " mm); the belt circulates " +
+              (model.loopSense > 0 ? "counter-clockwise" : "clockwise") + ".",
+          "Angles are deviations from the nominal rotation, positive in each pulley's sense of "
+          "rotation; all numbers are SI. The state's layout is Drive::StateSlot: " +
+              stateLayout + "."};
 }
 
 }  // namespace beltc

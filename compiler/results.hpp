@@ -61,5 +61,12 @@ struct Field {
   std::string unit;           // a comment for the reader
 };
 std::vector<Field> rigFields(const rt::RigSpec& rig);
+// Each rig's runtime data as fields, under its label ("rig Mapping").
+std::vector<std::pair<std::string, std::vector<Field>>> labelledRigFields(const ir::Model& model);
+
+// What a generated program says of its model in its header, in paragraphs:
+// the drive's pulleys, spans, belt and loop sense (or a file's rigs), the
+// sign convention and the state's layout (`stateLayout`, the program's words).
+std::vector<std::string> programDescription(const ir::Model& model, const std::string& stateLayout);
 
 }  // namespace beltc

@@ -447,7 +447,7 @@ class Drive {
     }
     return "guard " + std::to_string(g);
   }
-  // Where each guard's element is declared (-1: a span's, named by the route).
+  // Where each guard's element is declared (-1: not in the source table).
   std::string guardPlace(int g) const {
     static constexpr std::array<int, kGuardCount> elements = {-1, -1, -1, -1, -1, -1, -1, 2, 2, 2,
                                                               2};

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "beltc/runtime/analysis.hpp"
@@ -47,6 +48,23 @@ std::string drive(double angle, const std::string& alternatorLoad, const std::st
   return s.str();
 }
 
+// The model at a crank speed of 100 rad/s, and `y` its static equilibrium.
+::testing::AssertionResult atStaticEquilibrium(InterpretedModel& model,
+                                               InterpretedModel::State& y) {
+  model.setOperatingPoint(100);
+  std::string message;
+  if (!rt::staticEquilibrium(model, y, message)) return ::testing::AssertionFailure() << message;
+  return ::testing::AssertionSuccess();
+}
+
+// The friction arm of the hysteresis test: asymmetric friction, the
+// alternator's load stepped up and down over 3 s, the belt well damped.
+std::optional<ir::Model> steppedFrictionArm() {
+  return compileOrFail(drive(-90,
+                             "table(time) { 0 s: 0 N*m  1 s: 10 N*m  2 s: 0 N*m  3 s: 10 N*m }",
+                             "friction_loading = 0.3 N*m  friction_unloading = 0.2 N*m", 50));
+}
+
 // (a) The static equilibrium of the arm against an independent moment
 // balance. With no load torques every span carries the same force F, whose
 // stretches add up to the change of the belt path length L (from the
@@ -85,10 +103,8 @@ TEST(Tensioner, StaticEquilibriumMatchesTheMomentBalance) {
   const double handAngle = (0.5 * (low + high) - nominal) * kDegree;  // from the nominal angle
 
   InterpretedModel model(*reference);
-  model.setOperatingPoint(100);
   InterpretedModel::State y(model.stateSize());
-  std::string message;
-  ASSERT_TRUE(rt::staticEquilibrium(model, y, message)) << message;
+  ASSERT_TRUE(atStaticEquilibrium(model, y));
   const double modelAngle = y[reference->tensioners[0].coordinate];
   // Central differences of L with h = 1e-4 deg err by ~h^2 L'''/6 ~ 1e-12 in
   // the slope; the bisection by 40 / 2^60 deg.
@@ -112,10 +128,8 @@ TEST(Tensioner, AFrictionlessArmSlidesFreely) {
   ASSERT_TRUE(ir);
   InterpretedModel model(*ir);
   EXPECT_EQ(model.guardCount(), 3);  // the spans' slack guards only
-  model.setOperatingPoint(100);
   InterpretedModel::State y(model.stateSize());
-  std::string message;
-  ASSERT_TRUE(rt::staticEquilibrium(model, y, message)) << message;
+  ASSERT_TRUE(atStaticEquilibrium(model, y));
   const InterpretedModel::State start = y;
   const std::size_t locked = column(model, "T.locked");
   std::vector<double> out(model.outputColumns().size());
@@ -145,15 +159,11 @@ TEST(Tensioner, AFrictionlessArmSlidesFreely) {
 // event within 10 s counts as chattering), so that the friction arm's first
 // ordinary stick-slip events trip it.
 TEST(Tensioner, AChatteringGuardIsNamedWhereItsElementIsDeclared) {
-  const auto ir =
-      compileOrFail(drive(-90, "table(time) { 0 s: 0 N*m  1 s: 10 N*m  2 s: 0 N*m  3 s: 10 N*m }",
-                          "friction_loading = 0.3 N*m  friction_unloading = 0.2 N*m", 50));
+  const auto ir = steppedFrictionArm();
   ASSERT_TRUE(ir);
   InterpretedModel model(*ir);
-  model.setOperatingPoint(100);
   InterpretedModel::State y(model.stateSize());
-  std::string message;
-  ASSERT_TRUE(rt::staticEquilibrium(model, y, message)) << message;
+  ASSERT_TRUE(atStaticEquilibrium(model, y));
   rt::DormandPrince54<InterpretedModel> integrator(model, rt::Tolerances{1e-9, 1e-12});
   model.resetModes(0, y);
   rt::EventOptions strict;
@@ -299,15 +309,11 @@ TEST(Tensioner, PulleyPressedThroughASpanEndsTheRunWhereItTouches) {
 // the band, 0.5 N*m here (0.3 loading, 0.2 unloading).
 TEST(Tensioner, FrictionArmShowsAHysteresisLoopOfTheFrictionBand) {
   const double loading = 0.3, unloading = 0.2;
-  const auto ir =
-      compileOrFail(drive(-90, "table(time) { 0 s: 0 N*m  1 s: 10 N*m  2 s: 0 N*m  3 s: 10 N*m }",
-                          "friction_loading = 0.3 N*m  friction_unloading = 0.2 N*m", 50));
+  const auto ir = steppedFrictionArm();
   ASSERT_TRUE(ir);
   InterpretedModel model(*ir);
-  model.setOperatingPoint(100);
   InterpretedModel::State y(model.stateSize());
-  std::string message;
-  ASSERT_TRUE(rt::staticEquilibrium(model, y, message)) << message;
+  ASSERT_TRUE(atStaticEquilibrium(model, y));
   const ir::Tensioner& t = ir->tensioners[0];
   const std::size_t belt = column(model, "T.belt_torque"), locked = column(model, "T.locked"),
                     angle = column(model, "T.angle");
@@ -378,10 +384,8 @@ void checkEnergyBalance(const std::string& tensioner, double armRate) {
 })");
   ASSERT_TRUE(ir);
   InterpretedModel model(*ir);
-  model.setOperatingPoint(100);
   InterpretedModel::State y(model.stateSize());
-  std::string message;
-  ASSERT_TRUE(rt::staticEquilibrium(model, y, message)) << message;
+  ASSERT_TRUE(atStaticEquilibrium(model, y));
   y[model.coordinateCount() + ir->tensioners[0].coordinate] = armRate;
   y[model.coordinateCount() + ir->pulleys[1].coordinate] = 30;  // the alternator too
   const testing::EnergyBalance b = testing::integrateEnergyBalance(model, y);
