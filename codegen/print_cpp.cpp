@@ -413,11 +413,25 @@ void ProgramPrinter::driveClass(CppWriter& w, const std::function<void(CppWriter
   w.open("for (const int g : fired) {");
   w.open("switch (g) {");
   for (const eq::Guard& g : p_.guards) {
-    w.line("case " + g.name + ":" + (g.halts ? "  // the simulation ends" : ""));
-    w.indent();
-    block(w, g.onSwitch);
-    w.line("break;");
-    w.outdent();
+    // A switch that declares (a Compute, a Local) is a scope of its own.
+    bool declares = false;
+    for (const eq::Statement& st : g.onSwitch.statements)
+      declares = declares || st.kind == eq::Statement::Kind::Compute ||
+                 (st.kind == eq::Statement::Kind::Set &&
+                  p_.slot(st.target).storage == eq::Storage::Local);
+    const std::string label = "case " + g.name + ":" + (g.halts ? "  // the simulation ends" : "");
+    if (declares) {
+      w.open(label + " {");
+      block(w, g.onSwitch);
+      w.line("break;");
+      w.close();
+    } else {
+      w.line(label);
+      w.indent();
+      block(w, g.onSwitch);
+      w.line("break;");
+      w.outdent();
+    }
   }
   w.close();
   w.close();
@@ -488,7 +502,9 @@ void ProgramPrinter::driveClass(CppWriter& w, const std::function<void(CppWriter
         break;
       case eq::Storage::Mode:
         w.line(typeName(s.type, 0) + " " + s.name +
-               (eq::enumerators(s.type).empty() ? "" : " = " + eq::enumerators(s.type).front()) +
+               (!eq::enumerators(s.type).empty() ? " = " + eq::enumerators(s.type).front()
+                : s.type == eq::Type::Text       ? ""
+                                                 : "{}") +
                ";");
         break;
       case eq::Storage::Constant:

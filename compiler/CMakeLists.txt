@@ -12,6 +12,8 @@ add_library(beltc_compiler STATIC
   elements/elements.cpp
   elements/belt.cpp
   elements/pulley.cpp
+  elements/rotor.cpp
+  elements/coupling.cpp
   elements/tensioner.cpp
   elements/mechanical_tensioner.cpp
   elements/hydraulic_tensioner.cpp
@@ -22,6 +24,7 @@ add_library(beltc_compiler STATIC
   elements/excitation_equations.cpp
   elements/pulley_equations.cpp
   elements/span_equations.cpp
+  elements/rotor_equations.cpp
   elements/documentation.cpp
   timeseries.cpp
   lower.cpp

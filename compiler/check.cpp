@@ -9,17 +9,17 @@
 
 #include "beltc/runtime/format.hpp"
 #include "beltc/runtime/output.hpp"
+#include "beltc/runtime/suggest.hpp"
 #include "compiler/elements/element.hpp"
 #include "compiler/property_reader.hpp"
-#include "beltc/runtime/suggest.hpp"
 #include "compiler/results.hpp"
 #include "compiler/timeseries.hpp"
 
 namespace beltc {
-using rt::didYouMean;
 using elements::CheckContext;
 using elements::DeclarationKind;
 using elements::withArticle;
+using rt::didYouMean;
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -125,17 +125,26 @@ class Checker {
   // excitation, a rig's tensioner) to a declaration of the kind it needs.
   void resolveReferences() {
     for (const CheckContext::Reference& r : context_.references) {
+      std::string kinds;  // "pulley", "pulley or rotor"
+      std::vector<std::string> names;
+      for (const std::string& k : r.kinds) {
+        kinds += (kinds.empty() ? "" : " or ") + k;
+        for (std::string& n : namesOfKind(k)) names.push_back(std::move(n));
+      }
       const ast::Declaration* d = lookup(r.name.name);
       if (!d) {
-        diagnostics_.report(Code::UndefinedName, r.name.location,
-                            "no " + r.kind + " named `" + r.name.name + "`" +
-                                didYouMean(r.name.name, namesOfKind(r.kind)));
+        diagnostics_.report(
+            Code::UndefinedName, r.name.location,
+            "no " + kinds + " named `" + r.name.name + "`" + didYouMean(r.name.name, names));
         continue;
       }
-      if (d->kind != r.kind) {
+      const auto kind = std::find(r.kinds.begin(), r.kinds.end(), d->kind);
+      if (kind == r.kinds.end()) {
+        std::string meant;
+        for (const std::string& k : r.kinds)
+          meant += (meant.empty() ? "" : " or ") + withArticle(k);
         diagnostics_.report(Code::WrongValueKind, r.name.location,
-                            "`" + r.name.name + "` is " + withArticle(d->kind) + ", not " +
-                                withArticle(r.kind));
+                            "`" + r.name.name + "` is " + withArticle(d->kind) + ", not " + meant);
         diagnostics_.note(d->nameLocation, "defined here");
         continue;
       }
@@ -143,9 +152,9 @@ class Checker {
       int index = 0;
       for (const ast::Declaration& other : drive_.declarations) {
         if (&other == d) break;
-        if (other.kind == r.kind && isFirstDefinition(other)) ++index;
+        if (other.kind == d->kind && isFirstDefinition(other)) ++index;
       }
-      r.bind(index);
+      r.bind(static_cast<int>(kind - r.kinds.begin()), index);
     }
   }
 
@@ -360,7 +369,8 @@ class Checker {
                             " samples per period of order " + rt::roundTrip(orderAt) + " at " +
                             rpm(speedAt) +
                             " rpm; the summary's minima, maxima and means come from the samples "
-                            "(at least " + std::to_string(kSamplesPerPeriod) +
+                            "(at least " +
+                            std::to_string(kSamplesPerPeriod) +
                             " per period keep a peak within 5 % of the amplitude)");
   }
 
@@ -388,9 +398,9 @@ class Checker {
       const int samples =
           std::min(32 * highest * static_cast<int>(std::lround(cycleAngle / kPi)), 1 << 18);
       for (int k = 0; k < samples; ++k)
-        lowest = std::min(lowest, speed + rt::orderExcitation(harmonics, speed,
-                                                              cycleAngle / speed * k / samples)
-                                              .rate);
+        lowest = std::min(
+            lowest,
+            speed + rt::orderExcitation(harmonics, speed, cycleAngle / speed * k / samples).rate);
       return lowest;
     }
     const std::vector<double>& knots = ex.series.crankAngle;

@@ -65,6 +65,12 @@ constexpr std::array kCatalogue = {
     CodeInfo{"E704", Error, "time series speed mismatch"},
     CodeInfo{"W705", Warning, "time series does not close"},
     CodeInfo{"W706", Warning, "time series mean speed differs from its duration's"},
+    CodeInfo{"E800", Error, "a coupling joins a body to itself"},
+    CodeInfo{"E801", Error, "a coupling joins two pulleys of the belt"},
+    CodeInfo{"E802", Error, "a rotor no coupling reaches from the belt"},
+    CodeInfo{"E803", Error, "a rotor reached by more than one chain"},
+    CodeInfo{"E804", Error, "a clutch drives a prescribed body"},
+    CodeInfo{"E805", Error, "a body between two clutches with a drag torque"},
 };
 }  // namespace
 

@@ -78,6 +78,13 @@ enum class Code {
   SeriesSpeedMismatch,  // E704
   SeriesNotClosed,      // W705
   SeriesMeanSpeed,      // W706
+  // rotors and couplings
+  CouplesOneBody,        // E800
+  CouplesTwoPulleys,     // E801
+  RotorNotReached,       // E802
+  RotorReachedTwice,     // E803
+  DrivenBodyPrescribed,  // E804
+  TwoDraggingClutches,   // E805
 };
 
 struct CodeInfo {

@@ -31,6 +31,63 @@ NodeId DrivePart::center(const ir::Pulley& p) {
   return call(Kernel::PositionCenter, {ref(slots(p).armPosition)});
 }
 
+void DrivePart::loadConstants(const std::string& name, const ir::LoadTorque& l, BodySlots& s) {
+  if (l.kind == ir::LoadTorque::Kind::Power) {
+    s.power = b_.constant("kLoadPower_" + name, l.constant, "W", "the power its load takes");
+    return;
+  }
+  const bool table = l.kind == ir::LoadTorque::Kind::OverTime ||
+                     l.kind == ir::LoadTorque::Kind::OverAngle ||
+                     l.kind == ir::LoadTorque::Kind::OverSpeed;
+  const int kind = static_cast<int>(l.kind);  // ir and rt list the kinds alike
+  NodeId keys, values;
+  if (table) {
+    keys = ref(b_.constant("kLoadKeys_" + name, realList(l.table.keys),
+                           l.kind == ir::LoadTorque::Kind::OverTime    ? "s"
+                           : l.kind == ir::LoadTorque::Kind::OverAngle ? "rad"
+                                                                       : "rad/s"));
+    values = ref(b_.constant("kLoadValues_" + name, realList(l.table.values), "N*m"));
+  } else {
+    keys = b_.list(Type::RealList, {});
+    values = b_.list(Type::RealList, {});
+  }
+  s.load = b_.constant("kLoad_" + name,
+                       call(Kernel::MakeLoadTorque, {b_.number(kind, Type::LoadKind),
+                                                     num(table ? 0.0 : l.constant), keys, values}),
+                       "N*m", "its load torque");
+}
+
+void DrivePart::loadAtOperatingPoint(Block& op, const std::string& name, BodySlots& s) {
+  if (s.power < 0) return;
+  s.powerTorque = b_.slot("loadTorque_" + name, Type::Real, Storage::Parameter, "N*m",
+                          "the load of " + name + ": its power over its nominal speed");
+  b_.set(op, s.powerTorque, call(Kernel::Divide, {ref(s.power), ref(s.nominalSpeed)}));
+}
+
+NodeId DrivePart::loadNow(const ir::LoadTorque& l, const BodySlots& s) {
+  if (s.powerTorque >= 0) return ref(s.powerTorque);
+  if (l.kind == ir::LoadTorque::Kind::OverSpeed)
+    return call(Kernel::LoadAtSpeed,
+                {ref(s.load), call(Kernel::Add, {ref(s.nominalSpeed), ref(s.rate)})});
+  return b_.select(
+      isStatic(), call(Kernel::LoadMean, {ref(s.load)}),
+      call(Kernel::LoadAt,
+           {ref(s.load), ref(p_.time),
+            call(Kernel::Add,
+                 {call(Kernel::Multiply, {ref(s.nominalSpeed), ref(p_.time)}), ref(s.angle)})}));
+}
+
+NodeId DrivePart::beltTorque(const ir::Pulley& p) {
+  return call(Kernel::BeltTorque, {ref(slots(p).radius), force(spanIndexOf(p, false)), num(-1.0),
+                                   force(spanIndexOf(p, true)), num(1.0)});
+}
+
+NodeId DrivePart::withCouplings(NodeId q, const BodySlots& s) {
+  for (const CouplingTorque& c : s.couplings)
+    q = call(c.against ? Kernel::Subtract : Kernel::Add, {q, ref(c.torque)});
+  return q;
+}
+
 NodeId DrivePart::kinetic(SlotId inertia, NodeId rate) {
   return call(
       Kernel::Multiply,
@@ -84,12 +141,13 @@ namespace {
 class DriveEquations : public DrivePart {
  public:
   DriveEquations(DriveContext& c, PulleyEquations& pulleys, SpanEquations& spans,
-                 ExcitationEquations& excitation, TensionerEquations& arms)
+                 ExcitationEquations& excitation, TensionerEquations& arms, RotorEquations& rotors)
       : DrivePart(c),
         pulleyPart_(pulleys),
         spanPart_(spans),
         excitationPart_(excitation),
-        tensionerPart_(arms) {}
+        tensionerPart_(arms),
+        rotorPart_(rotors) {}
 
   Program build() {
     p_.name = m_.name;
@@ -123,7 +181,7 @@ class DriveEquations : public DrivePart {
                             "the analysis' engine speed");
     // What the static equilibrium leaves out, said for the elements this drive has.
     std::string what = "static equilibrium: crank frozen at its t = 0 position";
-    if (pulleyPart_.loadsAtMean()) what += ", loads at their mean";
+    if (pulleyPart_.loadsAtMean() || rotorPart_.loadsAtMean()) what += ", loads at their mean";
     for (const std::string& omitted : tensionerPart_.staticOmissions()) what += ", " + omitted;
     p_.staticMode = b_.slot("static_", Type::Flag, Storage::Parameter, "", what);
     if (tensionerPart_.halts())
@@ -151,6 +209,7 @@ class DriveEquations : public DrivePart {
         "kSources", call(Kernel::MakeSourceTable, {b_.text(m_.sourceFile), ref(positions)}));
     pulleyPart_.coordinateSources();
     tensionerPart_.coordinateSources();
+    rotorPart_.coordinateSources();
   }
 
   void constants() {
@@ -164,17 +223,20 @@ class DriveEquations : public DrivePart {
       clearanceFrom.push_back(tensionerPart_.guardsSpanLeaving(static_cast<int>(i)));
     pulleyPart_.constants(std::move(clearanceFrom));
     tensionerPart_.constants();
+    rotorPart_.constants();
     excitationPart_.constants(cycleAngle_);
   }
 
   void states() {
     pulleyPart_.states();
     tensionerPart_.states();
+    rotorPart_.states();
   }
 
   void modes() {
     spanPart_.modes();
     tensionerPart_.modes();
+    rotorPart_.modes();
   }
 
   // ------------------------------------------------------ operating point
@@ -186,6 +248,7 @@ class DriveEquations : public DrivePart {
     b_.set(op, c_.beltSpeed,
            call(Kernel::Multiply, {ref(slots(crank).radius), ref(p_.crankSpeed)}));
     pulleyPart_.operatingPoint(op);
+    rotorPart_.operatingPoint(op);
     excitationPart_.operatingPoint(op);
   }
 
@@ -194,10 +257,12 @@ class DriveEquations : public DrivePart {
   void kinematics() {
     c_.crank = b_.kinematic("crank", excitationPart_.crankMotion(), "rad, rad/s",
                             "the crank's deviation from uniform rotation");
+    c_.crankAcceleration = excitationPart_.crankAcceleration();
     pulleyPart_.kinematics();
     tensionerPart_.kinematics();
     spanPart_.kinematics();
     tensionerPart_.torques();
+    rotorPart_.kinematics();
   }
 
   // ---------------------------------------------------------------- rhs
@@ -207,6 +272,7 @@ class DriveEquations : public DrivePart {
     b_.compute(r);
     pulleyPart_.rhs(r);
     tensionerPart_.rhs(r);
+    rotorPart_.rhs(r);
   }
 
   // -------------------------------------------------------------- guards
@@ -214,6 +280,7 @@ class DriveEquations : public DrivePart {
   void guards() {
     spanPart_.guards();
     tensionerPart_.guards();
+    rotorPart_.guards();
   }
 
   // The modes from the state: stops from the angles, then the spans from
@@ -225,6 +292,7 @@ class DriveEquations : public DrivePart {
     b_.compute(r);
     spanPart_.reset(r);
     tensionerPart_.resetModes(r);
+    rotorPart_.reset(r);
   }
 
   // ------------------------------------------------------------- outputs
@@ -236,6 +304,7 @@ class DriveEquations : public DrivePart {
            call(Kernel::Add, {call(Kernel::Multiply, {ref(p_.crankSpeed), ref(p_.time)}),
                               call(Kernel::CrankAngle, {ref(c_.crank)})}));
     pulleyPart_.outputSpeeds();
+    rotorPart_.outputSpeeds();
     spanPart_.outputs();
     const SlotId centrifugal =
         b_.slot("centrifugal", Type::Real, Storage::Local, "N", "m' v^2, carried by the belt");
@@ -244,6 +313,7 @@ class DriveEquations : public DrivePart {
                                    ref(c_.beltSpeed)}));
     pulleyPart_.outputHubLoads(centrifugal);
     tensionerPart_.outputs();
+    rotorPart_.outputs();
   }
 
   // --------------------------------------------------- energy and power
@@ -256,6 +326,7 @@ class DriveEquations : public DrivePart {
     pulleyPart_.energy(e, sum);
     spanPart_.energy(e, sum);
     tensionerPart_.energy(e, sum);
+    rotorPart_.energy(e, sum);
   }
 
   // Power taken and not stored: span damping, stops, friction and dampers.
@@ -264,12 +335,14 @@ class DriveEquations : public DrivePart {
     const SlotId sum = b_.sum(d, "p", "W");
     spanPart_.dissipation(d, sum);
     tensionerPart_.dissipation(d, sum);
+    rotorPart_.dissipation(d, sum);
   }
 
   PulleyEquations& pulleyPart_;
   SpanEquations& spanPart_;
   ExcitationEquations& excitationPart_;
   TensionerEquations& tensionerPart_;
+  RotorEquations& rotorPart_;
   SlotId massPerLength_ = -1, cycleAngle_ = -1;
 };
 
@@ -281,7 +354,8 @@ Program buildEquations(const ir::Model& model) {
   SpanEquations spans(context);
   ExcitationEquations excitation(context);
   TensionerEquations arms(context);
-  return DriveEquations(context, pulleys, spans, excitation, arms).build();
+  RotorEquations rotors(context);
+  return DriveEquations(context, pulleys, spans, excitation, arms, rotors).build();
 }
 
 }  // namespace beltc::eq

@@ -21,10 +21,25 @@ namespace beltc::eq {
 inline constexpr double kDegrees = 180 / std::numbers::pi;
 inline constexpr double kRpm = 30 / std::numbers::pi;
 
-struct PulleySlots {
-  SlotId radius = -1, signedRadius = -1, center = -1, inertia = -1, load = -1;
-  SlotId nominalSpeed = -1, angle = -1, rate = -1;  // angle, rate: the state, if free
+// A torque a coupling puts on a body: its Kinematic slot, the torque on the
+// coupling's driven body; the driving body takes it `against` its rotation.
+struct CouplingTorque {
+  SlotId torque = -1;
+  bool against = false;
+  int coupling = -1;  // its index in the model
+};
+
+// What a free body (a pulley or a rotor) has: its inertia and load, its
+// nominal speed and its state, and the torques of the couplings on it.
+struct BodySlots {
+  SlotId inertia = -1, load = -1, nominalSpeed = -1;
+  SlotId angle = -1, rate = -1;         // the state, if free
   SlotId power = -1, powerTorque = -1;  // a load given as power, and its torque at the speed
+  std::vector<CouplingTorque> couplings;
+};
+
+struct PulleySlots : BodySlots {
+  SlotId radius = -1, signedRadius = -1, center = -1;
   SlotId u = -1, du = -1;
   // On an arm: the arm's position (rt::ArmPosition) and angle rate, which
   // move the pulley's centre (set by the tensioner's part).
@@ -46,10 +61,12 @@ struct DriveContext {
   Program program;
   Builder builder;
   std::vector<PulleySlots> pulleys;     // by the model's pulley index
+  std::vector<BodySlots> rotors;        // by the model's rotor index
   std::vector<SpanSlots> spans;         // by the model's span index
   std::vector<SourceElement> elements;  // the source table's entries (sourceTable)
   SlotId beltSpeed = -1;                // the operating point's belt speed, m/s
   SlotId crank = -1;                    // the crank's motion (an rt::CrankMotion)
+  NodeId crankAcceleration = -1;        // its acceleration, an expression
 };
 
 class DrivePart {
@@ -85,6 +102,23 @@ class DrivePart {
   std::pair<NodeId, NodeId> spanDirection(std::size_t span);
   // A list of numbers.
   NodeId realList(const std::vector<double>& values);
+  // A body's load (physics.md §1): its constants (`name`'s), its torque at
+  // the operating point where it is a power, and its torque now: a load over
+  // the body's own speed at it (in the static equilibrium, with the rates
+  // zero, at the nominal speed); the others at the time and the absolute
+  // angle, or at their mean in the static equilibrium.
+  void loadConstants(const std::string& name, const ir::LoadTorque& load, BodySlots& s);
+  void loadAtOperatingPoint(Block& op, const std::string& name, BodySlots& s);
+  NodeId loadNow(const ir::LoadTorque& load, const BodySlots& s);
+  // Whether the static equilibrium takes the load at its mean (over time or angle).
+  static bool atMean(const ir::LoadTorque& load) {
+    return load.kind == ir::LoadTorque::Kind::OverTime ||
+           load.kind == ir::LoadTorque::Kind::OverAngle;
+  }
+  // The belt's torque on a pulley, Q = r (F_leave - F_arrive).
+  NodeId beltTorque(const ir::Pulley& p);
+  // Q plus the couplings' torques on the body.
+  NodeId withCouplings(NodeId q, const BodySlots& s);
   // 0.5 J w^2, evaluated as ((0.5 J) w) w.
   NodeId kinetic(SlotId inertia, NodeId rate);
   // A message after where its element is declared.

@@ -264,13 +264,21 @@ constexpr double kStiffSteps = 1e6;
 // 349 744). A pulley of inertia J between spans of lengths l_a, l_b turns
 // against the stiffness r^2 EA (1/l_a + 1/l_b) and the damping
 // r^2 DA (1/l_a + 1/l_b): |lambda| is about the larger of sqrt(k/J) and c/J.
+// A coupling between bodies of inertias J_a and J_b (a prescribed body: 1/J =
+// 0) turns them against each other with |lambda| about the larger of
+// sqrt(k / J) and d / J, 1/J = 1/J_a + 1/J_b; a clutch's k is its engaged
+// stiffness where it passes the constant loads of the rotors that turn with
+// its pulley, d k psi^e / d psi = e c psi^(e-1) (at least 1 N*m: a clutch
+// without such loads still engages).
 // An analysis that would need more than a million such steps per operating
 // point gets a warning, one that would need more than the run's step limit
 // an error.
 void Feasibility::stiffness() {
   const std::size_t n = m_.route.size();
   double fastest = 0;
-  const ir::Pulley* which = nullptr;
+  std::string which;  // "pulley `Alt` responds on its spans"
+  std::string name;
+  Location where;
   for (std::size_t k = 0; k < n; ++k) {
     const ir::Pulley& p = m_.pulleys[static_cast<std::size_t>(m_.route[k])];
     if (p.prescribed || !(p.inertia > 0)) continue;
@@ -283,9 +291,39 @@ void Feasibility::stiffness() {
     const double rate =
         std::max(std::sqrt(r2 * (in.stiffnessPerLength + out.stiffnessPerLength) / p.inertia),
                  r2 * (in.dampingPerLength + out.dampingPerLength) / p.inertia);
-    if (rate > fastest) fastest = rate, which = &p;
+    if (rate > fastest)
+      fastest = rate, which = "pulley `" + p.name + "` responds on its spans", name = p.name,
+      where = p.location;
   }
-  if (!which) return;
+  const auto inverseInertia = [&](const ir::Body& b) {
+    if (b.kind == ir::Body::Kind::Rotor)
+      return 1 / m_.rotors[static_cast<std::size_t>(b.index)].inertia;
+    const ir::Pulley& p = m_.pulleys[static_cast<std::size_t>(b.index)];
+    return p.prescribed ? 0.0 : 1 / p.inertia;
+  };
+  for (const ir::Coupling& c : m_.couplings) {
+    const double perInertia = inverseInertia(c.driving) + inverseInertia(c.driven);
+    double stiffness = c.rate, damping = c.damping;
+    if (c.kind == ir::Coupling::Kind::OneWayClutch) {
+      const int pulley = c.driving.kind == ir::Body::Kind::Pulley
+                             ? c.driving.index
+                             : m_.rotors[static_cast<std::size_t>(c.driving.index)].pulley;
+      double torque = 0;
+      for (const ir::Rotor& r : m_.rotors)
+        if (r.pulley == pulley && r.load.kind == ir::LoadTorque::Kind::Constant)
+          torque += std::abs(r.load.constant);
+      const double windUp = std::pow(std::max(torque, 1.0) / c.stiffness, 1 / c.exponent);
+      stiffness = c.exponent * c.stiffness * std::pow(windUp, c.exponent - 1);
+      damping = c.dragViscous;
+    }
+    const double rate = std::max(std::sqrt(stiffness * perInertia), damping * perInertia);
+    if (rate > fastest)
+      fastest = rate,
+      which = std::string(c.kind == ir::Coupling::Kind::Spring ? "coupling `" : "clutch `") +
+              c.name + "` turns its bodies against each other",
+      name = c.name, where = c.location;
+  }
+  if (which.empty()) return;
   for (const ir::Analysis& a : m_.analyses) {
     if (a.integrator == ir::IntegratorKind::Cvode) continue;
     double longest = 0;  // s per operating point
@@ -297,16 +335,16 @@ void Feasibility::stiffness() {
     if (steps <= kStiffSteps) continue;
     // Beyond the limit the run would fail after stepping to it: an error now.
     const bool beyond = steps > static_cast<double>(rt::Tolerances{}.maxSteps);
-    diagnostics_.report(
-        beyond ? Code::BeyondTheStepLimit : Code::StiffForExplicitIntegrator, a.location,
-        "analysis `" + a.name + "` would need of the order of " + rt::formatShort(steps) +
-            " steps per operating point (" +
-            (beyond ? "more than a run may take, " : "a run stops at ") +
-            rt::formatShort(static_cast<double>(rt::Tolerances{}.maxSteps)) + "): pulley `" +
-            which->name + "` responds on its spans within " + rt::formatShort(1 / fastest) +
-            " s, which an explicit integrator must resolve; check its "
-            "inertia, or use `integrator = cvode`");
-    diagnostics_.note(which->location, "`" + which->name + "` is declared here");
+    diagnostics_.report(beyond ? Code::BeyondTheStepLimit : Code::StiffForExplicitIntegrator,
+                        a.location,
+                        "analysis `" + a.name + "` would need of the order of " +
+                            rt::formatShort(steps) + " steps per operating point (" +
+                            (beyond ? "more than a run may take, " : "a run stops at ") +
+                            rt::formatShort(static_cast<double>(rt::Tolerances{}.maxSteps)) +
+                            "): " + which + " within " + rt::formatShort(1 / fastest) +
+                            " s, which an explicit integrator must resolve; check its "
+                            "inertia, or use `integrator = cvode`");
+    diagnostics_.note(where, "`" + name + "` is declared here");
   }
 }
 

@@ -13,6 +13,7 @@
 #include "compiler/elements/excitation.hpp"
 #include "compiler/elements/pulley.hpp"
 #include "compiler/elements/rig.hpp"
+#include "compiler/elements/rotor.hpp"
 #include "compiler/elements/span.hpp"
 #include "compiler/elements/tensioner.hpp"
 #include "compiler/ir_values.hpp"
@@ -38,6 +39,8 @@ struct Model {
   Belt belt;
   std::vector<Pulley> pulleys;        // declaration order
   std::vector<Tensioner> tensioners;  // declaration order
+  std::vector<Rotor> rotors;          // declaration order
+  std::vector<Coupling> couplings;    // springs and clutches, declaration order
   std::vector<Excitation> excitations;
   std::vector<Analysis> analyses;
   std::vector<Rig> rigs;
@@ -49,7 +52,7 @@ struct Model {
   int crank = -1;              // index of the prescribed pulley
   int loopSense = 0;           // +1: the belt circulates counter-clockwise, -1 clockwise
   double cycleAngle = 0;       // crank rotation per engine cycle, rad (4*pi for four-stroke)
-  int coordinateCount = 0;     // second-order coordinates q (pulley rotations, arm angles)
+  int coordinateCount = 0;     // second-order coordinates q (pulley rotations, arm angles, rotors)
   int internalStateCount = 0;  // first-order internal states z (hydraulic dampers)
   std::vector<StateEntry> stateLayout;  // the state is [q, dq/dt, z]
 };

@@ -41,6 +41,32 @@ std::string duration(const Duration& d) {
   return roundTrip(d.value) + (d.inCycles ? " cycles" : " s");
 }
 
+// A load torque as the IR holds it.
+std::string load(const LoadTorque& l) {
+  std::ostringstream out;
+  switch (l.kind) {
+    case LoadTorque::Kind::None:
+      out << "none";
+      break;
+    case LoadTorque::Kind::Constant:
+      out << roundTrip(l.constant) << " N*m";
+      break;
+    case LoadTorque::Kind::OverTime:
+      out << "over time " << table(l.table, "s", "N*m");
+      break;
+    case LoadTorque::Kind::OverAngle:
+      out << "over angle " << table(l.table, "rad", "N*m");
+      break;
+    case LoadTorque::Kind::OverSpeed:
+      out << "over speed " << table(l.table, "rad/s", "N*m");
+      break;
+    case LoadTorque::Kind::Power:
+      out << roundTrip(l.constant) << " W (over the nominal speed)";
+      break;
+  }
+  return out.str();
+}
+
 }  // namespace
 
 std::string print(const Model& m, bool positions) {
@@ -70,38 +96,17 @@ std::string print(const Model& m, bool positions) {
           << (p.excitation >= 0 ? m.excitations[static_cast<std::size_t>(p.excitation)].name
                                 : std::string("uniform rotation"));
     } else {
-      out << ", inertia " << roundTrip(p.inertia) << " kg*m^2, load ";
-      switch (p.load.kind) {
-        case LoadTorque::Kind::None:
-          out << "none";
-          break;
-        case LoadTorque::Kind::Constant:
-          out << roundTrip(p.load.constant) << " N*m";
-          break;
-        case LoadTorque::Kind::OverTime:
-          out << "over time " << table(p.load.table, "s", "N*m");
-          break;
-        case LoadTorque::Kind::OverAngle:
-          out << "over angle " << table(p.load.table, "rad", "N*m");
-          break;
-        case LoadTorque::Kind::OverSpeed:
-          out << "over speed " << table(p.load.table, "rad/s", "N*m");
-          break;
-        case LoadTorque::Kind::Power:
-          out << roundTrip(p.load.constant) << " W (over the nominal speed)";
-          break;
-      }
+      out << ", inertia " << roundTrip(p.inertia) << " kg*m^2, load " << load(p.load);
       out << ", coordinate " << p.coordinate;
     }
     out << "\n";
   }
   for (const Tensioner& t : m.tensioners) {
     const bool hydraulic = t.hydraulic();
-    out << "  tensioner " << t.name << line(t.location)
-        << ": " << (hydraulic ? "hydraulic" : "mechanical") << ", pivot " << point(t.pivot)
-        << ", arm " << roundTrip(t.armLength) << " m at " << roundTrip(t.nominalAngle)
-        << " rad, inertia " << roundTrip(t.armInertia) << " kg*m^2 + pulley "
-        << roundTrip(t.pulleyMass) << " kg";
+    out << "  tensioner " << t.name << line(t.location) << ": "
+        << (hydraulic ? "hydraulic" : "mechanical") << ", pivot " << point(t.pivot) << ", arm "
+        << roundTrip(t.armLength) << " m at " << roundTrip(t.nominalAngle) << " rad, inertia "
+        << roundTrip(t.armInertia) << " kg*m^2 + pulley " << roundTrip(t.pulleyMass) << " kg";
     if (t.pulley >= 0) out << ", carries " << m.pulleys[static_cast<std::size_t>(t.pulley)].name;
     out << ", into the belt " << (t.intoBelt > 0 ? "counter-clockwise" : "clockwise");
     if (t.coordinate >= 0) out << ", coordinate " << t.coordinate;
@@ -122,9 +127,8 @@ std::string print(const Model& m, bool positions) {
     if (!t.clearances.empty()) {
       out << ", can bring together";
       for (std::size_t k = 0; k < t.clearances.size(); ++k)
-        out << (k == 0 ? " " : ", ")
-            << m.spans[static_cast<std::size_t>(t.clearances[k].span)].name << " and "
-            << m.pulleys[static_cast<std::size_t>(t.clearances[k].pulley)].name
+        out << (k == 0 ? " " : ", ") << m.spans[static_cast<std::size_t>(t.clearances[k].span)].name
+            << " and " << m.pulleys[static_cast<std::size_t>(t.clearances[k].pulley)].name
             << (t.clearances[k].otherTensioner < 0
                     ? std::string()
                     : " (with " +
@@ -133,10 +137,30 @@ std::string print(const Model& m, bool positions) {
                           ")");
     }
     if (t.stops)
-      out << ", stops " << roundTrip(t.stops->min) << " .. " << roundTrip(t.stops->max)
-          << " rad (" << roundTrip(t.stops->stiffness) << " N*m/rad, "
-          << roundTrip(t.stops->damping) << " N*m*s/rad)";
+      out << ", stops " << roundTrip(t.stops->min) << " .. " << roundTrip(t.stops->max) << " rad ("
+          << roundTrip(t.stops->stiffness) << " N*m/rad, " << roundTrip(t.stops->damping)
+          << " N*m*s/rad)";
     out << "\n";
+  }
+  for (const Rotor& r : m.rotors)
+    out << "  rotor " << r.name << line(r.location) << ": inertia " << roundTrip(r.inertia)
+        << " kg*m^2, load " << load(r.load) << ", turns with "
+        << (r.pulley >= 0 ? m.pulleys[static_cast<std::size_t>(r.pulley)].name : "?")
+        << ", coordinate " << r.coordinate << "\n";
+  for (const Coupling& c : m.couplings) {
+    const auto body = [&m](const Body& b) {
+      return b.kind == Body::Kind::Pulley ? m.pulleys[static_cast<std::size_t>(b.index)].name
+                                          : m.rotors[static_cast<std::size_t>(b.index)].name;
+    };
+    out << "  " << (c.kind == Coupling::Kind::Spring ? "coupling " : "clutch ") << c.name
+        << line(c.location) << ": " << body(c.driving) << " drives " << body(c.driven);
+    if (c.kind == Coupling::Kind::Spring)
+      out << ", preload " << roundTrip(c.preload) << " N*m, rate " << roundTrip(c.rate)
+          << " N*m/rad, damping " << roundTrip(c.damping) << " N*m*s/rad\n";
+    else
+      out << ", engaged c " << roundTrip(c.stiffness) << " N*m/rad^e, e " << roundTrip(c.exponent)
+          << ", drag " << roundTrip(c.dragViscous) << " N*m*s/rad + " << roundTrip(c.dragCoulomb)
+          << " N*m free-wheeling\n";
   }
   for (const Rig& r : m.rigs) {
     out << "  rig " << r.name << line(r.location) << ": tensioner "
@@ -191,8 +215,8 @@ std::string print(const Model& m, bool positions) {
         << "]\n";
   out << "  events: one slack/taut switch per span (" << m.spans.size() << ")";
   for (const Tensioner& t : m.tensioners)
-    out << "; " << t.name << ": "
-        << (t.hydraulic() ? "check valve" : "stick-slip") << (t.stops ? ", end stops" : "")
+    out << "; " << t.name << ": " << (t.hydraulic() ? "check valve" : "stick-slip")
+        << (t.stops ? ", end stops" : "")
         << (t.contacts.empty() && t.clearances.empty() ? "" : ", contacts that end the run");
   out << "\n";
   return out.str();

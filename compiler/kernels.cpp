@@ -26,9 +26,10 @@ const std::vector<std::string>& enumerators(Type type) {
   static const std::vector<std::string> stop = {"rt::StopMode::Free", "rt::StopMode::AtMin",
                                                 "rt::StopMode::AtMax"};
   static const std::vector<std::string> valve = {"rt::ValveMode::Open", "rt::ValveMode::Closed"};
+  static const std::vector<std::string> clutch = {"rt::ClutchMode::Free", "rt::ClutchMode::Engaged",
+                                                  "rt::ClutchMode::Held"};
   static const std::vector<std::string> load = {"rt::LoadKind::None", "rt::LoadKind::Constant",
-                                                "rt::LoadKind::OverTime",
-                                                "rt::LoadKind::OverAngle",
+                                                "rt::LoadKind::OverTime", "rt::LoadKind::OverAngle",
                                                 "rt::LoadKind::OverSpeed"};
   switch (type) {
     case Type::SpanMode:
@@ -39,6 +40,8 @@ const std::vector<std::string>& enumerators(Type type) {
       return stop;
     case Type::ValveMode:
       return valve;
+    case Type::ClutchMode:
+      return clutch;
     case Type::LoadKind:
       return load;
     default:

@@ -18,6 +18,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "beltc/runtime/coupling.hpp"
 #include "beltc/runtime/excitation.hpp"
 #include "beltc/runtime/geometry.hpp"
 #include "beltc/runtime/loads.hpp"
@@ -57,6 +58,9 @@ namespace beltc::eq {
   X(ArmMode, rt::ArmMode, "rt::ArmMode")                                          \
   X(StopMode, rt::StopMode, "rt::StopMode")                                       \
   X(ValveMode, rt::ValveMode, "rt::ValveMode")                                    \
+  X(ClutchMode, rt::ClutchMode, "rt::ClutchMode")                                 \
+  X(SpringCoupling, rt::SpringCoupling, "rt::SpringCoupling")                     \
+  X(ClutchParameters, rt::ClutchParameters, "rt::ClutchParameters")               \
   X(SourcePosition, rt::SourcePosition, "rt::SourcePosition")                     \
   X(SourcePositionList, std::vector<rt::SourcePosition>, "rt::SourcePosition")    \
   X(SourceTable, rt::SourceTable, "rt::SourceTable")
@@ -155,6 +159,13 @@ constexpr rt::SpanReference spanReference(double length, double direction, rt::P
 constexpr rt::Friction friction(double loading, double unloading) { return {loading, unloading}; }
 constexpr rt::StopParameters stops(double min, double max, double stiffness, double damping) {
   return {min, max, stiffness, damping};
+}
+constexpr rt::SpringCoupling springCoupling(double preload, double rate, double damping) {
+  return {preload, rate, damping};
+}
+constexpr rt::ClutchParameters clutch(double stiffness, double exponent, double dragViscous,
+                                      double dragCoulomb) {
+  return {stiffness, exponent, dragViscous, dragCoulomb};
 }
 constexpr rt::StrutParameters strut(double preload, double rate, double nominalLength,
                                     double oilStiffness, double oilDamping) {
@@ -261,6 +272,8 @@ enum class Form : std::uint8_t {
   X(InterpolateClamped, rt::interpolateClamped, Call, "rt::interpolateClamped")        \
   X(OrderExcitation, rt::orderExcitation, Call, "rt::orderExcitation")                 \
   X(SeriesExcitation, rt::seriesExcitation, Call, "rt::seriesExcitation")              \
+  X(OrderAcceleration, rt::orderAcceleration, Call, "rt::orderAcceleration")           \
+  X(SeriesAcceleration, rt::seriesAcceleration, Call, "rt::seriesAcceleration")        \
   X(SpanStretchPartials, rt::spanStretchPartials, Call, "rt::spanStretchPartials")     \
   X(SpanTension, rt::spanTension, Call, "rt::spanTension")                             \
   X(SpanForce, rt::spanForce, Call, "rt::spanForce")                                   \
@@ -317,6 +330,27 @@ enum class Form : std::uint8_t {
   X(HydraulicDissipation, rt::hydraulicDissipation, Call, "rt::hydraulicDissipation")  \
   X(FrictionDissipation, rt::frictionDissipation, Call, "rt::frictionDissipation")     \
   X(ArmInfeasibility, ops::armInfeasibility, Call, "rt::armInfeasibility")             \
+  X(MakeSpringCoupling, ops::springCoupling, Aggregate, "rt::SpringCoupling")          \
+  X(MakeClutch, ops::clutch, Aggregate, "rt::ClutchParameters")                        \
+  X(SpringCouplingTorque, rt::springCouplingTorque, Call, "rt::springCouplingTorque")  \
+  X(SpringCouplingEnergy, rt::springCouplingEnergy, Call, "rt::springCouplingEnergy")  \
+  X(SpringCouplingDissipation, rt::springCouplingDissipation, Call, "rt::springCouplingDissipation") \
+  X(ClutchWindUp, rt::clutchWindUp, Call, "rt::clutchWindUp")                          \
+  X(ClutchTorque, rt::clutchTorque, Call, "rt::clutchTorque")                          \
+  X(ClutchHeld, rt::clutchHeld, Call, "rt::clutchHeld")                                \
+  X(ClutchHeldTorque, rt::clutchHeldTorque, Call, "rt::clutchHeldTorque")              \
+  X(ClutchHeldTorqueByPrescribed, rt::clutchHeldTorqueByPrescribed, Call, "rt::clutchHeldTorqueByPrescribed") \
+  X(ClutchGuard, rt::clutchGuard, Call, "rt::clutchGuard")                             \
+  X(ClutchOverrunGuard, rt::clutchOverrunGuard, Call, "rt::clutchOverrunGuard")        \
+  X(ClutchGuardName, rt::clutchGuardName, Call, "rt::clutchGuardName")                 \
+  X(ClutchModeAfterSwitch, rt::clutchModeAfterSwitch, Call, "rt::clutchModeAfterSwitch") \
+  X(ClutchOffsetAfterSwitch, rt::clutchOffsetAfterSwitch, Call, "rt::clutchOffsetAfterSwitch") \
+  X(ClutchDrivenRateAfterSwitch, rt::clutchDrivenRateAfterSwitch, Call, "rt::clutchDrivenRateAfterSwitch") \
+  X(ClutchModeOf, rt::clutchModeOf, Call, "rt::clutchModeOf")                          \
+  X(EngagedFraction, rt::engagedIndicator, Call, "rt::engagedIndicator")               \
+  X(EngagedWindUp, rt::engagedWindUp, Call, "rt::engagedWindUp")                      \
+  X(ClutchEnergy, rt::clutchEnergy, Call, "rt::clutchEnergy")                          \
+  X(ClutchDissipation, rt::clutchDissipation, Call, "rt::clutchDissipation")           \
   X(ArmInfeasibilityWithoutStops, ops::armInfeasibilityWithoutStops, Call, "rt::armInfeasibility")
 
 enum class Kernel : std::uint16_t {

@@ -295,6 +295,7 @@ class Lowering {
     int q = 0;
     for (ir::Pulley& p : m_.pulleys) p.coordinate = p.prescribed ? -1 : q++;
     for (ir::Tensioner& t : m_.tensioners) t.coordinate = q++;
+    for (ir::Rotor& r : m_.rotors) r.coordinate = q++;
     m_.coordinateCount = q;
     int z = 0;
     for (ir::Tensioner& t : m_.tensioners)
@@ -304,11 +305,15 @@ class Lowering {
       if (p.coordinate >= 0) m_.stateLayout.push_back({p.coordinate, p.name, "rotation", "rad"});
     for (const ir::Tensioner& t : m_.tensioners)
       m_.stateLayout.push_back({t.coordinate, t.name, "arm angle", "rad"});
+    for (const ir::Rotor& r : m_.rotors)
+      m_.stateLayout.push_back({r.coordinate, r.name, "rotation", "rad"});
     for (const ir::Pulley& p : m_.pulleys)
       if (p.coordinate >= 0)
         m_.stateLayout.push_back({q + p.coordinate, p.name, "rotation rate", "rad/s"});
     for (const ir::Tensioner& t : m_.tensioners)
       m_.stateLayout.push_back({q + t.coordinate, t.name, "arm angle rate", "rad/s"});
+    for (const ir::Rotor& r : m_.rotors)
+      m_.stateLayout.push_back({q + r.coordinate, r.name, "rotation rate", "rad/s"});
     for (const ir::Tensioner& t : m_.tensioners)
       if (t.internalState >= 0)
         m_.stateLayout.push_back({t.internalState, t.name, "damper force", "N"});

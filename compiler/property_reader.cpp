@@ -129,7 +129,10 @@ void PropertyReader::wrongKind(const ast::Property& p, std::string_view expected
 }
 
 std::optional<double> PropertyReader::quantity(std::string_view key) {
-  const Dimension d = schema_[key].dimension();
+  return quantityOf(key, schema_[key].dimension());
+}
+
+std::optional<double> PropertyReader::quantityOf(std::string_view key, const Dimension& d) {
   const Bound bound = schema_[key].bound();
   const ast::Property* p = find(key);
   if (!p) return std::nullopt;

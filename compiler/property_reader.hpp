@@ -51,6 +51,9 @@ class PropertyReader {
   // The value of `key` as its schema says (dimension, bounds, choices), or
   // nothing when it is not given or wrong (reported).
   std::optional<double> quantity(std::string_view key);
+  // The same in dimension `d` (a unit that depends on another property: a
+  // clutch's stiffness in N*m/rad^e).
+  std::optional<double> quantityOf(std::string_view key, const Dimension& d);
   // The same, reporting a missing key.
   std::optional<double> required(std::string_view key);
   // A quantity of the key's dimension, or of `alternative`'s with that

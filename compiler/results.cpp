@@ -17,6 +17,8 @@ std::vector<std::string> coordinateNames(const ir::Model& model) {
   for (const ir::Tensioner& t : model.tensioners)
     if (t.coordinate >= 0)
       names[static_cast<std::size_t>(t.coordinate)] = "the arm of tensioner `" + t.name + "`";
+  for (const ir::Rotor& r : model.rotors)
+    if (r.coordinate >= 0) names[static_cast<std::size_t>(r.coordinate)] = "rotor `" + r.name + "`";
   return names;
 }
 
@@ -26,6 +28,10 @@ std::vector<SourceElement> sourceElements(const ir::Model& model) {
   for (const ir::Pulley& p : model.pulleys) elements.push_back({"pulley " + p.name, p.location});
   for (const ir::Tensioner& t : model.tensioners)
     elements.push_back({"tensioner " + t.name, t.location});
+  for (const ir::Rotor& r : model.rotors) elements.push_back({"rotor " + r.name, r.location});
+  for (const ir::Coupling& c : model.couplings)
+    elements.push_back(
+        {(c.kind == ir::Coupling::Kind::Spring ? "coupling " : "clutch ") + c.name, c.location});
   for (const ir::Excitation& e : model.excitations)
     elements.push_back({"excitation " + e.name, e.location});
   for (const ir::Analysis& a : model.analyses)
@@ -207,7 +213,17 @@ std::vector<std::string> programDescription(const ir::Model& model,
   if (model.rigOnly)
     return {model.name + ": " + std::to_string(model.rigs.size()) + " tensioner test rig" +
             (model.rigs.size() == 1 ? "" : "s") + " (paper §4, Fig. 6); all numbers are SI."};
+  // "1 rotor, 2 clutches, "
+  const auto count = [](std::size_t n, const char* one, const char* many) {
+    return n == 0 ? std::string() : std::to_string(n) + " " + (n == 1 ? one : many) + ", ";
+  };
+  std::size_t clutches = 0;
+  for (const ir::Coupling& c : model.couplings)
+    clutches += c.kind == ir::Coupling::Kind::OneWayClutch ? 1 : 0;
   return {"Drive " + model.name + ": " + std::to_string(model.pulleys.size()) + " pulleys, " +
+              count(model.rotors.size(), "rotor", "rotors") +
+              count(model.couplings.size() - clutches, "coupling", "couplings") +
+              count(clutches, "one-way clutch", "one-way clutches") +
               std::to_string(model.spans.size()) + " spans, belt " + model.belt.name + " (" +
               rt::roundTrip(std::round(model.belt.length * 1e4) / 10) +
               " mm); the belt circulates " +

@@ -177,6 +177,12 @@ std::string siUnitText(const Dimension& d) {
 std::string describe(const Dimension& d) {
   for (const NamedDimension& n : namedDimensions())
     if (n.dimension == d) return n.description;
+  // A torque per rad^e (a one-way clutch's stiffness, M = c psi^e).
+  const Dimension perAngle = dim::torque() / d;
+  if (perAngle.exponents[3] > 0 && perAngle == dim::angle().power(perAngle.exponents[3])) {
+    const std::string e = siUnitText(perAngle).substr(3);  // "^1.5" of "rad^1.5"
+    return "a torque per rad" + e + " (e.g. N*m/rad" + e + ")";
+  }
   return "a quantity in " + siUnitText(d);
 }
 

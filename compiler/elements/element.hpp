@@ -48,12 +48,19 @@ class CheckContext {
   // its list of the model (if the name names one of that kind; if not, the
   // checker says so at the reference).
   struct Reference {
-    std::string kind;
+    std::vector<std::string> kinds;  // the kinds it may name
     ast::NameRef name;
-    std::function<void(int)> bind;
+    std::function<void(int kind, int index)> bind;  // kind: its position in `kinds`
   };
   void refer(std::string kind, ast::NameRef name, std::function<void(int)> bind) {
-    references.push_back({std::move(kind), std::move(name), std::move(bind)});
+    references.push_back(
+        {{std::move(kind)}, std::move(name), [bind = std::move(bind)](int, int i) { bind(i); }});
+  }
+  // A reference to a declaration of one of `kinds` (a coupling's body: a
+  // pulley or a rotor).
+  void referToOneOf(std::vector<std::string> kinds, ast::NameRef name,
+                    std::function<void(int kind, int index)> bind) {
+    references.push_back({std::move(kinds), std::move(name), std::move(bind)});
   }
   std::vector<Reference> references;
 
@@ -120,7 +127,22 @@ void check(const ast::Declaration& d, CheckContext& c);
 namespace pulley {
 const ElementSchema& schema();
 void check(const ast::Declaration& d, CheckContext& c);
+// A body's load (a pulley's, a rotor's): its schema entry and its reading.
+PropertySchema loadProperty(const std::string& body);
+ir::LoadTorque loadTorque(PropertyReader& r, const ast::Property& p);
 }  // namespace pulley
+namespace rotor {
+const ElementSchema& schema();
+void check(const ast::Declaration& d, CheckContext& c);
+// Every rotor reached from the belt by exactly one chain of couplings.
+void resolved(CheckContext& c);
+}  // namespace rotor
+namespace coupling {
+const ElementSchema& springSchema();
+const ElementSchema& clutchSchema();
+void checkSpring(const ast::Declaration& d, CheckContext& c);
+void checkClutch(const ast::Declaration& d, CheckContext& c);
+}  // namespace coupling
 namespace tensioner {
 const ElementSchema& schema();
 void check(const ast::Declaration& d, CheckContext& c);

@@ -10,6 +10,9 @@ const std::vector<DeclarationKind>& declarationKinds() {
   static const std::vector<DeclarationKind> kinds = {
       {"belt", belt::check, nullptr, {{"belt", &belt::schema(), ""}}},
       {"pulley", pulley::check, nullptr, {{"pulley", &pulley::schema(), ""}}},
+      {"rotor", rotor::check, rotor::resolved, {{"rotor", &rotor::schema(), ""}}},
+      {"coupling", coupling::checkSpring, nullptr, {{"coupling", &coupling::springSchema(), ""}}},
+      {"clutch", coupling::checkClutch, nullptr, {{"clutch", &coupling::clutchSchema(), ""}}},
       {"tensioner",
        tensioner::check,
        tensioner::resolved,
@@ -61,7 +64,7 @@ PropertySchema inertiaProperty(PropertySchema p) {
   p.sign = Bound::Sign::Positive;
   p.least = 1e-7;
   p.most = 1e3;
-  p.range = "the inertia of a pulley or an arm";
+  p.range = "the inertia of a pulley, a rotor or an arm";
   return p;
 }
 

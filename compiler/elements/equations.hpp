@@ -78,6 +78,9 @@ class ExcitationEquations : public DrivePart {
   void operatingPoint(Block& op);
   // The crank's deviation from uniform rotation (an rt::CrankMotion).
   NodeId crankMotion();
+  // Its acceleration (0 in the static equilibrium), an expression evaluated
+  // only where it is used.
+  NodeId crankAcceleration();
 
  private:
   // The excitation of the crank, or none (uniform rotation).
@@ -89,6 +92,55 @@ class ExcitationEquations : public DrivePart {
   SlotId harmonics_ = -1, series_ = -1;
   std::vector<double> harmonicOrders_;
   std::vector<NodeId> harmonicAmplitudes_, harmonicPhases_;
+};
+
+// The rotors and the couplings between bodies (physics.md §1, §5): each
+// rotor's inertia, load and rotation (its nominal speed its pulley's), the
+// couplings' relative rotation and torque on the bodies they join, the
+// one-way clutches' modes and their guards, outputs, energy and
+// dissipation (compiler/elements/rotor_equations.cpp).
+class RotorEquations : public DrivePart {
+ public:
+  explicit RotorEquations(DriveContext& c) : DrivePart(c) {}
+
+  // Whether a rotor's load is taken at its mean in the static equilibrium.
+  bool loadsAtMean() const;
+  void coordinateSources();
+  void constants();
+  void states();
+  void modes();
+  // After the pulleys' nominal speeds.
+  void operatingPoint(Block& op);
+  // The couplings' motion and torques: after the spans' kinematics (a clutch
+  // held by its drag takes the belt's torque), before the bodies' rhs.
+  void kinematics();
+  void rhs(Block& r);
+  void guards();
+  // The clutch modes from the state, after a Compute.
+  void reset(Block& r);
+  void outputSpeeds();
+  void outputs();
+  void energy(Block& e, SlotId sum);
+  void dissipation(Block& d, SlotId sum);
+
+ private:
+  struct CouplingSlots {
+    SlotId parameters = -1, mode = -1, offset = -1;
+    SlotId relativeAngle = -1, relativeRate = -1, windUp = -1, torque = -1;
+  };
+  BodySlots& body(const ir::Body& b);
+  NodeId angleOf(const ir::Body& b);
+  NodeId rateOf(const ir::Body& b);
+  const std::string& nameOf(const ir::Body& b) const;
+  static bool isClutch(const ir::Coupling& k) { return k.kind == ir::Coupling::Kind::OneWayClutch; }
+  // Whether a clutch's Coulomb drag can hold its races together (its Held
+  // mode and second guard).
+  static bool holds(const ir::Coupling& k) { return isClutch(k) && k.dragCoulomb > 0; }
+  bool prescribed(const ir::Body& b) const;
+  NodeId otherTorque(const ir::Body& b, std::size_t except);
+  NodeId heldTorque(std::size_t k);
+
+  std::vector<CouplingSlots> couplings_;
 };
 
 // The tensioners' arms (physics.md §3-4): the mechanical arm's spring and

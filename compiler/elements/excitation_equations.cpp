@@ -79,4 +79,14 @@ NodeId ExcitationEquations::crankMotion() {
                    at(ref(p_.time)));
 }
 
+NodeId ExcitationEquations::crankAcceleration() {
+  const ir::Excitation* e = excitation();
+  if (!e) return num(0.0);
+  return b_.select(
+      isStatic(), num(0.0),
+      e->kind == ir::Excitation::Kind::Orders
+          ? call(Kernel::OrderAcceleration, {ref(harmonics_), ref(p_.crankSpeed), ref(p_.time)})
+          : call(Kernel::SeriesAcceleration, {ref(series_), ref(p_.crankSpeed), ref(p_.time)}));
+}
+
 }  // namespace beltc::eq

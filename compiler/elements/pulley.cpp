@@ -44,29 +44,34 @@ const ElementSchema& schema() {
                            .fallback = "required unless driven",
                            .meaning = "moment of inertia of a free pulley (with everything "
                                       "rigidly coupled to it)"}),
-          {.key = "load",
-           .shape = ValueShape::QuantityOrTable,
-           .unit = "N*m",
-           .least = -1e4,
-           .most = 1e4,
-           .range = "a load torque",
-           .fallback = "none",
-           .meaning = "load torque, opposing the nominal rotation; a table over time, over "
-                      "the pulley's angle (one revolution) or over its own speed; or the power "
-                      "it takes (`1.3 kW`: P / ω at each operating point's nominal speed ω)",
-           .keywords = {"time", "angle", "speed"},
-           .orAlso = "power (`kW`)"},
+          loadProperty("pulley"),
       }};
   return s;
 }
 
-namespace {
-
 // A load given as the power the accessory takes (`load = 1.3 kW`).
+namespace {
 const PropertySchema& powerLoad() {
   static const PropertySchema p{
       .key = "load", .unit = "kW", .least = -1e6, .most = 1e6, .range = "a load power"};
   return p;
+}
+}  // namespace
+
+PropertySchema loadProperty(const std::string& body) {
+  return {.key = "load",
+          .shape = ValueShape::QuantityOrTable,
+          .unit = "N*m",
+          .least = -1e4,
+          .most = 1e4,
+          .range = "a load torque",
+          .fallback = "none",
+          .meaning = "load torque, opposing the nominal rotation; a table over time, over the " +
+                     body +
+                     "'s angle (one revolution) or over its own speed; or the power it takes "
+                     "(`1.3 kW`: P / ω at each operating point's nominal speed ω)",
+          .keywords = {"time", "angle", "speed"},
+          .orAlso = "power (`kW`)"};
 }
 
 ir::LoadTorque loadTorque(PropertyReader& r, const ast::Property& p) {
@@ -89,8 +94,6 @@ ir::LoadTorque loadTorque(PropertyReader& r, const ast::Property& p) {
   }
   return load;
 }
-
-}  // namespace
 
 void check(const ast::Declaration& d, CheckContext& c) {
   if (!c.firstDefinition(d)) return;

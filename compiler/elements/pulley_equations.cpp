@@ -3,16 +3,15 @@
 // pulley) or from the crank (the driven one), its nominal speed, the belt
 // displacement at it, its equation of motion under the spans' forces and
 // its load, its speed and hub load as outputs, and its kinetic energy.
+#include <algorithm>
+
 #include "compiler/elements/equations.hpp"
 
 namespace beltc::eq {
 
 bool PulleyEquations::loadsAtMean() const {
-  bool loads = false;
-  for (const ir::Pulley& p : m_.pulleys)
-    loads = loads || p.load.kind == ir::LoadTorque::Kind::OverTime ||
-            p.load.kind == ir::LoadTorque::Kind::OverAngle;
-  return loads;
+  return std::any_of(m_.pulleys.begin(), m_.pulleys.end(),
+                     [](const ir::Pulley& p) { return atMean(p.load); });
 }
 
 void PulleyEquations::coordinateSources() {
@@ -53,30 +52,7 @@ void PulleyEquations::pulleyConstants(const ir::Pulley& p) {
                            call(Kernel::MakePoint, {num(p.center.x), num(p.center.y)}), "m");
   if (p.prescribed) return;
   s.inertia = b_.constant("kInertia_" + p.name, p.inertia, "kg*m^2");
-  const ir::LoadTorque& l = p.load;
-  if (l.kind == ir::LoadTorque::Kind::Power) {
-    s.power = b_.constant("kLoadPower_" + p.name, l.constant, "W", "the power its load takes");
-    return;
-  }
-  const bool table = l.kind == ir::LoadTorque::Kind::OverTime ||
-                     l.kind == ir::LoadTorque::Kind::OverAngle ||
-                     l.kind == ir::LoadTorque::Kind::OverSpeed;
-  const int kind = static_cast<int>(l.kind);  // ir and rt list the kinds alike
-  NodeId keys, values;
-  if (table) {
-    keys = ref(b_.constant("kLoadKeys_" + p.name, realList(l.table.keys),
-                           l.kind == ir::LoadTorque::Kind::OverTime    ? "s"
-                           : l.kind == ir::LoadTorque::Kind::OverAngle ? "rad"
-                                                                       : "rad/s"));
-    values = ref(b_.constant("kLoadValues_" + p.name, realList(l.table.values), "N*m"));
-  } else {
-    keys = b_.list(Type::RealList, {});
-    values = b_.list(Type::RealList, {});
-  }
-  s.load = b_.constant("kLoad_" + p.name,
-                       call(Kernel::MakeLoadTorque, {b_.number(kind, Type::LoadKind),
-                                                     num(table ? 0.0 : l.constant), keys, values}),
-                       "N*m", "its load torque");
+  loadConstants(p.name, p.load, s);
 }
 
 void PulleyEquations::states() {
@@ -96,11 +72,7 @@ void PulleyEquations::operatingPoint(Block& op) {
     s.nominalSpeed = b_.slot("nominalSpeed_" + p.name, Type::Real, Storage::Parameter, "rad/s",
                              "nominal speed of " + p.name);
     b_.set(op, s.nominalSpeed, call(Kernel::Divide, {ref(c_.beltSpeed), ref(s.radius)}));
-    if (s.power >= 0) {
-      s.powerTorque = b_.slot("loadTorque_" + p.name, Type::Real, Storage::Parameter, "N*m",
-                              "the load of " + p.name + ": its power over its nominal speed");
-      b_.set(op, s.powerTorque, call(Kernel::Divide, {ref(s.power), ref(s.nominalSpeed)}));
-    }
+    loadAtOperatingPoint(op, p.name, s);
   }
 }
 
@@ -119,29 +91,14 @@ void PulleyEquations::rhs(Block& r) {
   for (const ir::Pulley& p : m_.pulleys) {
     if (p.prescribed) continue;
     const PulleySlots& s = slots(p);
-    const std::size_t leaving = spanIndexOf(p, false), arriving = spanIndexOf(p, true);
     b_.derivative(r, s.angle, ref(s.rate),
-                  p.name + ": J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)", p.location);
-    // A load over the pulley's own speed is taken at it (in the static
-    // equilibrium, with the rates zero, at the nominal speed); the others at
-    // the time and the absolute angle, or at their mean.
-    const NodeId load =
-        s.powerTorque >= 0 ? ref(s.powerTorque)
-        : p.load.kind == ir::LoadTorque::Kind::OverSpeed
-            ? call(Kernel::LoadAtSpeed,
-                   {ref(s.load), call(Kernel::Add, {ref(s.nominalSpeed), ref(s.rate)})})
-            : b_.select(isStatic(), call(Kernel::LoadMean, {ref(s.load)}),
-                        call(Kernel::LoadAt,
-                             {ref(s.load), ref(p_.time),
-                              call(Kernel::Add,
-                                   {call(Kernel::Multiply, {ref(s.nominalSpeed), ref(p_.time)}),
-                                    ref(s.angle)})}));
+                  p.name + ": J dw/dt = Q - M_load, Q = r (F_leave - F_arrive)" +
+                      (s.couplings.empty() ? "" : " + the couplings' torques"),
+                  p.location);
+    const NodeId load = loadNow(p.load, s);
     b_.derivative(r, s.rate,
                   call(Kernel::CoordinateAcceleration,
-                       {ref(s.inertia),
-                        call(Kernel::BeltTorque,
-                             {ref(s.radius), force(leaving), num(-1.0), force(arriving), num(1.0)}),
-                        load}));
+                       {ref(s.inertia), withCouplings(beltTorque(p), s), load}));
   }
 }
 

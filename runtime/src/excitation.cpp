@@ -91,7 +91,7 @@ PeriodicSpline::Sample PeriodicSpline::evaluate(double x) const {
       ((a * a * a - a) * curvature_[i] + (b * b * b - b) * curvature_[i + 1]) * h * h / 6;
   const double slope = (values_[i + 1] - values_[i]) / h - (3 * a * a - 1) * h * curvature_[i] / 6 +
                        (3 * b * b - 1) * h * curvature_[i + 1] / 6;
-  return {value, slope};
+  return {value, slope, a * curvature_[i] + b * curvature_[i + 1]};
 }
 
 }  // namespace beltc::rt

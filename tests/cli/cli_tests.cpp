@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -560,7 +561,11 @@ TEST(Results, AFailedStaticEquilibriumNamesTheBalanceThatFailsMost) {
             std::string::npos)
       << r.output;
   // The element, and where the drive file declares it.
-  EXPECT_NE(r.output.find("); the balance of pulley `TensionerPulley` (loose.belt:35:10) fails most"),
+  const std::size_t declared = text.find("pulley TensionerPulley");
+  const std::string line =
+      std::to_string(std::count(text.begin(), text.begin() + declared, '\n') + 1);
+  EXPECT_NE(r.output.find("); the balance of pulley `TensionerPulley` (loose.belt:" + line +
+                          ":10) fails most"),
             std::string::npos)
       << r.output;
 }

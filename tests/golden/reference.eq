@@ -1,4 +1,4 @@
-equations of drive Reference (14 states, 7 coordinates, 12 guards, 26 outputs)
+equations of drive Reference (16 states, 8 coordinates, 14 guards, 31 outputs)
 
 slots (storage, type, unit, what)
   time t: double, s: time
@@ -6,19 +6,21 @@ slots (storage, type, unit, what)
   parameter static_: bool: static equilibrium: crank frozen at its t = 0 position, no friction on the arms, no stops
   mode halt_: std::string: set by a contact or clearance guard: the run ends there
   state kAngle_TensionerPulley [0]: double, rad: TensionerPulley rotation deviation
-  state kRate_TensionerPulley [7]: double, rad/s: TensionerPulley rotation rate
+  state kRate_TensionerPulley [8]: double, rad/s: TensionerPulley rotation rate
   state kAngle_WaterPump [1]: double, rad: WaterPump rotation deviation
-  state kRate_WaterPump [8]: double, rad/s: WaterPump rotation rate
+  state kRate_WaterPump [9]: double, rad/s: WaterPump rotation rate
   state kAngle_Alternator [2]: double, rad: Alternator rotation deviation
-  state kRate_Alternator [9]: double, rad/s: Alternator rotation rate
+  state kRate_Alternator [10]: double, rad/s: Alternator rotation rate
   state kAngle_Idler [3]: double, rad: Idler rotation deviation
-  state kRate_Idler [10]: double, rad/s: Idler rotation rate
+  state kRate_Idler [11]: double, rad/s: Idler rotation rate
   state kAngle_SteeringPump [4]: double, rad: SteeringPump rotation deviation
-  state kRate_SteeringPump [11]: double, rad/s: SteeringPump rotation rate
+  state kRate_SteeringPump [12]: double, rad/s: SteeringPump rotation rate
   state kAngle_AC [5]: double, rad: AC rotation deviation
-  state kRate_AC [12]: double, rad/s: AC rotation rate
+  state kRate_AC [13]: double, rad/s: AC rotation rate
   state kArmAngle_Tensioner [6]: double, rad: Tensioner arm angle deviation
-  state kArmRate_Tensioner [13]: double, rad/s: Tensioner arm angle rate
+  state kArmRate_Tensioner [14]: double, rad/s: Tensioner arm angle rate
+  state kAngle_AlternatorRotor [7]: double, rad: AlternatorRotor rotation deviation
+  state kRate_AlternatorRotor [15]: double, rad/s: AlternatorRotor rotation rate
   mode mode_Crank__TensionerPulley: SpanMode: taut or slack
   mode mode_TensionerPulley__WaterPump: SpanMode: taut or slack
   mode mode_WaterPump__Alternator: SpanMode: taut or slack
@@ -28,6 +30,8 @@ slots (storage, type, unit, what)
   mode mode_AC__Crank: SpanMode: taut or slack
   mode armMode_Tensioner: ArmMode: stuck or sliding
   mode stopMode_Tensioner: StopMode: free or at a stop
+  mode clutchMode_OAP: ClutchMode: engaged or free-wheeling
+  mode clutchOffset_OAP: double, rad: the relative rotation at which it engaged: the wind-up is counted from it
   parameter beltSpeed_: double, m/s: belt speed
   parameter nominalSpeed_Crank: double, rad/s: nominal speed of Crank
   parameter nominalSpeed_TensionerPulley: double, rad/s: nominal speed of TensionerPulley
@@ -39,7 +43,7 @@ slots (storage, type, unit, what)
   parameter harmonics_: list of HarmonicCoefficients: the engine orders at this speed
 
 constants
-  kSourcePositions: list of SourcePosition = [MakeSourcePosition("belt PK6", 9, 8), MakeSourcePosition("pulley Crank", 7, 10), MakeSourcePosition("tensioner Tensioner", 8, 13), MakeSourcePosition("pulley TensionerPulley", 11, 10), MakeSourcePosition("pulley WaterPump", 7, 10), MakeSourcePosition("pulley Alternator", 6, 10), MakeSourcePosition("pulley Idler", 6, 10), MakeSourcePosition("pulley SteeringPump", 7, 10), MakeSourcePosition("pulley AC", 6, 10), MakeSourcePosition("excitation CrankMotion", 11, 14), MakeSourcePosition("analysis Idle", 27, 12), MakeSourcePosition("analysis Sweep", 10, 12)]
+  kSourcePositions: list of SourcePosition = [MakeSourcePosition("belt PK6", 11, 8), MakeSourcePosition("pulley Crank", 7, 10), MakeSourcePosition("tensioner Tensioner", 8, 13), MakeSourcePosition("pulley TensionerPulley", 11, 10), MakeSourcePosition("pulley WaterPump", 7, 10), MakeSourcePosition("pulley Alternator", 6, 10), MakeSourcePosition("rotor AlternatorRotor", 5, 9), MakeSourcePosition("clutch OAP", 6, 10), MakeSourcePosition("pulley Idler", 8, 10), MakeSourcePosition("pulley SteeringPump", 7, 10), MakeSourcePosition("pulley AC", 6, 10), MakeSourcePosition("excitation CrankMotion", 11, 14), MakeSourcePosition("analysis Idle", 27, 12), MakeSourcePosition("analysis Sweep", 10, 12)]
   kSources: SourceTable = MakeSourceTable("reference.belt", kSourcePositions)
   kMassPerLength: double [kg/m] = 0.1
   kCycleAngle: double [rad] = 12.566370614359172
@@ -76,8 +80,8 @@ constants
   kLoad_WaterPump: LoadTorque [N*m] = MakeLoadTorque(Constant, 1.5, [], [])
   kRadius_Alternator: double [m] = 0.0275
   kCenter_Alternator: Point [m] = MakePoint(-0.069, 0.402)
-  kInertia_Alternator: double [kg*m^2] = 0.0028
-  kLoad_Alternator: LoadTorque [N*m] = MakeLoadTorque(Constant, 3, [], [])
+  kInertia_Alternator: double [kg*m^2] = 1e-04
+  kLoad_Alternator: LoadTorque [N*m] = MakeLoadTorque(None, 0, [], [])
   kRadius_Idler: double [m] = 0.035
   kCenter_Idler: Point [m] = MakePoint(0.044, 0.343)
   kInertia_Idler: double [kg*m^2] = 4e-05
@@ -100,6 +104,9 @@ constants
   kSpringRate_Tensioner: double [N*m/rad] = 25
   kFriction_Tensioner: Friction = MakeFriction(3, 3)
   kStops_Tensioner: StopParameters = MakeStops(-2.0943951023931953, -1.0471975511965976, 10000, 300)
+  kInertia_AlternatorRotor: double [kg*m^2] = 0.0027
+  kLoad_AlternatorRotor: LoadTorque [N*m] = MakeLoadTorque(Constant, 3, [], [])
+  kClutch_OAP: ClutchParameters = MakeClutch(2000, 1.5, 0.002, 0.05)
   kOrder2AmplitudeSpeeds: list of double [rad/s] = [65.97344572538566, 73.30382858376184, 83.7758040957278, 104.71975511965977, 125.66370614359172, 146.60765716752368, 178.0235837034216]
   kOrder2AmplitudeValues: list of double [rad] = [0.024434609527920613, 0.020245819323134222, 0.016057029118347832, 0.010821041362364843, 0.00767944870877505, 0.005759586531581287, 0.004014257279586958]
   kOrder2Phase: double [rad] = 0
@@ -165,6 +172,10 @@ kinematics
   stop_Tensioner: double [N*m] = static_ ? 0 : StopTorque(kStops_Tensioner, stopMode_Tensioner, angle_Tensioner, rate_Tensioner)
   spring_Tensioner: double [N*m] = SpringTorque(kSpringTorque_Tensioner, kSpringRate_Tensioner, kIntoBelt_Tensioner, angle_Tensioner, kNominalAngle_Tensioner)
   other_Tensioner: double [N*m] = ArmOtherTorque(belt_Tensioner, spring_Tensioner, stop_Tensioner)
+  relativeAngle_OAP: double [rad] = kAngle_Alternator - kAngle_AlternatorRotor
+  relativeRate_OAP: double [rad/s] = kRate_Alternator - kRate_AlternatorRotor
+  windUp_OAP: double [rad] = ClutchWindUp(relativeAngle_OAP, clutchOffset_OAP)
+  torque_OAP: double [N*m] = ClutchHeld(clutchMode_OAP) ? ClutchHeldTorque(kInertia_Alternator, BeltTorque(kRadius_Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), -1, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), 1) - (static_ ? kLoad_Alternator.mean() : kLoad_Alternator.at(t, nominalSpeed_Alternator * t + kAngle_Alternator)), kInertia_AlternatorRotor, 0 - (static_ ? kLoad_AlternatorRotor.mean() : kLoad_AlternatorRotor.at(t, nominalSpeed_Alternator * t + kAngle_AlternatorRotor))) : ClutchTorque(kClutch_OAP, clutchMode_OAP, windUp_OAP, relativeRate_OAP)
 
 rhs
   compute the kinematics
@@ -173,7 +184,7 @@ rhs
   d/dt kAngle_WaterPump = kRate_WaterPump
   d/dt kRate_WaterPump = CoordinateAcceleration(kInertia_WaterPump, BeltTorque(kRadius_WaterPump, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), -1, SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump), 1), static_ ? kLoad_WaterPump.mean() : kLoad_WaterPump.at(t, nominalSpeed_WaterPump * t + kAngle_WaterPump))
   d/dt kAngle_Alternator = kRate_Alternator
-  d/dt kRate_Alternator = CoordinateAcceleration(kInertia_Alternator, BeltTorque(kRadius_Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), -1, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), 1), static_ ? kLoad_Alternator.mean() : kLoad_Alternator.at(t, nominalSpeed_Alternator * t + kAngle_Alternator))
+  d/dt kRate_Alternator = CoordinateAcceleration(kInertia_Alternator, BeltTorque(kRadius_Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), -1, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), 1) - torque_OAP, static_ ? kLoad_Alternator.mean() : kLoad_Alternator.at(t, nominalSpeed_Alternator * t + kAngle_Alternator))
   d/dt kAngle_Idler = kRate_Idler
   d/dt kRate_Idler = CoordinateAcceleration(kInertia_Idler, BeltTorque(kRadius_Idler, SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump), -1, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), 1), static_ ? kLoad_Idler.mean() : kLoad_Idler.at(t, nominalSpeed_Idler * t + kAngle_Idler))
   d/dt kAngle_SteeringPump = kRate_SteeringPump
@@ -182,6 +193,8 @@ rhs
   d/dt kRate_AC = CoordinateAcceleration(kInertia_AC, BeltTorque(kRadius_AC, SpanForce(mode_AC__Crank, tension_AC__Crank), -1, SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC), 1), static_ ? kLoad_AC.mean() : kLoad_AC.at(t, nominalSpeed_AC * t + kAngle_AC))
   d/dt kArmAngle_Tensioner = kArmRate_Tensioner
   d/dt kArmRate_Tensioner = static_ ? CoordinateAcceleration(kInertia_Tensioner, other_Tensioner, 0) : FrictionArmAcceleration(armMode_Tensioner, kInertia_Tensioner, other_Tensioner, FrictionTorque(kFriction_Tensioner, armMode_Tensioner, kIntoBelt_Tensioner, other_Tensioner))
+  d/dt kAngle_AlternatorRotor = kRate_AlternatorRotor
+  d/dt kRate_AlternatorRotor = CoordinateAcceleration(kInertia_AlternatorRotor, 0 + torque_OAP, static_ ? kLoad_AlternatorRotor.mean() : kLoad_AlternatorRotor.at(t, nominalSpeed_Alternator * t + kAngle_AlternatorRotor))
 
 guards
   kGuard_Crank__TensionerPulley = SpanGuard(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley)
@@ -222,6 +235,20 @@ guards
   kGuard_TensionerPulley_Touches_WaterPump = ContactGuard(position_Tensioner.center, kCenter_WaterPump, kRadius_TensionerPulley + kRadius_WaterPump)  (halts)
     label ContactGuardName("TensionerPulley", "WaterPump")
     on switch: halt_ = Located(kSources, 2, ContactMessage("Tensioner", "TensionerPulley", "WaterPump", kNominalAngle_Tensioner + kArmAngle_Tensioner, t))
+  kGuard_OAP_Clutch0 = ClutchGuard(clutchMode_OAP, windUp_OAP, relativeRate_OAP, torque_OAP)
+    label ClutchGuardName("OAP", clutchMode_OAP, 0)
+    on switch: compute the kinematics
+    on switch: held_OAP: double [N*m] = ClutchHeldTorque(kInertia_Alternator, BeltTorque(kRadius_Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), -1, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), 1) - (static_ ? kLoad_Alternator.mean() : kLoad_Alternator.at(t, nominalSpeed_Alternator * t + kAngle_Alternator)), kInertia_AlternatorRotor, 0 - (static_ ? kLoad_AlternatorRotor.mean() : kLoad_AlternatorRotor.at(t, nominalSpeed_Alternator * t + kAngle_AlternatorRotor)))
+    on switch: clutchMode_OAP = ClutchModeAfterSwitch(kClutch_OAP, clutchMode_OAP, 0, held_OAP)
+    on switch: clutchOffset_OAP = ClutchOffsetAfterSwitch(clutchMode_OAP, relativeAngle_OAP, clutchOffset_OAP)
+    on switch: kRate_AlternatorRotor = ClutchDrivenRateAfterSwitch(clutchMode_OAP, kRate_Alternator, kRate_AlternatorRotor)
+  kGuard_OAP_Clutch1 = ClutchOverrunGuard(kClutch_OAP, clutchMode_OAP, torque_OAP)
+    label ClutchGuardName("OAP", clutchMode_OAP, 1)
+    on switch: compute the kinematics
+    on switch: held_OAP: double [N*m] = ClutchHeldTorque(kInertia_Alternator, BeltTorque(kRadius_Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), -1, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), 1) - (static_ ? kLoad_Alternator.mean() : kLoad_Alternator.at(t, nominalSpeed_Alternator * t + kAngle_Alternator)), kInertia_AlternatorRotor, 0 - (static_ ? kLoad_AlternatorRotor.mean() : kLoad_AlternatorRotor.at(t, nominalSpeed_Alternator * t + kAngle_AlternatorRotor)))
+    on switch: clutchMode_OAP = ClutchModeAfterSwitch(kClutch_OAP, clutchMode_OAP, 1, held_OAP)
+    on switch: clutchOffset_OAP = ClutchOffsetAfterSwitch(clutchMode_OAP, relativeAngle_OAP, clutchOffset_OAP)
+    on switch: kRate_AlternatorRotor = ClutchDrivenRateAfterSwitch(clutchMode_OAP, kRate_Alternator, kRate_AlternatorRotor)
 
 after the switches
   compute the kinematics
@@ -240,6 +267,8 @@ reset
   mode_AC__Crank = SpanModeOf(tension_AC__Crank)
   compute the kinematics
   armMode_Tensioner = ModeOfRate(kFriction_Tensioner, kIntoBelt_Tensioner, rate_Tensioner, other_Tensioner)
+  clutchOffset_OAP = 0
+  clutchMode_OAP = static_ ? Engaged : ClutchModeOf(relativeAngle_OAP, relativeRate_OAP)
 
 outputs
   compute the kinematics
@@ -251,25 +280,30 @@ outputs
   out 5 Idler.speed [rpm] = nominalSpeed_Idler + kRate_Idler
   out 6 SteeringPump.speed [rpm] = nominalSpeed_SteeringPump + kRate_SteeringPump
   out 7 AC.speed [rpm] = nominalSpeed_AC + kRate_AC
-  out 8 Crank->TensionerPulley.force [N] = SpanForce(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley)
-  out 9 TensionerPulley->WaterPump.force [N] = SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump)
-  out 10 WaterPump->Alternator.force [N] = SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator)
-  out 11 Alternator->Idler.force [N] = SpanForce(mode_Alternator__Idler, tension_Alternator__Idler)
-  out 12 Idler->SteeringPump.force [N] = SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump)
-  out 13 SteeringPump->AC.force [N] = SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC)
-  out 14 AC->Crank.force [N] = SpanForce(mode_AC__Crank, tension_AC__Crank)
+  out 8 AlternatorRotor.speed [rpm] = nominalSpeed_Alternator + kRate_AlternatorRotor
+  out 9 Crank->TensionerPulley.force [N] = SpanForce(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley)
+  out 10 TensionerPulley->WaterPump.force [N] = SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump)
+  out 11 WaterPump->Alternator.force [N] = SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator)
+  out 12 Alternator->Idler.force [N] = SpanForce(mode_Alternator__Idler, tension_Alternator__Idler)
+  out 13 Idler->SteeringPump.force [N] = SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump)
+  out 14 SteeringPump->AC.force [N] = SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC)
+  out 15 AC->Crank.force [N] = SpanForce(mode_AC__Crank, tension_AC__Crank)
   centrifugal: double [N] = kMassPerLength * beltSpeed_ * beltSpeed_
-  out 15 Crank.hub_load [N] = HubLoad(SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, SpanForce(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley), partials_Crank__TensionerPulley.unit.x, partials_Crank__TensionerPulley.unit.y, centrifugal)
-  out 16 TensionerPulley.hub_load [N] = HubLoad(SpanForce(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley), partials_Crank__TensionerPulley.unit.x, partials_Crank__TensionerPulley.unit.y, SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump), partials_TensionerPulley__WaterPump.unit.x, partials_TensionerPulley__WaterPump.unit.y, centrifugal)
-  out 17 WaterPump.hub_load [N] = HubLoad(SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump), partials_TensionerPulley__WaterPump.unit.x, partials_TensionerPulley__WaterPump.unit.y, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, centrifugal)
-  out 18 Alternator.hub_load [N] = HubLoad(SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, centrifugal)
-  out 19 Idler.hub_load [N] = HubLoad(SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump), kDirectionX_Idler__SteeringPump, kDirectionY_Idler__SteeringPump, centrifugal)
-  out 20 SteeringPump.hub_load [N] = HubLoad(SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump), kDirectionX_Idler__SteeringPump, kDirectionY_Idler__SteeringPump, SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC), kDirectionX_SteeringPump__AC, kDirectionY_SteeringPump__AC, centrifugal)
-  out 21 AC.hub_load [N] = HubLoad(SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC), kDirectionX_SteeringPump__AC, kDirectionY_SteeringPump__AC, SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, centrifugal)
-  out 22 Tensioner.angle [deg] = angle_Tensioner
-  out 23 Tensioner.displacement [mm] = ArmDisplacement(kArmLength_Tensioner, kIntoBelt_Tensioner, angle_Tensioner, kNominalAngle_Tensioner)
-  out 24 Tensioner.belt_torque [N*m] = belt_Tensioner
-  out 25 Tensioner.locked [1] = LockedFraction(armMode_Tensioner)
+  out 16 Crank.hub_load [N] = HubLoad(SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, SpanForce(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley), partials_Crank__TensionerPulley.unit.x, partials_Crank__TensionerPulley.unit.y, centrifugal)
+  out 17 TensionerPulley.hub_load [N] = HubLoad(SpanForce(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley), partials_Crank__TensionerPulley.unit.x, partials_Crank__TensionerPulley.unit.y, SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump), partials_TensionerPulley__WaterPump.unit.x, partials_TensionerPulley__WaterPump.unit.y, centrifugal)
+  out 18 WaterPump.hub_load [N] = HubLoad(SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump), partials_TensionerPulley__WaterPump.unit.x, partials_TensionerPulley__WaterPump.unit.y, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, centrifugal)
+  out 19 Alternator.hub_load [N] = HubLoad(SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, centrifugal)
+  out 20 Idler.hub_load [N] = HubLoad(SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump), kDirectionX_Idler__SteeringPump, kDirectionY_Idler__SteeringPump, centrifugal)
+  out 21 SteeringPump.hub_load [N] = HubLoad(SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump), kDirectionX_Idler__SteeringPump, kDirectionY_Idler__SteeringPump, SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC), kDirectionX_SteeringPump__AC, kDirectionY_SteeringPump__AC, centrifugal)
+  out 22 AC.hub_load [N] = HubLoad(SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC), kDirectionX_SteeringPump__AC, kDirectionY_SteeringPump__AC, SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, centrifugal)
+  out 23 Tensioner.angle [deg] = angle_Tensioner
+  out 24 Tensioner.displacement [mm] = ArmDisplacement(kArmLength_Tensioner, kIntoBelt_Tensioner, angle_Tensioner, kNominalAngle_Tensioner)
+  out 25 Tensioner.belt_torque [N*m] = belt_Tensioner
+  out 26 Tensioner.locked [1] = LockedFraction(armMode_Tensioner)
+  out 27 OAP.speed_difference [rpm] = relativeRate_OAP
+  out 28 OAP.torque [N*m] = torque_OAP
+  out 29 OAP.windup [deg] = EngagedWindUp(clutchMode_OAP, windUp_OAP)
+  out 30 OAP.engaged [1] = EngagedFraction(clutchMode_OAP)
 
 energy (returns e)
   compute the kinematics
@@ -290,6 +324,8 @@ energy (returns e)
   e += 0.5 * kInertia_Tensioner * rate_Tensioner * rate_Tensioner
   e += StopEnergy(kStops_Tensioner, stopMode_Tensioner, angle_Tensioner)
   e += SpringEnergy(kSpringTorque_Tensioner, kSpringRate_Tensioner, kIntoBelt_Tensioner, angle_Tensioner, kNominalAngle_Tensioner)
+  e += 0.5 * kInertia_AlternatorRotor * kRate_AlternatorRotor * kRate_AlternatorRotor
+  e += ClutchEnergy(kClutch_OAP, clutchMode_OAP, windUp_OAP)
 
 dissipated power (returns p)
   compute the kinematics
@@ -303,6 +339,7 @@ dissipated power (returns p)
   p += SpanDissipation(kParameters_AC__Crank, mode_AC__Crank, stretch_AC__Crank, stretchRate_AC__Crank)
   p += StopDissipation(kStops_Tensioner, stopMode_Tensioner, angle_Tensioner, rate_Tensioner)
   p += FrictionDissipation(kFriction_Tensioner, armMode_Tensioner, rate_Tensioner)
+  p += ClutchDissipation(kClutch_OAP, clutchMode_OAP, relativeRate_OAP)
 
 infeasibility
   compute the kinematics

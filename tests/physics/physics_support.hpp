@@ -29,6 +29,11 @@ inline std::optional<ir::Model> compileOrFail(const std::string& text) {
   return model;
 }
 
+// The model itself (empty if the text does not compile, which fails the test).
+inline ir::Model compiledModel(const std::string& text) {
+  return compileOrFail(text).value_or(ir::Model{});
+}
+
 inline std::size_t column(const interp::InterpretedModel& m, const std::string& name) {
   const auto& columns = m.outputColumns();
   for (std::size_t i = 0; i < columns.size(); ++i)
@@ -48,13 +53,13 @@ struct EnergyBalance {
 // on 0.25 us samples; the dissipated power is integrated by the trapezoidal
 // rule, whose relative error on oscillations up to omega ~ 7000 rad/s is about
 // (omega dt)^2 / 12 = 3e-7.
-inline EnergyBalance integrateEnergyBalance(interp::InterpretedModel& model,
-                                            const interp::InterpretedModel::State& y) {
+template <class Model = interp::InterpretedModel>
+EnergyBalance integrateEnergyBalance(Model& model, const interp::InterpretedModel::State& y) {
   EnergyBalance b;
   b.initial = model.energy(0, y);
   double lastPower = 0, lastTime = 0;
   bool first = true;
-  rt::DormandPrince54<interp::InterpretedModel> integrator(model, rt::Tolerances{1e-11, 1e-14});
+  rt::DormandPrince54<Model> integrator(model, rt::Tolerances{1e-11, 1e-14});
   model.resetModes(0, y);
   b.result = rt::simulate(
       integrator, model, 0.0, y, 0.05, rt::OutputGrid{0, 2.5e-7, 200001},

@@ -24,10 +24,7 @@ namespace {
 using interp::InterpretedModel;
 constexpr double kPi = std::numbers::pi;
 
-// The model itself (empty if the text does not compile, which fails the test).
-ir::Model compiledModel(const std::string& text) {
-  return testing::compileOrFail(text).value_or(ir::Model{});
-}
+using testing::compiledModel;
 
 using testing::column;
 

@@ -3,6 +3,7 @@
 #ifndef BELTC_RUNTIME_DRIVE_HPP
 #define BELTC_RUNTIME_DRIVE_HPP
 
+#include "beltc/runtime/coupling.hpp"
 #include "beltc/runtime/excitation.hpp"
 #include "beltc/runtime/geometry.hpp"
 #include "beltc/runtime/loads.hpp"

@@ -66,6 +66,7 @@ class PeriodicSpline {
   struct Sample {
     double value;
     double slope;
+    double curvature;
   };
   Sample evaluate(double x) const;
   double period() const { return period_; }
@@ -82,6 +83,23 @@ class PeriodicSpline {
 inline CrankMotion seriesExcitation(const PeriodicSpline& series, double crankSpeed, double t) {
   const PeriodicSpline::Sample s = series.evaluate(crankSpeed * t);
   return {s.value, s.slope * crankSpeed};
+}
+
+// The crank's angular acceleration (what a clutch held to the crank
+// follows), d2(delta theta)/dt2 of the orders or of the measured cycle.
+inline double orderAcceleration(std::span<const HarmonicCoefficients> harmonics, double crankSpeed,
+                                double t) {
+  double a = 0;
+  for (const HarmonicCoefficients& h : harmonics) {
+    const double frequency = 0.5 * h.halfOrders * crankSpeed;
+    const double phase = frequency * t;
+    a -= h.amplitude * frequency * frequency *
+         (std::sin(phase) * h.cosPhase + std::cos(phase) * h.sinPhase);
+  }
+  return a;
+}
+inline double seriesAcceleration(const PeriodicSpline& series, double crankSpeed, double t) {
+  return series.evaluate(crankSpeed * t).curvature * crankSpeed * crankSpeed;
 }
 
 }  // namespace beltc::rt

@@ -1,0 +1,381 @@
+// Rotors, couplings and the one-way clutch (physics.md §5) against closed
+// forms: a clutch free-wheeling under a prescribed pulley speed, two
+// inertias on a spring-damper, the energy balance with clutch drag and
+// spring damping, and what the overrunning alternator pulley does to the
+// reference drive.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "beltc/runtime/analysis.hpp"
+#include "compiler/results.hpp"
+#include "interpreter/interpreted_model.hpp"
+#include "physics_support.hpp"
+#include "test_paths.hpp"
+
+namespace beltc {
+namespace {
+
+using interp::InterpretedModel;
+constexpr double kPi = std::numbers::pi;
+
+using testing::compiledModel;
+
+// A crank and an idler on the belt; `rest` adds rotors, couplings and an
+// excitation.
+std::string crankAndIdler(const std::string& crank, const std::string& rest) {
+  return "drive Coupled {\n"
+         "  belt PK6 { EA = 120 kN  DA = 15 N*s  mass = 0.1 kg/m  tension = 300 N }\n"
+         "  pulley Crank { center = (0, 0) mm  radius = 80 mm  " +
+         crank +
+         " }\n"
+         "  pulley Idler { center = (0, 300) mm  radius = 40 mm  inertia = 1e-3 kg*m^2 }\n"
+         "  route Crank -> Idler\n" +
+         rest + "}\n";
+}
+
+// A model that keeps each mode switch: the time, the guards' names before
+// the switch and the state.
+class SwitchLog : public InterpretedModel {
+ public:
+  using InterpretedModel::InterpretedModel;
+  struct Switch {
+    double t;
+    std::vector<std::string> names;
+    State y;
+  };
+  void switchModes(const std::vector<int>& fired, double t, State& y) {
+    Switch s{t, {}, y};
+    for (const int g : fired) s.names.push_back(guardName(g));
+    switches.push_back(std::move(s));
+    InterpretedModel::switchModes(fired, t, y);
+  }
+  std::vector<Switch> switches;
+};
+
+// (a) A one-way clutch from the crank, whose speed is prescribed
+// (w_c = W + A W cos(W t + phi), order 1 of amplitude A, phi = 90 deg), to
+// a flywheel of inertia J under a constant load L, without drag. While the
+// clutch free-wheels nothing but the load acts on the flywheel: it
+// decelerates at L / J, w(t) = w(t0) - (L / J)(t - t0) from the instant t0
+// it overran. It engages again where the crank's speed meets that line:
+// the located instant of the event is the root of w_c(t) = w(t).
+TEST(Coupling, AFreeWheelingClutchDeceleratesAtLoadOverInertiaAndEngagesWhereTheSpeedsMeet) {
+  const double W = 100, A = 2 * kPi / 180, phi = kPi / 2, J = 0.01, L = 1;
+  const ir::Model ir = compiledModel(crankAndIdler(
+      "driven by E",
+      "  rotor Flywheel { inertia = 0.01 kg*m^2  load = 1 N*m }\n"
+      "  clutch OWC { from = Crank  to = Flywheel  stiffness = 2e5 N*m/rad^1.5  exponent = 1.5 }\n"
+      "  excitation E { order 1 { amplitude = 2 deg  phase = 90 deg } }\n"
+      "  analysis Run { speed = 955 rpm }\n"));
+  SwitchLog model(ir);
+  model.setOperatingPoint(W);
+  InterpretedModel::State y(model.stateSize());
+  std::string message;
+  ASSERT_TRUE(rt::staticEquilibrium(model, y, message)) << message;
+  const int q = ir.coordinateCount;
+  const int rate = q + ir.rotors[0].coordinate;
+  const std::size_t crankColumn = testing::column(model, "Crank.speed");
+  const std::size_t flywheelColumn = testing::column(model, "Flywheel.speed");
+  const auto crankSpeed = [&](double t) { return W + A * W * std::cos(W * t + phi); };
+  std::vector<double> times, crank, flywheel;
+  std::vector<double> out(model.outputColumns().size());
+  rt::DormandPrince54<SwitchLog> integrator(model, rt::Tolerances{1e-11, 1e-13});
+  model.resetModes(0, y);
+  const double end = 10 * 2 * kPi / W;  // ten crank turns
+  const rt::SimulationResult result = rt::simulate(
+      integrator, model, 0.0, y, end, rt::OutputGrid{0, 1e-5, static_cast<long>(end / 1e-5)},
+      [&](double t, const InterpretedModel::State& state) {
+        model.outputs(t, state, out.data());
+        times.push_back(t);
+        crank.push_back(out[crankColumn]);  // the outputs are SI
+        flywheel.push_back(out[flywheelColumn]);
+      });
+  ASSERT_TRUE(result.ok) << result.message;
+  // The prescribed speed is the one the closed form takes.
+  for (std::size_t i = 0; i < times.size(); ++i)
+    ASSERT_NEAR(crank[i], crankSpeed(times[i]), 1e-9 * W);
+  int freePhases = 0;
+  double worstSpeed = 0, worstInstant = 0;
+  for (std::size_t k = 0; k + 1 < model.switches.size(); ++k) {
+    const SwitchLog::Switch& overrun = model.switches[k];
+    if (overrun.names.size() != 1 || overrun.names[0] != "clutch OWC free-wheeling") continue;
+    const SwitchLog::Switch& engage = model.switches[k + 1];
+    ASSERT_EQ(engage.names, std::vector<std::string>{"clutch OWC catching up"});
+    const double t0 = overrun.t, w0 = W + overrun.y[rate];
+    const auto line = [&](double t) { return w0 - L / J * (t - t0); };
+    // The first instant after t0 at which the crank catches the flywheel up.
+    double a = t0, b = t0;
+    while (crankSpeed(b) - line(b) < 0) a = b, b += 1e-6;
+    for (int i = 0; i < 200 && b - a > 1e-15; ++i) {
+      const double m = 0.5 * (a + b);
+      (crankSpeed(m) - line(m) < 0 ? a : b) = m;
+    }
+    worstInstant = std::max(worstInstant, std::abs(engage.t - b));
+    for (std::size_t i = 0; i < times.size(); ++i)
+      if (times[i] > t0 && times[i] < engage.t)
+        worstSpeed = std::max(worstSpeed, std::abs(flywheel[i] - line(times[i])));
+    if (engage.t - t0 > 1e-3) ++freePhases;
+  }
+  EXPECT_GE(freePhases, 8);  // about once per crank turn
+  // Free-wheeling, the flywheel's acceleration is a constant, which the
+  // integrator follows to rounding (1e-9 rad/s of ~100 rad/s); the events
+  // are located to 1e-12 of the step's time scale, and the crank's speed is
+  // exact: 1e-9 s leaves a margin of 10^3 over what was measured (~1e-12 s).
+  EXPECT_LT(worstSpeed, 1e-9);
+  EXPECT_LT(worstInstant, 1e-9);
+  std::cout << freePhases << " free-wheeling phases; largest speed difference from the "
+            << "closed form " << worstSpeed << " rad/s, largest difference of the engaging "
+            << "instant " << worstInstant << " s\n";
+}
+
+// (a, with drag) The same clutch with a Coulomb drag M_c, the crank
+// decelerating ever faster (order 1, phase 25 deg: a_c(0) = -148 rad/s^2),
+// the flywheel a hair ahead of it at the start. Free-wheeling, the flywheel
+// slows at (L + M_c) / J = 200 rad/s^2, faster than the crank: it is caught
+// up, and the drag holds the races together (the torque that keeps the
+// flywheel with the crank, M = J a_c + L, lies within [-M_c, 0]). Held, the
+// flywheel turns with the crank, the clutch passing M, until M reaches -M_c,
+// where the races break loose: at the instant a_c(t) = -(L + M_c) / J,
+// a_c = -A W^2 sin(W t + phi).
+TEST(Coupling, TheDragHoldsTheRacesTogetherUntilTheyBreakLooseWhereTheClosedFormSays) {
+  const double W = 100, A = 2 * kPi / 180, phi = 25 * kPi / 180, J = 0.01, L = 1, Mc = 1;
+  const ir::Model ir = compiledModel(crankAndIdler(
+      "driven by E",
+      "  rotor Flywheel { inertia = 0.01 kg*m^2  load = 1 N*m }\n"
+      "  clutch OWC { from = Crank  to = Flywheel  stiffness = 2e5 N*m/rad^1.5  exponent = 1.5\n"
+      "               drag_torque = 1 N*m }\n"
+      "  excitation E { order 1 { amplitude = 2 deg  phase = 25 deg } }\n"
+      "  analysis Run { speed = 955 rpm }\n"));
+  SwitchLog model(ir);
+  model.setOperatingPoint(W);
+  const auto crankSpeed = [&](double t) { return W + A * W * std::cos(W * t + phi); };
+  const auto crankAcceleration = [&](double t) { return -A * W * W * std::sin(W * t + phi); };
+  InterpretedModel::State y = InterpretedModel::State::Zero(model.stateSize());
+  const int q = ir.coordinateCount, c = ir.rotors[0].coordinate;
+  y[c] = A * std::sin(phi) + 1e-4;  // the crank's deviation, and a little ahead
+  y[q + c] = crankSpeed(0) - W + 0.01;
+  const std::size_t flywheelColumn = testing::column(model, "Flywheel.speed");
+  const std::size_t torqueColumn = testing::column(model, "OWC.torque");
+  std::vector<double> times, flywheel, torque;
+  std::vector<double> out(model.outputColumns().size());
+  rt::DormandPrince54<SwitchLog> integrator(model, rt::Tolerances{1e-11, 1e-13});
+  model.resetModes(0, y);
+  const double end = 5e-3;
+  const rt::SimulationResult result =
+      rt::simulate(integrator, model, 0.0, y, end, rt::OutputGrid{0, 1e-6, 5001},
+                   [&](double t, const InterpretedModel::State& state) {
+                     model.outputs(t, state, out.data());
+                     times.push_back(t);
+                     flywheel.push_back(out[flywheelColumn]);
+                     torque.push_back(out[torqueColumn]);
+                   });
+  ASSERT_TRUE(result.ok) << result.message;
+  std::vector<SwitchLog::Switch> clutch;  // the clutch's (the spans' go slack and taut too)
+  for (const SwitchLog::Switch& s : model.switches)
+    if (s.names[0].starts_with("clutch")) clutch.push_back(s);
+  ASSERT_EQ(clutch.size(), 2u);
+  EXPECT_EQ(clutch[0].names, std::vector<std::string>{"clutch OWC catching up"});
+  EXPECT_EQ(clutch[1].names, std::vector<std::string>{"clutch OWC breaking loose"});
+  const double t0 = clutch[0].t, t1 = clutch[1].t;
+  // The instant the drag no longer suffices: a_c = -(L + M_c) / J.
+  const auto excess = [&](double t) { return crankAcceleration(t) + (L + Mc) / J; };
+  ASSERT_GE(excess(t0), 0.0);
+  double a = t0, b = end;
+  for (int i = 0; i < 200 && b - a > 1e-15; ++i) {
+    const double m = 0.5 * (a + b);
+    (excess(m) >= 0 ? a : b) = m;
+  }
+  double worstSpeed = 0, worstTorque = 0;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    if (times[i] <= t0 || times[i] >= t1) continue;
+    worstSpeed = std::max(worstSpeed, std::abs(flywheel[i] - crankSpeed(times[i])));
+    worstTorque =
+        std::max(worstTorque, std::abs(torque[i] - (J * crankAcceleration(times[i]) + L)));
+  }
+  EXPECT_GT(t1 - t0, 1e-3);
+  // Held, the flywheel's acceleration is the crank's: its speed follows to
+  // the integration's error (rtol 1e-11 of ~100 rad/s); the torque is the
+  // closed form's to rounding; the instant is located to 1e-12 of the
+  // step's time scale. The bounds leave a margin of 100 or more over what
+  // was measured.
+  EXPECT_LT(worstSpeed, 1e-8);
+  EXPECT_LT(worstTorque, 1e-9);
+  EXPECT_NEAR(t1, b, 1e-9);
+  std::cout << "held by the drag from " << t0 << " s to " << t1 << " s; largest speed difference "
+            << "from the crank " << worstSpeed << " rad/s, torque from J a_c + L " << worstTorque
+            << " N*m, breaking loose " << std::abs(t1 - b) << " s from the closed form\n";
+}
+
+// (b) Two inertias J_A, J_B on a spring-damper k, d, both overrunning a
+// clutch that free-wheels (no drag): their relative rotation oscillates
+// freely with omega_n = sqrt(k / J_r), J_r = J_A J_B / (J_A + J_B), and the
+// damping ratio zeta = d / (2 sqrt(k J_r)); the damped period is
+// 2 pi / (omega_n sqrt(1 - zeta^2)) and the decay e^(-zeta omega_n t).
+TEST(Coupling, TwoInertiasOnASpringDamperVibrateAtTheirNaturalFrequencyAndDampingRatio) {
+  const double JA = 2e-3, JB = 6e-3, k = 50, d = 0.02;
+  const ir::Model ir = compiledModel(crankAndIdler(
+      "driven",
+      "  rotor A { inertia = 2e-3 kg*m^2 }\n"
+      "  rotor B { inertia = 6e-3 kg*m^2 }\n"
+      "  clutch OWC { from = Crank  to = A  stiffness = 2000 N*m/rad^1.5  exponent = 1.5 }\n"
+      "  coupling Spring { from = A  to = B  rate = 50 N*m/rad  damping = 0.02 N*m*s/rad }\n"
+      "  analysis Run { speed = 955 rpm }\n"));
+  InterpretedModel model(ir);
+  model.setOperatingPoint(100);
+  const double Jr = JA * JB / (JA + JB);
+  const double omegaN = std::sqrt(k / Jr), zeta = d / (2 * std::sqrt(k * Jr));
+  const double omegaD = omegaN * std::sqrt(1 - zeta * zeta), period = 2 * kPi / omegaD;
+  InterpretedModel::State y = InterpretedModel::State::Zero(model.stateSize());
+  const int q = ir.coordinateCount;
+  // Both run ahead of the crank (by 47.5 rad/s on the mean), A faster than B.
+  y[q + ir.rotors[0].coordinate] = 55;
+  y[q + ir.rotors[1].coordinate] = 45;
+  const std::size_t windup = testing::column(model, "Spring.windup");
+  const std::size_t engaged = testing::column(model, "OWC.engaged");
+  const int perPeriod = 400, periods = 30;
+  std::vector<double> times, x;
+  std::vector<double> out(model.outputColumns().size());
+  rt::DormandPrince54<InterpretedModel> integrator(model, rt::Tolerances{1e-12, 1e-14});
+  model.resetModes(0, y);
+  double engagedAtAll = 0;
+  const double dt = period / perPeriod;
+  const rt::SimulationResult result = rt::simulate(
+      integrator, model, 0.0, y, periods * period, rt::OutputGrid{0, dt, perPeriod * periods},
+      [&](double t, const InterpretedModel::State& state) {
+        model.outputs(t, state, out.data());
+        times.push_back(t);
+        x.push_back(out[windup]);
+        engagedAtAll = std::max(engagedAtAll, out[engaged]);
+      });
+  ASSERT_TRUE(result.ok) << result.message;
+  EXPECT_EQ(engagedAtAll, 0.0);  // the clutch free-wheeled throughout
+  // The zeros of x = X e^(-zeta omega_n t) sin(omega_d t) are half a damped
+  // period apart; linear interpolation between samples 1/400 period apart
+  // errs at each the same (they fall at the same phase), so the error
+  // cancels in their differences.
+  std::vector<double> zeros;
+  for (std::size_t i = 1; i < x.size(); ++i)
+    if (x[i - 1] < 0 && x[i] >= 0)
+      zeros.push_back(times[i - 1] + dt * x[i - 1] / (x[i - 1] - x[i]));
+  ASSERT_GE(zeros.size(), 25u);
+  const double measuredPeriod =
+      (zeros.back() - zeros.front()) / static_cast<double>(zeros.size() - 1);
+  // The decay over 20 periods, from samples at the same phase (a quarter
+  // period in, near a peak).
+  const std::size_t i0 = perPeriod / 4, i1 = i0 + 20 * perPeriod;
+  const double decay = std::log(x[i0] / x[i1]) / (times[i1] - times[i0]);  // zeta omega_n
+  const double measuredOmegaD = 2 * kPi / measuredPeriod;
+  const double measuredOmegaN = std::sqrt(measuredOmegaD * measuredOmegaD + decay * decay);
+  const double measuredZeta = decay / measuredOmegaN;
+  // The relative rotation is the difference of two angles that grow by the
+  // overrun, ~50 rad over the run: rtol 1e-12 of them is 5e-11 rad against
+  // the 5e-4 rad of amplitude left after 20 periods, 1e-7 of it, which bounds
+  // the decay's error (measured: 4e-9); the zeros' spacing is not affected
+  // (measured: 3e-11 of the period, the bound 1e-8).
+  EXPECT_NEAR(measuredOmegaN / omegaN, 1.0, 1e-8);
+  EXPECT_NEAR(measuredZeta / zeta, 1.0, 1e-7);
+  std::cout << "natural frequency " << measuredOmegaN / (2 * kPi) << " Hz (closed form "
+            << omegaN / (2 * kPi) << ", relative difference " << measuredOmegaN / omegaN - 1
+            << "), damping ratio " << measuredZeta << " (closed form " << zeta
+            << ", relative difference " << measuredZeta / zeta - 1 << ")\n";
+}
+
+// (c) physics.md §9 with the new elements: with the crank at constant speed
+// and no loads, what the energy of the deviation motion loses is what the
+// spans, the clutch's drag (viscous always, Coulomb while free-wheeling)
+// and the spring's damper dissipate, across engaging and free-wheeling
+// events.
+TEST(Coupling, EnergyLostIsSpanClutchDragAndSpringDamperDissipation) {
+  const ir::Model ir = compiledModel(crankAndIdler(
+      "driven",
+      "  rotor Hub { inertia = 2e-4 kg*m^2 }\n"
+      "  rotor Armature { inertia = 2.7e-3 kg*m^2 }\n"
+      "  clutch OWC { from = Idler  to = Hub  stiffness = 2000 N*m/rad^1.5  exponent = 1.5\n"
+      "               drag = 0.002 N*m*s/rad  drag_torque = 0.05 N*m }\n"
+      "  coupling Spring { from = Hub  to = Armature  rate = 200 N*m/rad  damping = 0.01 "
+      "N*m*s/rad }\n"
+      "  analysis Run { speed = 955 rpm }\n"));
+  SwitchLog model(ir);
+  model.setOperatingPoint(100);
+  InterpretedModel::State y = InterpretedModel::State::Zero(model.stateSize());
+  const int q = ir.coordinateCount;
+  // The idler vibrates on its spans (at ~180 Hz), the hub lags it (the
+  // clutch engages and overruns as the idler swings), the armature runs ahead.
+  y[q + ir.pulleys[1].coordinate] = 40;
+  y[q + ir.rotors[0].coordinate] = -10;
+  y[q + ir.rotors[1].coordinate] = 5;
+  const testing::EnergyBalance b = testing::integrateEnergyBalance(model, y);
+  ASSERT_TRUE(b.result.ok) << b.result.message;
+  // The clutch free-wheeled and caught up again (the spans went slack and
+  // taut too).
+  int overruns = 0, catches = 0;
+  for (const SwitchLog::Switch& s : model.switches) {
+    overruns += s.names[0] == "clutch OWC free-wheeling" ? 1 : 0;
+    catches += s.names[0] == "clutch OWC catching up" ? 1 : 0;
+  }
+  EXPECT_GE(overruns, 2);
+  EXPECT_GE(catches, 2);
+  EXPECT_GT(b.dissipated, 0.5 * b.initial);
+  // The trapezoidal rule's error on the 0.25 us samples (physics_support.hpp)
+  // and rtol 1e-11: 1e-6 as for the tensioners. Where the clutch overruns,
+  // the dissipated power jumps by the Coulomb drag's M |dw|, which the rule
+  // takes across one sample: at most ~0.05 N*m * 10 rad/s * 0.125 us = 6e-8 J
+  // per overrun, 6e-7 of E(0) for the 8 here; measured: 1.1e-7.
+  EXPECT_LT(b.worst, 1e-6);
+  std::cout << "energy " << b.initial << " J, dissipated " << b.dissipated << " J over "
+            << b.result.events << " events (the clutch free-wheeling " << overruns
+            << " times, caught up " << catches << " times); largest relative imbalance " << b.worst
+            << "\n";
+}
+
+// (d) The paper's §5.5: on the reference drive at 800 rpm the overrunning
+// alternator pulley (reference.belt) against the rotor rigidly on its pulley
+// (reference-rigid.belt) lowers the force fluctuation of the alternator's
+// spans and the rotor's speed irregularity, and raises the rotor's mean
+// speed slightly (it runs on through the pulley's slow phases).
+struct Figures {
+  double tightFluctuation = 0, slackFluctuation = 0, irregularity = 0, meanSpeed = 0;
+};
+
+Figures referenceAt800(const std::string& example, const std::string& rotor) {
+  const ir::Model ir = compiledModel(testing::readExample(example));
+  InterpretedModel model(ir);
+  const rt::AnalysisSpec spec = runtimeAnalyses(ir)[0];  // Idle, 800 rpm
+  const rt::OperatingPointResult r = rt::runOperatingPoint(model, spec, spec.speeds[0], nullptr);
+  EXPECT_TRUE(r.ok) << r.message;
+  const auto stats = [&](const std::string& name) {
+    return r.statistics[testing::column(model, name)];
+  };
+  Figures f;
+  f.slackFluctuation =
+      stats("WaterPump->Alternator.force").max - stats("WaterPump->Alternator.force").min;
+  f.tightFluctuation = stats("Alternator->Idler.force").max - stats("Alternator->Idler.force").min;
+  const auto speed = stats(rotor + ".speed");
+  f.meanSpeed = speed.mean();
+  f.irregularity = (speed.max - speed.min) / speed.mean();
+  return f;
+}
+
+TEST(Coupling, TheOverrunningAlternatorPulleyCalmsTheReferenceDriveAt800Rpm) {
+  const Figures rigid = referenceAt800("reference-rigid.belt", "Alternator");
+  const Figures oap = referenceAt800("reference.belt", "AlternatorRotor");
+  EXPECT_LT(oap.tightFluctuation, rigid.tightFluctuation);
+  EXPECT_LT(oap.slackFluctuation, rigid.slackFluctuation);
+  EXPECT_LT(oap.irregularity, rigid.irregularity);
+  EXPECT_GT(oap.meanSpeed, rigid.meanSpeed);
+  EXPECT_LT(oap.meanSpeed, 1.05 * rigid.meanSpeed);  // slightly
+  std::cout << "at 800 rpm, rigid / OAP: force fluctuation Alternator->Idler "
+            << rigid.tightFluctuation << " / " << oap.tightFluctuation
+            << " N, WaterPump->Alternator " << rigid.slackFluctuation << " / "
+            << oap.slackFluctuation << " N; rotor speed irregularity " << 100 * rigid.irregularity
+            << " / " << 100 * oap.irregularity << " %, mean " << rigid.meanSpeed << " / "
+            << oap.meanSpeed << " rpm\n";
+}
+
+}  // namespace
+}  // namespace beltc
