@@ -285,6 +285,7 @@ class Checker {
   // An analysis speed beyond the range of an amplitude or phase table uses the
   // value at the table's end: say so.
   void checkSpeedsInTables() {
+    checkSpeedsInLoadTables();
     if (model_.crank < 0) return;
     const int e = model_.pulleys[static_cast<std::size_t>(model_.crank)].excitation;
     if (e < 0) return;
@@ -307,6 +308,29 @@ class Checker {
         }
       }
     }
+  }
+
+  // A load over engine speed at each analysis speed.
+  void checkSpeedsInLoadTables() {
+    const auto check = [&](const std::string& what, const ir::LoadTorque& l) {
+      if (l.kind != ir::LoadTorque::Kind::OverEngineSpeed &&
+          l.kind != ir::LoadTorque::Kind::PowerOverEngineSpeed)
+        return;
+      const double lo = l.table.keys.front(), hi = l.table.keys.back();
+      for (const ir::Analysis& a : model_.analyses) {
+        for (const double speed : a.speeds) {
+          if (speed >= lo * (1 - 1e-12) && speed <= hi * (1 + 1e-12)) continue;
+          diagnostics_.report(Code::SpeedOutsideTable, a.speedLocation,
+                              "analysis `" + a.name + "` runs at " + rpm(speed) +
+                                  " rpm, outside the load table of " + what + " (" + rpm(lo) +
+                                  " to " + rpm(hi) + " rpm); the value at the nearest end is used");
+          diagnostics_.note(l.location, "the table");
+          break;
+        }
+      }
+    };
+    for (const ir::Pulley& p : model_.pulleys) check("pulley `" + p.name + "`", p.load);
+    for (const ir::Rotor& r : model_.rotors) check("rotor `" + r.name + "`", r.load);
   }
 
   // At each analysis speed: the crank keeps turning forwards under its

@@ -36,6 +36,15 @@ void DrivePart::loadConstants(const std::string& name, const ir::LoadTorque& l, 
     s.power = b_.constant("kLoadPower_" + name, l.constant, "W", "the power its load takes");
     return;
   }
+  if (l.kind == ir::LoadTorque::Kind::OverEngineSpeed ||
+      l.kind == ir::LoadTorque::Kind::PowerOverEngineSpeed) {
+    const bool power = l.kind == ir::LoadTorque::Kind::PowerOverEngineSpeed;
+    s.overEngineSpeed = {
+        b_.constant("kLoadKeys_" + name, realList(l.table.keys), "rad/s", "over engine speed"),
+        b_.constant("kLoadValues_" + name, realList(l.table.values), power ? "W" : "N*m",
+                    power ? "the power its load takes" : "its load torque")};
+    return;
+  }
   const bool table = l.kind == ir::LoadTorque::Kind::OverTime ||
                      l.kind == ir::LoadTorque::Kind::OverAngle ||
                      l.kind == ir::LoadTorque::Kind::OverSpeed;
@@ -57,11 +66,23 @@ void DrivePart::loadConstants(const std::string& name, const ir::LoadTorque& l, 
                        "N*m", "its load torque");
 }
 
-void DrivePart::loadAtOperatingPoint(Block& op, const std::string& name, BodySlots& s) {
-  if (s.power < 0) return;
-  s.powerTorque = b_.slot("loadTorque_" + name, Type::Real, Storage::Parameter, "N*m",
-                          "the load of " + name + ": its power over its nominal speed");
-  b_.set(op, s.powerTorque, call(Kernel::Divide, {ref(s.power), ref(s.nominalSpeed)}));
+void DrivePart::loadAtOperatingPoint(Block& op, const std::string& name, const ir::LoadTorque& l,
+                                     BodySlots& s) {
+  if (s.power >= 0) {
+    s.powerTorque = b_.slot("loadTorque_" + name, Type::Real, Storage::Parameter, "N*m",
+                            "the load of " + name + ": its power over its nominal speed");
+    b_.set(op, s.powerTorque, call(Kernel::Divide, {ref(s.power), ref(s.nominalSpeed)}));
+  } else if (s.overEngineSpeed.first >= 0) {
+    const bool power = l.kind == ir::LoadTorque::Kind::PowerOverEngineSpeed;
+    const NodeId atSpeed =
+        call(Kernel::InterpolateClamped,
+             {ref(s.overEngineSpeed.first), ref(s.overEngineSpeed.second), ref(p_.crankSpeed)});
+    s.powerTorque = b_.slot("loadTorque_" + name, Type::Real, Storage::Parameter, "N*m",
+                            "the load of " + name + " at the engine speed" +
+                                (power ? ": its power there over its nominal speed" : ""));
+    b_.set(op, s.powerTorque,
+           power ? call(Kernel::Divide, {atSpeed, ref(s.nominalSpeed)}) : atSpeed);
+  }
 }
 
 NodeId DrivePart::loadNow(const ir::LoadTorque& l, const BodySlots& s) {

@@ -33,8 +33,11 @@ struct CouplingTorque {
 // nominal speed and its state, and the torques of the couplings on it.
 struct BodySlots {
   SlotId inertia = -1, load = -1, nominalSpeed = -1;
-  SlotId angle = -1, rate = -1;         // the state, if free
-  SlotId power = -1, powerTorque = -1;  // a load given as power, and its torque at the speed
+  SlotId angle = -1, rate = -1;  // the state, if free
+  // A load given as power, or (keys, values) of a table over engine speed,
+  // and its torque at the operating point.
+  SlotId power = -1, powerTorque = -1;
+  std::pair<SlotId, SlotId> overEngineSpeed{-1, -1};
   std::vector<CouplingTorque> couplings;
 };
 
@@ -108,7 +111,8 @@ class DrivePart {
   // zero, at the nominal speed); the others at the time and the absolute
   // angle, or at their mean in the static equilibrium.
   void loadConstants(const std::string& name, const ir::LoadTorque& load, BodySlots& s);
-  void loadAtOperatingPoint(Block& op, const std::string& name, BodySlots& s);
+  void loadAtOperatingPoint(Block& op, const std::string& name, const ir::LoadTorque& load,
+                            BodySlots& s);
   NodeId loadNow(const ir::LoadTorque& load, const BodySlots& s);
   // Whether the static equilibrium takes the load at its mean (over time or angle).
   static bool atMean(const ir::LoadTorque& load) {

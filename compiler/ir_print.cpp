@@ -63,6 +63,13 @@ std::string load(const LoadTorque& l) {
     case LoadTorque::Kind::Power:
       out << roundTrip(l.constant) << " W (over the nominal speed)";
       break;
+    case LoadTorque::Kind::OverEngineSpeed:
+      out << "over engine speed " << table(l.table, "rad/s", "N*m");
+      break;
+    case LoadTorque::Kind::PowerOverEngineSpeed:
+      out << "power over engine speed " << table(l.table, "rad/s", "W")
+          << " (over the nominal speed)";
+      break;
   }
   return out.str();
 }

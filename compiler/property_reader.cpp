@@ -293,10 +293,36 @@ std::optional<std::string> PropertyReader::string(std::string_view key) {
 }
 
 std::optional<ir::Table> PropertyReader::table(const ast::Property& p, TableOver& over) {
+  bool unused = false;
+  return table(p, over, schema_[p.key], unused);
+}
+
+std::optional<ir::Table> PropertyReader::table(const ast::Property& p, TableOver& over,
+                                               const PropertySchema& alternative,
+                                               bool& isAlternative) {
   const auto& t = std::get<ast::TableValue>(p.value->kind);
-  const Dimension valueDimension = schema_[p.key].dimension();
-  const Bound valueBound = schema_[p.key].bound();
-  static const std::vector<std::string> overNames = {"speed", "time", "angle"};
+  // The values' dimension: the alternative's where the first value's unit
+  // is of it.
+  isAlternative = false;
+  const bool twoKinds = !(alternative.dimension() == schema_[p.key].dimension());
+  if (!t.entries.empty() && !t.entries.front().value.unit.empty()) {
+    const ast::Quantity& first = t.entries.front().value;
+    const UnitResult unit = evaluateUnit(first.unit.factors);
+    isAlternative = twoKinds && unit.scale && unit.scale->dimension == alternative.dimension();
+    if (twoKinds && unit.scale && !isAlternative &&
+        !(unit.scale->dimension == schema_[p.key].dimension())) {
+      diagnostics_.report(Code::DimensionMismatch, first.unit.location,
+                          "`" + p.key + "` expects " + describe(schema_[p.key].dimension()) +
+                              " or " + describe(alternative.dimension()) + ", found " +
+                              describeFound(unit.scale->dimension) + " (`" + first.unit.text +
+                              "`)");
+      return std::nullopt;
+    }
+  }
+  const PropertySchema& values = isAlternative ? alternative : schema_[p.key];
+  const Dimension valueDimension = values.dimension();
+  const Bound valueBound = values.bound();
+  static const std::vector<std::string> overNames = {"speed", "time", "angle", "engine"};
   const std::vector<std::string>& allowedNames = schema_[p.key].keywords;
   std::vector<TableOver> allowed;
   for (const std::string& name : allowedNames)
@@ -313,7 +339,8 @@ std::optional<ir::Table> PropertyReader::table(const ast::Property& p, TableOver
     return std::nullopt;
   }
   over = allowed[static_cast<std::size_t>(it - allowedNames.begin())];
-  const Dimension keyDimension = over == TableOver::Speed  ? dim::angularSpeed()
+  const Dimension keyDimension = over == TableOver::Speed || over == TableOver::Engine
+                                     ? dim::angularSpeed()
                                  : over == TableOver::Time ? dim::time()
                                                            : dim::angle();
   if (t.entries.empty()) {

@@ -30,8 +30,9 @@ std::optional<double> toSI(const ast::Quantity& q, const Dimension& expected, st
 bool checkBound(double value, const Bound& bound, const ast::Quantity& q, std::string_view what,
                 Diagnostics& diagnostics);
 
-// Which quantity a table is over: `table(speed)`, `table(time)`, `table(angle)`.
-enum class TableOver { Speed, Time, Angle };
+// Which quantity a table is over: `table(speed)`, `table(time)`,
+// `table(angle)`, `table(engine)` (the operating point's engine speed).
+enum class TableOver { Speed, Time, Angle, Engine };
 
 class PropertyReader {
  public:
@@ -72,6 +73,11 @@ class PropertyReader {
   // A table over one of the schema's `keywords` (speed, time, angle); keys
   // converted to SI and checked for order.
   std::optional<ir::Table> table(const ast::Property& p, TableOver& over);
+  // The same whose values may instead be of `alternative`'s dimension, all
+  // alike (a load's table of powers over engine speed): `isAlternative`
+  // says which.
+  std::optional<ir::Table> table(const ast::Property& p, TableOver& over,
+                                 const PropertySchema& alternative, bool& isAlternative);
 
   const PropertySchema& schema(std::string_view key) const { return schema_[key]; }
   const ElementSchema& schema() const { return schema_; }

@@ -68,9 +68,10 @@ PropertySchema loadProperty(const std::string& body) {
           .fallback = "none",
           .meaning = "load torque, opposing the nominal rotation; a table over time, over the " +
                      body +
-                     "'s angle (one revolution) or over its own speed; or the power it takes "
-                     "(`1.3 kW`: P / ω at each operating point's nominal speed ω)",
-          .keywords = {"time", "angle", "speed"},
+                     "'s angle (one revolution), over its own speed, or over the engine speed "
+                     "(`table(engine)`, of torques or powers); or the power it takes (`1.3 kW`: "
+                     "P / ω at each operating point's nominal speed ω)",
+          .keywords = {"time", "angle", "speed", "engine"},
           .orAlso = "power (`kW`)"};
 }
 
@@ -79,10 +80,23 @@ ir::LoadTorque loadTorque(PropertyReader& r, const ast::Property& p) {
   load.location = p.value ? p.value->location : p.keyLocation;
   if (p.value && std::holds_alternative<ast::TableValue>(p.value->kind)) {
     TableOver over{};
-    if (auto t = r.table(p, over)) {
+    bool power = false;
+    if (auto t = r.table(p, over, powerLoad(), power)) {
+      if (power && over != TableOver::Engine) {
+        r.diagnostics().report(Code::DimensionMismatch, p.value->location,
+                               "a table of powers is over the engine speed, `table(engine)`; "
+                               "a `table(" +
+                                   std::string(over == TableOver::Time    ? "time"
+                                               : over == TableOver::Angle ? "angle"
+                                                                          : "speed") +
+                                   ")` of a load holds torques");
+        return load;
+      }
       load.kind = over == TableOver::Time    ? ir::LoadTorque::Kind::OverTime
                   : over == TableOver::Angle ? ir::LoadTorque::Kind::OverAngle
-                                             : ir::LoadTorque::Kind::OverSpeed;
+                  : over == TableOver::Speed ? ir::LoadTorque::Kind::OverSpeed
+                  : power                    ? ir::LoadTorque::Kind::PowerOverEngineSpeed
+                                             : ir::LoadTorque::Kind::OverEngineSpeed;
       load.table = std::move(*t);
     }
     return load;

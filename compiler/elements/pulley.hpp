@@ -12,14 +12,26 @@
 namespace beltc::ir {
 
 struct LoadTorque {
-  // In the order of rt::LoadKind, and Power: a power taken at the operating
-  // point, P / (the pulley's nominal speed) as a torque (no rt::LoadKind: the
-  // equations divide).
-  enum class Kind { None, Constant, OverTime, OverAngle, OverSpeed, Power };
+  // In the order of rt::LoadKind, then what is a constant torque at each
+  // operating point (no rt::LoadKind: the operating point's block computes
+  // it): Power, a power taken there, P / (the body's nominal speed);
+  // OverEngineSpeed, a torque over the engine speed; PowerOverEngineSpeed,
+  // a power over it.
+  enum class Kind {
+    None,
+    Constant,
+    OverTime,
+    OverAngle,
+    OverSpeed,
+    Power,
+    OverEngineSpeed,
+    PowerOverEngineSpeed
+  };
   Kind kind = Kind::None;
   double constant = 0;  // N*m, opposing the nominal rotation (Power: W)
   // keys: s (OverTime), rad in [0, 2*pi) (OverAngle), rad/s (OverSpeed: the
-  // pulley's own absolute speed)
+  // body's own absolute speed; OverEngineSpeed, PowerOverEngineSpeed: the
+  // crank's); values N*m, or W for the powers
   Table table;
   Location location;
 };

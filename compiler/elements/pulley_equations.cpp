@@ -72,7 +72,7 @@ void PulleyEquations::operatingPoint(Block& op) {
     s.nominalSpeed = b_.slot("nominalSpeed_" + p.name, Type::Real, Storage::Parameter, "rad/s",
                              "nominal speed of " + p.name);
     b_.set(op, s.nominalSpeed, call(Kernel::Divide, {ref(c_.beltSpeed), ref(s.radius)}));
-    loadAtOperatingPoint(op, p.name, s);
+    loadAtOperatingPoint(op, p.name, p.load, s);
   }
 }
 

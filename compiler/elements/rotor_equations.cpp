@@ -102,7 +102,7 @@ void RotorEquations::operatingPoint(Block& op) {
     const ir::Rotor& r = m_.rotors[i];
     BodySlots& s = c_.rotors[i];
     s.nominalSpeed = pulleys_[static_cast<std::size_t>(r.pulley)].nominalSpeed;
-    loadAtOperatingPoint(op, r.name, s);
+    loadAtOperatingPoint(op, r.name, r.load, s);
   }
 }
 

@@ -98,6 +98,19 @@ TEST(Physics, ALoadOverSpeedActsAtThePulleysSpeed) {
   EXPECT_GT(std::abs(meanLoad - atMeanSpeed), 0.1);
 }
 
+// The belt's torque r (F_tight - F_slack) on the driven pulley of
+// twoPulleys at the static equilibrium of an operating point (left in y).
+double drivenBeltTorque(InterpretedModel& model, double crankSpeed, double radius,
+                        InterpretedModel::State& y) {
+  model.setOperatingPoint(crankSpeed);
+  std::string message;
+  EXPECT_TRUE(rt::staticEquilibrium(model, y, message)) << message;
+  std::vector<double> out(model.outputColumns().size());
+  model.outputs(0, y, out.data());
+  return radius *
+         (out[column(model, "Driven->Crank.force")] - out[column(model, "Crank->Driven.force")]);
+}
+
 // A load given as power (`load = 1.3 kW`) is the torque P / w at each
 // operating point, w the pulley's nominal speed: the static equilibrium
 // balances r (F_tight - F_slack) against P / w, at two speeds, and is the
@@ -110,16 +123,10 @@ TEST(Physics, ALoadGivenAsPowerIsItsTorqueAtTheNominalSpeed) {
   for (const double rpm : {800.0, 3000.0}) {
     const double crankSpeed = rpm * std::numbers::pi / 30;
     const double nominal = crankSpeed * rCrank / rDriven;  // the driven pulley's, rad/s
-    model.setOperatingPoint(crankSpeed);
     InterpretedModel::State y(model.stateSize());
-    std::string message;
-    ASSERT_TRUE(rt::staticEquilibrium(model, y, message)) << message;
-    std::vector<double> out(model.outputColumns().size());
-    model.outputs(0, y, out.data());
-    const double tight = out[column(model, "Driven->Crank.force")];
-    const double slack = out[column(model, "Crank->Driven.force")];
     // Newton's residual is below 1e-10 N*m here.
-    EXPECT_NEAR(rDriven * (tight - slack), power / nominal, 1e-9) << rpm << " rpm";
+    EXPECT_NEAR(drivenBeltTorque(model, crankSpeed, rDriven, y), power / nominal, 1e-9)
+        << rpm << " rpm";
 
     // The same load as a torque, written with all its digits.
     std::ostringstream torque;
@@ -128,8 +135,39 @@ TEST(Physics, ALoadGivenAsPowerIsItsTorqueAtTheNominalSpeed) {
     InterpretedModel written(compiledModel(twoPulleys(60, 40, torque.str(), 15, "")));
     written.setOperatingPoint(crankSpeed);
     InterpretedModel::State z(written.stateSize());
+    std::string message;
     ASSERT_TRUE(rt::staticEquilibrium(written, z, message)) << message;
     for (int i = 0; i < model.stateSize(); ++i) EXPECT_NEAR(y[i], z[i], 1e-12) << i;
+  }
+}
+
+// A load as a table over the engine speed (`table(engine)`) is, at each
+// operating point, its value interpolated at the engine speed: a torque as
+// it is, a power over the pulley's nominal speed. The static equilibrium
+// balances r (F_tight - F_slack) against it at the table's ends and halfway.
+TEST(Physics, ALoadOverEngineSpeedIsItsValueAtTheOperatingPoint) {
+  const double rCrank = 0.06, rDriven = 0.04;
+  for (const bool power : {true, false}) {
+    const ir::Model ir =
+        compiledModel(twoPulleys(60, 40,
+                                 power ? "table(engine) { 800 rpm: 1.0 kW  3000 rpm: 2.0 kW }"
+                                       : "table(engine) { 800 rpm: 2 N*m  3000 rpm: 4 N*m }",
+                                 15, ""));
+    EXPECT_EQ(ir.pulleys[1].load.kind, power ? ir::LoadTorque::Kind::PowerOverEngineSpeed
+                                             : ir::LoadTorque::Kind::OverEngineSpeed);
+    InterpretedModel model(ir);
+    for (const auto& [rpm, value] :
+         {std::pair{800.0, power ? 1000.0 : 2.0}, std::pair{1900.0, power ? 1500.0 : 3.0},
+          std::pair{3000.0, power ? 2000.0 : 4.0}}) {
+      const double crankSpeed = rpm * std::numbers::pi / 30;
+      const double nominal = crankSpeed * rCrank / rDriven;
+      InterpretedModel::State y(model.stateSize());
+      // Newton's residual is below 1e-10 N*m here; the interpolation at the
+      // midpoint is exact to rounding.
+      EXPECT_NEAR(drivenBeltTorque(model, crankSpeed, rDriven, y), power ? value / nominal : value,
+                  1e-9)
+          << rpm << " rpm";
+    }
   }
 }
 
