@@ -70,7 +70,7 @@ constexpr std::array kCatalogue = {
     CodeInfo{"E802", Error, "a rotor no coupling reaches from the belt"},
     CodeInfo{"E803", Error, "a rotor reached by more than one chain"},
     CodeInfo{"E804", Error, "a clutch drives a prescribed body"},
-    CodeInfo{"E805", Error, "a body between two clutches with a drag torque"},
+    CodeInfo{"E805", Error, "a body between two couplings with a Coulomb term"},
 };
 }  // namespace
 

@@ -163,7 +163,8 @@ std::string print(const Model& m, bool positions) {
         << line(c.location) << ": " << body(c.driving) << " drives " << body(c.driven);
     if (c.kind == Coupling::Kind::Spring)
       out << ", preload " << roundTrip(c.preload) << " N*m, rate " << roundTrip(c.rate)
-          << " N*m/rad, damping " << roundTrip(c.damping) << " N*m*s/rad\n";
+          << " N*m/rad, damping " << roundTrip(c.damping) << " N*m*s/rad, friction "
+          << roundTrip(c.friction) << " N*m\n";
     else
       out << ", engaged c " << roundTrip(c.stiffness) << " N*m/rad^e, e " << roundTrip(c.exponent)
           << ", drag " << roundTrip(c.dragViscous) << " N*m*s/rad + " << roundTrip(c.dragCoulomb)

@@ -28,6 +28,9 @@ const std::vector<std::string>& enumerators(Type type) {
   static const std::vector<std::string> valve = {"rt::ValveMode::Open", "rt::ValveMode::Closed"};
   static const std::vector<std::string> clutch = {"rt::ClutchMode::Free", "rt::ClutchMode::Engaged",
                                                   "rt::ClutchMode::Held"};
+  static const std::vector<std::string> coupling = {"rt::CouplingMode::Stuck",
+                                                    "rt::CouplingMode::SlidingForward",
+                                                    "rt::CouplingMode::SlidingBack"};
   static const std::vector<std::string> load = {"rt::LoadKind::None", "rt::LoadKind::Constant",
                                                 "rt::LoadKind::OverTime", "rt::LoadKind::OverAngle",
                                                 "rt::LoadKind::OverSpeed"};
@@ -42,6 +45,8 @@ const std::vector<std::string>& enumerators(Type type) {
       return valve;
     case Type::ClutchMode:
       return clutch;
+    case Type::CouplingMode:
+      return coupling;
     case Type::LoadKind:
       return load;
     default:

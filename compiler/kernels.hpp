@@ -59,6 +59,7 @@ namespace beltc::eq {
   X(StopMode, rt::StopMode, "rt::StopMode")                                       \
   X(ValveMode, rt::ValveMode, "rt::ValveMode")                                    \
   X(ClutchMode, rt::ClutchMode, "rt::ClutchMode")                                 \
+  X(CouplingMode, rt::CouplingMode, "rt::CouplingMode")                           \
   X(SpringCoupling, rt::SpringCoupling, "rt::SpringCoupling")                     \
   X(ClutchParameters, rt::ClutchParameters, "rt::ClutchParameters")               \
   X(SourcePosition, rt::SourcePosition, "rt::SourcePosition")                     \
@@ -160,8 +161,9 @@ constexpr rt::Friction friction(double loading, double unloading) { return {load
 constexpr rt::StopParameters stops(double min, double max, double stiffness, double damping) {
   return {min, max, stiffness, damping};
 }
-constexpr rt::SpringCoupling springCoupling(double preload, double rate, double damping) {
-  return {preload, rate, damping};
+constexpr rt::SpringCoupling springCoupling(double preload, double rate, double damping,
+                                            double friction) {
+  return {preload, rate, damping, friction};
 }
 constexpr rt::ClutchParameters clutch(double stiffness, double exponent, double dragViscous,
                                       double dragCoulomb) {
@@ -335,6 +337,14 @@ enum class Form : std::uint8_t {
   X(SpringCouplingTorque, rt::springCouplingTorque, Call, "rt::springCouplingTorque")  \
   X(SpringCouplingEnergy, rt::springCouplingEnergy, Call, "rt::springCouplingEnergy")  \
   X(SpringCouplingDissipation, rt::springCouplingDissipation, Call, "rt::springCouplingDissipation") \
+  X(FrictionCouplingTorque, rt::frictionCouplingTorque, Call, "rt::frictionCouplingTorque") \
+  X(CouplingStuck, rt::couplingStuck, Call, "rt::couplingStuck")                       \
+  X(CouplingGuard, rt::couplingGuard, Call, "rt::couplingGuard")                       \
+  X(CouplingGuardName, rt::couplingGuardName, Call, "rt::couplingGuardName")           \
+  X(CouplingModeAfterSwitch, rt::couplingModeAfterSwitch, Call, "rt::couplingModeAfterSwitch") \
+  X(CouplingModeOf, rt::couplingModeOf, Call, "rt::couplingModeOf")                    \
+  X(StuckFraction, rt::stuckIndicator, Call, "rt::stuckIndicator")                     \
+  X(CouplingFrictionDissipation, rt::couplingFrictionDissipation, Call, "rt::couplingFrictionDissipation") \
   X(ClutchWindUp, rt::clutchWindUp, Call, "rt::clutchWindUp")                          \
   X(ClutchTorque, rt::clutchTorque, Call, "rt::clutchTorque")                          \
   X(ClutchHeld, rt::clutchHeld, Call, "rt::clutchHeld")                                \

@@ -113,6 +113,15 @@ const ElementSchema& springSchema() {
            .range = "a preload torque",
            .fallback = "`0`",
            .meaning = "torque M0 at the assembled position (zero relative rotation)"},
+          {.key = "friction",
+           .unit = "N*m",
+           .sign = Bound::Sign::NonNegative,
+           .most = 1e4,
+           .range = "a friction torque",
+           .fallback = "`0`",
+           .meaning = "Coulomb friction M_f beside the spring, with stick-slip: stuck, it "
+                      "passes what keeps the bodies together up to M_f; sliding, M_f against "
+                      "the sliding"},
       });
   return s;
 }
@@ -168,6 +177,7 @@ void checkSpring(const ast::Declaration& d, CheckContext& c) {
   k.rate = r.required("rate").value_or(1);
   k.damping = r.quantity("damping").value_or(0);
   k.preload = r.quantity("preload").value_or(0);
+  k.friction = r.quantity("friction").value_or(0);
   c.noBlocks(d);
   r.finish();
   c.model.couplings.push_back(std::move(k));

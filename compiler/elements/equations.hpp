@@ -133,9 +133,13 @@ class RotorEquations : public DrivePart {
   NodeId rateOf(const ir::Body& b);
   const std::string& nameOf(const ir::Body& b) const;
   static bool isClutch(const ir::Coupling& k) { return k.kind == ir::Coupling::Kind::OneWayClutch; }
-  // Whether a clutch's Coulomb drag can hold its races together (its Held
-  // mode and second guard).
-  static bool holds(const ir::Coupling& k) { return isClutch(k) && k.dragCoulomb > 0; }
+  // Whether a coupling's Coulomb term can hold its bodies together: a
+  // clutch's drag (its Held mode and second guard), a spring's friction (its
+  // stick-slip modes and guards).
+  static bool holds(const ir::Coupling& k) {
+    return isClutch(k) ? k.dragCoulomb > 0 : k.friction > 0;
+  }
+  void frictionGuards(std::size_t k);
   bool prescribed(const ir::Body& b) const;
   NodeId otherTorque(const ir::Body& b, std::size_t except);
   NodeId heldTorque(std::size_t k);

@@ -93,28 +93,35 @@ void resolved(CheckContext& c) {
       }
     }
   }
-  // A clutch held by its drag passes the torque that keeps its bodies
-  // together, given the other torques on them: two such clutches on one
-  // body would each need the other's.
-  std::vector<std::pair<ir::Body, int>> held;  // a body and the held clutch on it
+  // A clutch held by its drag, or a coupling stuck by its friction, passes
+  // the torque that keeps its bodies together, given the other torques on
+  // them: two such on one free body would each need the other's.
+  const auto holds = [](const ir::Coupling& k) {
+    return k.kind == ir::Coupling::Kind::OneWayClutch ? k.dragCoulomb > 0 : k.friction > 0;
+  };
+  const auto named = [](const ir::Coupling& k) {
+    return std::string(k.kind == ir::Coupling::Kind::OneWayClutch ? "clutch `" : "coupling `") +
+           k.name + "`";
+  };
+  std::vector<std::pair<ir::Body, int>> held;  // a body and the holding coupling on it
   for (std::size_t k = 0; k < m.couplings.size(); ++k) {
     const ir::Coupling& coupling = m.couplings[k];
-    if (coupling.kind != ir::Coupling::Kind::OneWayClutch || !(coupling.dragCoulomb > 0) ||
-        coupling.driving.index < 0 || coupling.driven.index < 0)
-      continue;
+    if (!holds(coupling) || coupling.driving.index < 0 || coupling.driven.index < 0) continue;
     for (const ir::Body& b : {coupling.driving, coupling.driven}) {
+      // A prescribed body (the crank) moves as it must whatever acts on it.
+      if (b.kind == ir::Body::Kind::Pulley &&
+          m.pulleys[static_cast<std::size_t>(b.index)].prescribed)
+        continue;
       for (const auto& [other, first] : held) {
         if (other != b) continue;
+        const ir::Coupling& before = m.couplings[static_cast<std::size_t>(first)];
         c.diagnostics.report(
             Code::TwoDraggingClutches, coupling.location,
-            "clutch `" + coupling.name + "` and clutch `" +
-                m.couplings[static_cast<std::size_t>(first)].name + "` both act on `" +
-                nameOf(m, b) +
-                "` with a drag torque; the drag that holds a clutch's races together is "
-                "found from the other torques on its bodies, so only one such clutch may act "
-                "on a body (give the other `drag_torque = 0`)");
-        c.diagnostics.note(m.couplings[static_cast<std::size_t>(first)].location,
-                           "the other clutch");
+            named(coupling) + " and " + named(before) + " both act on `" + nameOf(m, b) +
+                "` with a Coulomb term (a clutch's `drag_torque`, a coupling's `friction`); the "
+                "torque that holds a coupling's bodies together is found from the other "
+                "torques on them, so only one such coupling may act on a body");
+        c.diagnostics.note(before.location, "the other one");
       }
       held.push_back({b, static_cast<int>(k)});
     }

@@ -36,8 +36,9 @@ struct Coupling {
   Location location;
   Kind kind = Kind::Spring;
   Body driving, driven;
-  // Spring: M = preload + rate dtheta + damping domega (physics.md §5).
-  double preload = 0, rate = 0, damping = 0;
+  // Spring: M = preload + rate dtheta + damping domega (physics.md §5),
+  // and a Coulomb friction beside it (0: none).
+  double preload = 0, rate = 0, damping = 0, friction = 0;
   // One-way clutch: M = stiffness psi^exponent engaged; drag always.
   double stiffness = 0, exponent = 1, dragViscous = 0, dragCoulomb = 0;
 };

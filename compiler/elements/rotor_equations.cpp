@@ -67,10 +67,14 @@ void RotorEquations::constants() {
                        {num(c.stiffness), num(c.exponent), num(c.dragViscous), num(c.dragCoulomb)}),
                   "", what + "; c [N*m/rad^e], e, drag [N*m*s/rad], free-wheeling drag [N*m]",
                   c.location)
-            : b_.constant(
-                  "kCoupling_" + c.name,
-                  call(Kernel::MakeSpringCoupling, {num(c.preload), num(c.rate), num(c.damping)}),
-                  "", what + "; preload [N*m], rate [N*m/rad], damping [N*m*s/rad]", c.location);
+            : b_.constant("kCoupling_" + c.name,
+                          call(Kernel::MakeSpringCoupling,
+                               {num(c.preload), num(c.rate), num(c.damping), num(c.friction)}),
+                          "",
+                          what +
+                              "; preload [N*m], rate [N*m/rad], damping [N*m*s/rad], friction "
+                              "[N*m]",
+                          c.location);
   }
 }
 
@@ -88,9 +92,14 @@ void RotorEquations::states() {
 void RotorEquations::modes() {
   for (std::size_t k = 0; k < m_.couplings.size(); ++k) {
     const ir::Coupling& c = m_.couplings[k];
-    if (!isClutch(c)) continue;
+    if (!isClutch(c)) {
+      if (holds(c))
+        couplings_[k].mode = b_.slot("couplingMode_" + c.name, Type::CouplingMode, Storage::Mode,
+                                     "", "stuck or sliding, forward or back");
+      continue;
+    }
     couplings_[k].mode = b_.slot("clutchMode_" + c.name, Type::ClutchMode, Storage::Mode, "",
-                                 "engaged or free-wheeling");
+                                 "engaged, free-wheeling or held by its drag");
     couplings_[k].offset =
         b_.slot("clutchOffset_" + c.name, Type::Real, Storage::Mode, "rad",
                 "the relative rotation at which it engaged: the wind-up is counted from it");
@@ -155,11 +164,21 @@ void RotorEquations::kinematics() {
       CouplingSlots& s = couplings_[k];
       if (holds(c) != holding) continue;
       if (!isClutch(c)) {
-        s.torque =
-            b_.kinematic("torque_" + c.name,
-                         call(Kernel::SpringCouplingTorque,
-                              {ref(s.parameters), ref(s.relativeAngle), ref(s.relativeRate)}),
-                         "N*m", "on " + nameOf(c.driven) + ": M = M0 + k dtheta + d domega");
+        const NodeId spring = call(Kernel::SpringCouplingTorque,
+                                   {ref(s.parameters), ref(s.relativeAngle), ref(s.relativeRate)});
+        // With friction: stuck, what keeps the bodies together; sliding,
+        // +- M_f beside the spring; none in the static equilibrium.
+        s.torque = b_.kinematic(
+            "torque_" + c.name,
+            holding ? b_.select(isStatic(), spring,
+                                b_.select(call(Kernel::CouplingStuck, {ref(s.mode)}), heldTorque(k),
+                                          call(Kernel::FrictionCouplingTorque,
+                                               {ref(s.parameters), ref(s.mode),
+                                                ref(s.relativeAngle), ref(s.relativeRate)})))
+                    : spring,
+            "N*m",
+            "on " + nameOf(c.driven) + ": M = M0 + k dtheta + d domega" +
+                (holding ? " +- M_f sliding; stuck, what keeps the bodies together" : ""));
       } else {
         const NodeId free = call(Kernel::ClutchTorque, {ref(s.parameters), ref(s.mode),
                                                         ref(s.windUp), ref(s.relativeRate)});
@@ -191,10 +210,38 @@ void RotorEquations::rhs(Block& r) {
   }
 }
 
+// A coupling with friction: sliding, the relative rate reaching zero;
+// stuck, the friction's share of what keeps the bodies together reaching
+// +-M_f. The new mode follows from that share at the switch (stuck: the
+// driven body takes the driving one's speed).
+void RotorEquations::frictionGuards(std::size_t k) {
+  const ir::Coupling& c = m_.couplings[k];
+  const CouplingSlots& s = couplings_[k];
+  for (int side = 0; side < 2; ++side) {
+    Guard& g = guard(
+        "kGuard_" + c.name + "_Friction" + std::to_string(side),
+        call(Kernel::CouplingGuard, {ref(s.parameters), ref(s.mode), integer(side),
+                                     ref(s.relativeAngle), ref(s.relativeRate), ref(s.torque)}),
+        call(Kernel::CouplingGuardName, {b_.text(c.name), ref(s.mode), integer(side)}), c.location);
+    b_.compute(g.onSwitch);
+    const SlotId held = b_.defined("held_" + c.name, heldTorque(k), Storage::Local, g.onSwitch,
+                                   "N*m", "the torque that would keep its bodies together");
+    b_.set(g.onSwitch, s.mode,
+           call(Kernel::CouplingModeAfterSwitch,
+                {ref(s.parameters), ref(s.mode), integer(side), ref(s.relativeAngle), ref(held)}));
+    // Every switch is where the speeds are equal (come to rest, or stuck):
+    // exactly so, that the next mode starts from domega = 0.
+    b_.set(g.onSwitch, body(c.driven).rate, rateOf(c.driving));
+  }
+}
+
 void RotorEquations::guards() {
   for (std::size_t k = 0; k < m_.couplings.size(); ++k) {
     const ir::Coupling& c = m_.couplings[k];
-    if (!isClutch(c)) continue;
+    if (!isClutch(c)) {
+      if (holds(c)) frictionGuards(k);
+      continue;
+    }
     const CouplingSlots& s = couplings_[k];
     for (int side = 0; side < (holds(c) ? 2 : 1); ++side) {
       Guard& g = guard(
@@ -204,22 +251,22 @@ void RotorEquations::guards() {
                      {ref(s.mode), ref(s.windUp), ref(s.relativeRate), ref(s.torque)})
               : call(Kernel::ClutchOverrunGuard, {ref(s.parameters), ref(s.mode), ref(s.torque)}),
           call(Kernel::ClutchGuardName, {b_.text(c.name), ref(s.mode), integer(side)}), c.location);
-      // The new mode from what would hold the bodies together now; engaging,
-      // the wind-up is counted from the relative rotation now; held, the
-      // driven body takes the driving one's speed.
+      // Where the speeds met, the driven body takes the driving one's speed
+      // exactly; the new mode follows from what would hold the bodies
+      // together now; engaging, the wind-up is counted from the relative
+      // rotation now.
       b_.compute(g.onSwitch);
       const SlotId held = b_.defined("held_" + c.name, heldTorque(k), Storage::Local, g.onSwitch,
                                      "N*m", "the torque that would hold its bodies together");
+      b_.set(g.onSwitch, body(c.driven).rate,
+             call(Kernel::ClutchDrivenRateAfterSwitch,
+                  {ref(s.mode), rateOf(c.driving), ref(body(c.driven).rate)}));
       b_.set(g.onSwitch, s.mode,
              call(Kernel::ClutchModeAfterSwitch,
                   {ref(s.parameters), ref(s.mode), integer(side), ref(held)}));
       b_.set(g.onSwitch, s.offset,
              call(Kernel::ClutchOffsetAfterSwitch,
                   {ref(s.mode), ref(s.relativeAngle), ref(s.offset)}));
-      if (holds(c))
-        b_.set(g.onSwitch, body(c.driven).rate,
-               call(Kernel::ClutchDrivenRateAfterSwitch,
-                    {ref(s.mode), rateOf(c.driving), ref(body(c.driven).rate)}));
     }
   }
 }
@@ -229,8 +276,16 @@ void RotorEquations::guards() {
 void RotorEquations::reset(Block& r) {
   for (std::size_t k = 0; k < m_.couplings.size(); ++k) {
     const ir::Coupling& c = m_.couplings[k];
-    if (!isClutch(c)) continue;
     const CouplingSlots& s = couplings_[k];
+    if (!isClutch(c)) {
+      // With friction: sliding the way the bodies move, or as come to rest.
+      if (holds(c))
+        b_.set(r, s.mode,
+               b_.select(isStatic(), b_.number(0, Type::CouplingMode),
+                         call(Kernel::CouplingModeOf, {ref(s.parameters), ref(s.relativeAngle),
+                                                       ref(s.relativeRate), heldTorque(k)})));
+      continue;
+    }
     b_.set(r, s.offset, num(0.0));
     b_.set(r, s.mode,
            b_.select(isStatic(), b_.number(1, Type::ClutchMode),
@@ -257,6 +312,9 @@ void RotorEquations::outputs() {
     if (isClutch(c))
       output(c.name + ".engaged", "1", 1.0, rt::Statistic::Fraction,
              call(Kernel::EngagedFraction, {ref(s.mode)}));
+    else if (holds(c))
+      output(c.name + ".stuck", "1", 1.0, rt::Statistic::Fraction,
+             call(Kernel::StuckFraction, {ref(s.mode)}));
   }
 }
 
@@ -275,12 +333,17 @@ void RotorEquations::energy(Block& e, SlotId sum) {
 
 void RotorEquations::dissipation(Block& d, SlotId sum) {
   for (std::size_t k = 0; k < m_.couplings.size(); ++k) {
+    const ir::Coupling& c = m_.couplings[k];
     const CouplingSlots& s = couplings_[k];
     b_.accumulate(
         d, sum,
-        isClutch(m_.couplings[k])
+        isClutch(c)
             ? call(Kernel::ClutchDissipation, {ref(s.parameters), ref(s.mode), ref(s.relativeRate)})
             : call(Kernel::SpringCouplingDissipation, {ref(s.parameters), ref(s.relativeRate)}));
+    if (!isClutch(c) && holds(c))
+      b_.accumulate(d, sum,
+                    call(Kernel::CouplingFrictionDissipation,
+                         {ref(s.parameters), ref(s.mode), ref(s.relativeRate)}));
   }
 }
 

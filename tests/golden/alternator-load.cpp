@@ -361,11 +361,11 @@ class Drive {
               0.0 -
                   kLoad_AlternatorRotor.atSpeed(
                       nominalSpeed_Alternator + y[kRate_AlternatorRotor]));
+          y[kRate_AlternatorRotor] = rt::clutchDrivenRateAfterSwitch(
+              clutchMode_OAP, y[kRate_Alternator], y[kRate_AlternatorRotor]);
           clutchMode_OAP = rt::clutchModeAfterSwitch(kClutch_OAP, clutchMode_OAP, 0, held_OAP);
           clutchOffset_OAP =
               rt::clutchOffsetAfterSwitch(clutchMode_OAP, k.relativeAngle_OAP, clutchOffset_OAP);
-          y[kRate_AlternatorRotor] = rt::clutchDrivenRateAfterSwitch(
-              clutchMode_OAP, y[kRate_Alternator], y[kRate_AlternatorRotor]);
           break;
         }
         case kGuard_OAP_Clutch1: {
@@ -385,11 +385,11 @@ class Drive {
               0.0 -
                   kLoad_AlternatorRotor.atSpeed(
                       nominalSpeed_Alternator + y[kRate_AlternatorRotor]));
+          y[kRate_AlternatorRotor] = rt::clutchDrivenRateAfterSwitch(
+              clutchMode_OAP, y[kRate_Alternator], y[kRate_AlternatorRotor]);
           clutchMode_OAP = rt::clutchModeAfterSwitch(kClutch_OAP, clutchMode_OAP, 1, held_OAP);
           clutchOffset_OAP =
               rt::clutchOffsetAfterSwitch(clutchMode_OAP, k.relativeAngle_OAP, clutchOffset_OAP);
-          y[kRate_AlternatorRotor] = rt::clutchDrivenRateAfterSwitch(
-              clutchMode_OAP, y[kRate_Alternator], y[kRate_AlternatorRotor]);
           break;
         }
       }

@@ -19,7 +19,7 @@ namespace {
 namespace rt = beltc::rt;
 
 constexpr rt::ProgramInfo kProgram = {
-    "ReferenceDecoupler", "reference-decoupler", "03a6c7a1e802ac47", "0.1.0"};
+    "ReferenceDecoupler", "reference-decoupler", "1d91e2e4d7c22e76", "0.1.0"};
 
 // where the drive file declares each element: its line counted from the previous entry's, its
 // column (run-time messages name them)
@@ -185,8 +185,8 @@ constexpr rt::LoadTorque kLoad_AlternatorRotor =
 constexpr rt::ClutchParameters kClutch_Freewheel = rt::ClutchParameters{2000.0, 1.5, 0.002, 0.05};
 
 // coupling DecouplerSpring: DecouplerHub drives AlternatorRotor; preload [N*m], rate [N*m/rad],
-// damping [N*m*s/rad]
-constexpr rt::SpringCoupling kCoupling_DecouplerSpring = rt::SpringCoupling{0.0, 8.6, 0.005};
+// damping [N*m*s/rad], friction [N*m]
+constexpr rt::SpringCoupling kCoupling_DecouplerSpring = rt::SpringCoupling{0.0, 8.6, 0.005, 0.0};
 constexpr std::array<double, 7> kOrder2AmplitudeSpeeds = {  // rad/s
     65.97344572538566, 73.30382858376184, 83.7758040957278, 104.71975511965977,
     125.66370614359172, 146.60765716752368, 178.0235837034216};
@@ -598,12 +598,12 @@ class Drive {
                       ? kLoad_DecouplerHub.mean()
                       : kLoad_DecouplerHub.at(
                           t, nominalSpeed_Alternator * t + y[kAngle_DecouplerHub])));
+          y[kRate_DecouplerHub] = rt::clutchDrivenRateAfterSwitch(
+              clutchMode_Freewheel, y[kRate_Alternator], y[kRate_DecouplerHub]);
           clutchMode_Freewheel =
               rt::clutchModeAfterSwitch(kClutch_Freewheel, clutchMode_Freewheel, 0, held_Freewheel);
           clutchOffset_Freewheel = rt::clutchOffsetAfterSwitch(
               clutchMode_Freewheel, k.relativeAngle_Freewheel, clutchOffset_Freewheel);
-          y[kRate_DecouplerHub] = rt::clutchDrivenRateAfterSwitch(
-              clutchMode_Freewheel, y[kRate_Alternator], y[kRate_DecouplerHub]);
           break;
         }
         case kGuard_Freewheel_Clutch1: {
@@ -625,12 +625,12 @@ class Drive {
                       ? kLoad_DecouplerHub.mean()
                       : kLoad_DecouplerHub.at(
                           t, nominalSpeed_Alternator * t + y[kAngle_DecouplerHub])));
+          y[kRate_DecouplerHub] = rt::clutchDrivenRateAfterSwitch(
+              clutchMode_Freewheel, y[kRate_Alternator], y[kRate_DecouplerHub]);
           clutchMode_Freewheel =
               rt::clutchModeAfterSwitch(kClutch_Freewheel, clutchMode_Freewheel, 1, held_Freewheel);
           clutchOffset_Freewheel = rt::clutchOffsetAfterSwitch(
               clutchMode_Freewheel, k.relativeAngle_Freewheel, clutchOffset_Freewheel);
-          y[kRate_DecouplerHub] = rt::clutchDrivenRateAfterSwitch(
-              clutchMode_Freewheel, y[kRate_Alternator], y[kRate_DecouplerHub]);
           break;
         }
       }

@@ -32,7 +32,7 @@ slots (storage, type, unit, what)
   mode mode_AC__Crank: SpanMode: taut or slack
   mode armMode_Tensioner: ArmMode: stuck or sliding
   mode stopMode_Tensioner: StopMode: free or at a stop
-  mode clutchMode_Freewheel: ClutchMode: engaged or free-wheeling
+  mode clutchMode_Freewheel: ClutchMode: engaged, free-wheeling or held by its drag
   mode clutchOffset_Freewheel: double, rad: the relative rotation at which it engaged: the wind-up is counted from it
   parameter beltSpeed_: double, m/s: belt speed
   parameter nominalSpeed_Crank: double, rad/s: nominal speed of Crank
@@ -111,7 +111,7 @@ constants
   kInertia_AlternatorRotor: double [kg*m^2] = 0.0027
   kLoad_AlternatorRotor: LoadTorque [N*m] = MakeLoadTorque(Constant, 3, [], [])
   kClutch_Freewheel: ClutchParameters = MakeClutch(2000, 1.5, 0.002, 0.05)
-  kCoupling_DecouplerSpring: SpringCoupling = MakeSpringCoupling(0, 8.6, 0.005)
+  kCoupling_DecouplerSpring: SpringCoupling = MakeSpringCoupling(0, 8.6, 0.005, 0)
   kOrder2AmplitudeSpeeds: list of double [rad/s] = [65.97344572538566, 73.30382858376184, 83.7758040957278, 104.71975511965977, 125.66370614359172, 146.60765716752368, 178.0235837034216]
   kOrder2AmplitudeValues: list of double [rad] = [0.024434609527920613, 0.020245819323134222, 0.016057029118347832, 0.010821041362364843, 0.00767944870877505, 0.005759586531581287, 0.004014257279586958]
   kOrder2Phase: double [rad] = 0
@@ -249,16 +249,16 @@ guards
     label ClutchGuardName("Freewheel", clutchMode_Freewheel, 0)
     on switch: compute the kinematics
     on switch: held_Freewheel: double [N*m] = ClutchHeldTorque(kInertia_Alternator, BeltTorque(kRadius_Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), -1, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), 1) - (static_ ? kLoad_Alternator.mean() : kLoad_Alternator.at(t, nominalSpeed_Alternator * t + kAngle_Alternator)), kInertia_DecouplerHub, 0 - torque_DecouplerSpring - (static_ ? kLoad_DecouplerHub.mean() : kLoad_DecouplerHub.at(t, nominalSpeed_Alternator * t + kAngle_DecouplerHub)))
+    on switch: kRate_DecouplerHub = ClutchDrivenRateAfterSwitch(clutchMode_Freewheel, kRate_Alternator, kRate_DecouplerHub)
     on switch: clutchMode_Freewheel = ClutchModeAfterSwitch(kClutch_Freewheel, clutchMode_Freewheel, 0, held_Freewheel)
     on switch: clutchOffset_Freewheel = ClutchOffsetAfterSwitch(clutchMode_Freewheel, relativeAngle_Freewheel, clutchOffset_Freewheel)
-    on switch: kRate_DecouplerHub = ClutchDrivenRateAfterSwitch(clutchMode_Freewheel, kRate_Alternator, kRate_DecouplerHub)
   kGuard_Freewheel_Clutch1 = ClutchOverrunGuard(kClutch_Freewheel, clutchMode_Freewheel, torque_Freewheel)
     label ClutchGuardName("Freewheel", clutchMode_Freewheel, 1)
     on switch: compute the kinematics
     on switch: held_Freewheel: double [N*m] = ClutchHeldTorque(kInertia_Alternator, BeltTorque(kRadius_Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), -1, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), 1) - (static_ ? kLoad_Alternator.mean() : kLoad_Alternator.at(t, nominalSpeed_Alternator * t + kAngle_Alternator)), kInertia_DecouplerHub, 0 - torque_DecouplerSpring - (static_ ? kLoad_DecouplerHub.mean() : kLoad_DecouplerHub.at(t, nominalSpeed_Alternator * t + kAngle_DecouplerHub)))
+    on switch: kRate_DecouplerHub = ClutchDrivenRateAfterSwitch(clutchMode_Freewheel, kRate_Alternator, kRate_DecouplerHub)
     on switch: clutchMode_Freewheel = ClutchModeAfterSwitch(kClutch_Freewheel, clutchMode_Freewheel, 1, held_Freewheel)
     on switch: clutchOffset_Freewheel = ClutchOffsetAfterSwitch(clutchMode_Freewheel, relativeAngle_Freewheel, clutchOffset_Freewheel)
-    on switch: kRate_DecouplerHub = ClutchDrivenRateAfterSwitch(clutchMode_Freewheel, kRate_Alternator, kRate_DecouplerHub)
 
 after the switches
   compute the kinematics

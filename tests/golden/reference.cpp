@@ -572,11 +572,11 @@ class Drive {
                       ? kLoad_AlternatorRotor.mean()
                       : kLoad_AlternatorRotor.at(
                           t, nominalSpeed_Alternator * t + y[kAngle_AlternatorRotor])));
+          y[kRate_AlternatorRotor] = rt::clutchDrivenRateAfterSwitch(
+              clutchMode_OAP, y[kRate_Alternator], y[kRate_AlternatorRotor]);
           clutchMode_OAP = rt::clutchModeAfterSwitch(kClutch_OAP, clutchMode_OAP, 0, held_OAP);
           clutchOffset_OAP =
               rt::clutchOffsetAfterSwitch(clutchMode_OAP, k.relativeAngle_OAP, clutchOffset_OAP);
-          y[kRate_AlternatorRotor] = rt::clutchDrivenRateAfterSwitch(
-              clutchMode_OAP, y[kRate_Alternator], y[kRate_AlternatorRotor]);
           break;
         }
         case kGuard_OAP_Clutch1: {
@@ -598,11 +598,11 @@ class Drive {
                       ? kLoad_AlternatorRotor.mean()
                       : kLoad_AlternatorRotor.at(
                           t, nominalSpeed_Alternator * t + y[kAngle_AlternatorRotor])));
+          y[kRate_AlternatorRotor] = rt::clutchDrivenRateAfterSwitch(
+              clutchMode_OAP, y[kRate_Alternator], y[kRate_AlternatorRotor]);
           clutchMode_OAP = rt::clutchModeAfterSwitch(kClutch_OAP, clutchMode_OAP, 1, held_OAP);
           clutchOffset_OAP =
               rt::clutchOffsetAfterSwitch(clutchMode_OAP, k.relativeAngle_OAP, clutchOffset_OAP);
-          y[kRate_AlternatorRotor] = rt::clutchDrivenRateAfterSwitch(
-              clutchMode_OAP, y[kRate_Alternator], y[kRate_AlternatorRotor]);
           break;
         }
       }

@@ -30,7 +30,7 @@ slots (storage, type, unit, what)
   mode mode_AC__Crank: SpanMode: taut or slack
   mode armMode_Tensioner: ArmMode: stuck or sliding
   mode stopMode_Tensioner: StopMode: free or at a stop
-  mode clutchMode_OAP: ClutchMode: engaged or free-wheeling
+  mode clutchMode_OAP: ClutchMode: engaged, free-wheeling or held by its drag
   mode clutchOffset_OAP: double, rad: the relative rotation at which it engaged: the wind-up is counted from it
   parameter beltSpeed_: double, m/s: belt speed
   parameter nominalSpeed_Crank: double, rad/s: nominal speed of Crank
@@ -239,16 +239,16 @@ guards
     label ClutchGuardName("OAP", clutchMode_OAP, 0)
     on switch: compute the kinematics
     on switch: held_OAP: double [N*m] = ClutchHeldTorque(kInertia_Alternator, BeltTorque(kRadius_Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), -1, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), 1) - (static_ ? kLoad_Alternator.mean() : kLoad_Alternator.at(t, nominalSpeed_Alternator * t + kAngle_Alternator)), kInertia_AlternatorRotor, 0 - (static_ ? kLoad_AlternatorRotor.mean() : kLoad_AlternatorRotor.at(t, nominalSpeed_Alternator * t + kAngle_AlternatorRotor)))
+    on switch: kRate_AlternatorRotor = ClutchDrivenRateAfterSwitch(clutchMode_OAP, kRate_Alternator, kRate_AlternatorRotor)
     on switch: clutchMode_OAP = ClutchModeAfterSwitch(kClutch_OAP, clutchMode_OAP, 0, held_OAP)
     on switch: clutchOffset_OAP = ClutchOffsetAfterSwitch(clutchMode_OAP, relativeAngle_OAP, clutchOffset_OAP)
-    on switch: kRate_AlternatorRotor = ClutchDrivenRateAfterSwitch(clutchMode_OAP, kRate_Alternator, kRate_AlternatorRotor)
   kGuard_OAP_Clutch1 = ClutchOverrunGuard(kClutch_OAP, clutchMode_OAP, torque_OAP)
     label ClutchGuardName("OAP", clutchMode_OAP, 1)
     on switch: compute the kinematics
     on switch: held_OAP: double [N*m] = ClutchHeldTorque(kInertia_Alternator, BeltTorque(kRadius_Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), -1, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), 1) - (static_ ? kLoad_Alternator.mean() : kLoad_Alternator.at(t, nominalSpeed_Alternator * t + kAngle_Alternator)), kInertia_AlternatorRotor, 0 - (static_ ? kLoad_AlternatorRotor.mean() : kLoad_AlternatorRotor.at(t, nominalSpeed_Alternator * t + kAngle_AlternatorRotor)))
+    on switch: kRate_AlternatorRotor = ClutchDrivenRateAfterSwitch(clutchMode_OAP, kRate_Alternator, kRate_AlternatorRotor)
     on switch: clutchMode_OAP = ClutchModeAfterSwitch(kClutch_OAP, clutchMode_OAP, 1, held_OAP)
     on switch: clutchOffset_OAP = ClutchOffsetAfterSwitch(clutchMode_OAP, relativeAngle_OAP, clutchOffset_OAP)
-    on switch: kRate_AlternatorRotor = ClutchDrivenRateAfterSwitch(clutchMode_OAP, kRate_Alternator, kRate_AlternatorRotor)
 
 after the switches
   compute the kinematics

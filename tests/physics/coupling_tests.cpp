@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -211,6 +212,88 @@ TEST(Coupling, TheDragHoldsTheRacesTogetherUntilTheyBreakLooseWhereTheClosedForm
             << " N*m, breaking loose " << std::abs(t1 - b) << " s from the closed form\n";
 }
 
+// (a, friction) A coupling of rate k with a Coulomb friction M_f from the
+// crank (order 1, A = 2 deg, phase 0) to a ring of inertia J, starting with
+// the crank's speed. Stuck, the ring turns with the crank and the coupling
+// passes J a_c (a_c the crank's acceleration), of which the friction's share
+// is F = J a_c - k dtheta_s, dtheta_s the relative rotation at which it
+// stuck; it slips, forward or back, at the instant |F| reaches M_f.
+TEST(Coupling, AFrictionCouplingSticksAndSlipsWhereTheClosedFormSays) {
+  const double W = 100, A = 2 * kPi / 180, J = 0.01, k = 1, Mf = 3;
+  const ir::Model ir = compiledModel(crankAndIdler(
+      "driven by E",
+      "  rotor Ring { inertia = 0.01 kg*m^2 }\n"
+      "  coupling Slip { from = Crank  to = Ring  rate = 1 N*m/rad  friction = 3 N*m }\n"
+      "  excitation E { order 1 { amplitude = 2 deg  phase = 0 deg } }\n"
+      "  analysis Run { speed = 955 rpm }\n"));
+  SwitchLog model(ir);
+  model.setOperatingPoint(W);
+  const auto crankAngle = [&](double t) { return A * std::sin(W * t); };
+  const auto crankSpeed = [&](double t) { return W + A * W * std::cos(W * t); };
+  const auto crankAcceleration = [&](double t) { return -A * W * W * std::sin(W * t); };
+  InterpretedModel::State y = InterpretedModel::State::Zero(model.stateSize());
+  const int q = ir.coordinateCount, c = ir.rotors[0].coordinate;
+  y[q + c] = A * W;  // with the crank
+  const std::size_t ringColumn = testing::column(model, "Ring.speed");
+  const std::size_t torqueColumn = testing::column(model, "Slip.torque");
+  std::vector<double> times, ring, torque;
+  std::vector<double> out(model.outputColumns().size());
+  rt::DormandPrince54<SwitchLog> integrator(model, rt::Tolerances{1e-11, 1e-13});
+  model.resetModes(0, y);
+  const double end = 10 * 2 * kPi / W;
+  const rt::SimulationResult result = rt::simulate(
+      integrator, model, 0.0, y, end, rt::OutputGrid{0, 1e-5, static_cast<long>(end / 1e-5)},
+      [&](double t, const InterpretedModel::State& state) {
+        model.outputs(t, state, out.data());
+        times.push_back(t);
+        ring.push_back(out[ringColumn]);
+        torque.push_back(out[torqueColumn]);
+      });
+  ASSERT_TRUE(result.ok) << result.message;
+  std::vector<SwitchLog::Switch> slips;  // the coupling's (the spans' go slack and taut too)
+  for (const SwitchLog::Switch& s : model.switches)
+    if (s.names[0].starts_with("coupling")) slips.push_back(s);
+  // Stuck phases: from the start, and from each coming to rest that a slip
+  // follows.
+  int stuck = 0;
+  double worstSpeed = 0, worstTorque = 0, worstInstant = 0;
+  for (std::size_t i = 0; i < slips.size(); ++i) {
+    const std::string& name = slips[i].names[0];
+    if (name == "coupling Slip coming to rest") continue;
+    const bool forward = name == "coupling Slip slipping forward";
+    ASSERT_TRUE(forward || name == "coupling Slip slipping back") << name;
+    const double t0 = i == 0 ? 0.0 : slips[i - 1].t, t1 = slips[i].t;
+    const double stuckAt = crankAngle(t0) - (i == 0 ? 0.0 : slips[i - 1].y[c]);
+    const auto share = [&](double t) { return J * crankAcceleration(t) - k * stuckAt; };
+    // The first instant after t0 at which |F| reaches M_f.
+    const auto holding = [&](double t) { return std::abs(share(t)) < Mf; };
+    double a = t0, b = t0;
+    while (holding(b)) a = b, b += 1e-6;
+    for (int n = 0; n < 200 && b - a > 1e-15; ++n) {
+      const double m = 0.5 * (a + b);
+      (holding(m) ? a : b) = m;
+    }
+    EXPECT_EQ(forward, share(b) > 0) << "at " << t1;
+    worstInstant = std::max(worstInstant, std::abs(t1 - b));
+    for (std::size_t n = 0; n < times.size(); ++n) {
+      if (times[n] <= t0 || times[n] >= t1) continue;
+      worstSpeed = std::max(worstSpeed, std::abs(ring[n] - crankSpeed(times[n])));
+      worstTorque = std::max(worstTorque, std::abs(torque[n] - J * crankAcceleration(times[n])));
+    }
+    if (t1 - t0 > 1e-3) ++stuck;
+  }
+  EXPECT_GE(stuck, 8);
+  // As for the clutch held by its drag: the ring's speed to the
+  // integration's error, the torque to rounding, the instants to the
+  // events' location; margins of 100 or more.
+  EXPECT_LT(worstSpeed, 1e-8);
+  EXPECT_LT(worstTorque, 1e-9);
+  EXPECT_LT(worstInstant, 1e-9);
+  std::cout << stuck << " stuck phases; largest speed difference from the crank " << worstSpeed
+            << " rad/s, torque from J a_c " << worstTorque << " N*m, slipping " << worstInstant
+            << " s from the closed form\n";
+}
+
 // (b) Two inertias J_A, J_B on a spring-damper k, d, both overrunning a
 // clutch that free-wheels (no drag): their relative rotation oscillates
 // freely with omega_n = sqrt(k / J_r), J_r = J_A J_B / (J_A + J_B), and the
@@ -285,39 +368,52 @@ TEST(Coupling, TwoInertiasOnASpringDamperVibrateAtTheirNaturalFrequencyAndDampin
             << ", relative difference " << measuredZeta / zeta - 1 << ")\n";
 }
 
+// The energy balance (physics_support.hpp) of crankAndIdler with `rest`
+// (two rotors and their couplings), the crank turning uniformly, from the
+// idler's and the rotors' rates; and how often each guard switched.
+struct CoupledBalance {
+  testing::EnergyBalance balance;
+  std::map<std::string, int> switches;
+};
+CoupledBalance coupledEnergyBalance(const std::string& rest, double idler, double first,
+                                    double second) {
+  const ir::Model ir =
+      compiledModel(crankAndIdler("driven", rest + "  analysis Run { speed = 955 rpm }\n"));
+  SwitchLog model(ir);
+  model.setOperatingPoint(100);
+  InterpretedModel::State y = InterpretedModel::State::Zero(model.stateSize());
+  const int q = ir.coordinateCount;
+  y[q + ir.pulleys[1].coordinate] = idler;
+  y[q + ir.rotors[0].coordinate] = first;
+  y[q + ir.rotors[1].coordinate] = second;
+  CoupledBalance r{testing::integrateEnergyBalance(model, y), {}};
+  for (const SwitchLog::Switch& s : model.switches) ++r.switches[s.names[0]];
+  return r;
+}
+
 // (c) physics.md §9 with the new elements: with the crank at constant speed
 // and no loads, what the energy of the deviation motion loses is what the
 // spans, the clutch's drag (viscous always, Coulomb while free-wheeling)
 // and the spring's damper dissipate, across engaging and free-wheeling
-// events.
+// events. The idler vibrates on its spans (at ~180 Hz), the hub lags it (the
+// clutch engages and overruns as the idler swings), the armature runs ahead.
 TEST(Coupling, EnergyLostIsSpanClutchDragAndSpringDamperDissipation) {
-  const ir::Model ir = compiledModel(crankAndIdler(
-      "driven",
+  const CoupledBalance r = coupledEnergyBalance(
       "  rotor Hub { inertia = 2e-4 kg*m^2 }\n"
       "  rotor Armature { inertia = 2.7e-3 kg*m^2 }\n"
       "  clutch OWC { from = Idler  to = Hub  stiffness = 2000 N*m/rad^1.5  exponent = 1.5\n"
       "               drag = 0.002 N*m*s/rad  drag_torque = 0.05 N*m }\n"
       "  coupling Spring { from = Hub  to = Armature  rate = 200 N*m/rad  damping = 0.01 "
-      "N*m*s/rad }\n"
-      "  analysis Run { speed = 955 rpm }\n"));
-  SwitchLog model(ir);
-  model.setOperatingPoint(100);
-  InterpretedModel::State y = InterpretedModel::State::Zero(model.stateSize());
-  const int q = ir.coordinateCount;
-  // The idler vibrates on its spans (at ~180 Hz), the hub lags it (the
-  // clutch engages and overruns as the idler swings), the armature runs ahead.
-  y[q + ir.pulleys[1].coordinate] = 40;
-  y[q + ir.rotors[0].coordinate] = -10;
-  y[q + ir.rotors[1].coordinate] = 5;
-  const testing::EnergyBalance b = testing::integrateEnergyBalance(model, y);
+      "N*m*s/rad }\n",
+      40, -10, 5);
+  const testing::EnergyBalance& b = r.balance;
   ASSERT_TRUE(b.result.ok) << b.result.message;
   // The clutch free-wheeled and caught up again (the spans went slack and
   // taut too).
-  int overruns = 0, catches = 0;
-  for (const SwitchLog::Switch& s : model.switches) {
-    overruns += s.names[0] == "clutch OWC free-wheeling" ? 1 : 0;
-    catches += s.names[0] == "clutch OWC catching up" ? 1 : 0;
-  }
+  const int overruns =
+      r.switches.count("clutch OWC free-wheeling") ? r.switches.at("clutch OWC free-wheeling") : 0;
+  const int catches =
+      r.switches.count("clutch OWC catching up") ? r.switches.at("clutch OWC catching up") : 0;
   EXPECT_GE(overruns, 2);
   EXPECT_GE(catches, 2);
   EXPECT_GT(b.dissipated, 0.5 * b.initial);
@@ -325,11 +421,42 @@ TEST(Coupling, EnergyLostIsSpanClutchDragAndSpringDamperDissipation) {
   // and rtol 1e-11: 1e-6 as for the tensioners. Where the clutch overruns,
   // the dissipated power jumps by the Coulomb drag's M |dw|, which the rule
   // takes across one sample: at most ~0.05 N*m * 10 rad/s * 0.125 us = 6e-8 J
-  // per overrun, 6e-7 of E(0) for the 8 here; measured: 1.1e-7.
+  // per overrun, 6e-7 of E(0) for the 9 here; measured: 1.1e-7.
   EXPECT_LT(b.worst, 1e-6);
   std::cout << "energy " << b.initial << " J, dissipated " << b.dissipated << " J over "
             << b.result.events << " events (the clutch free-wheeling " << overruns
             << " times, caught up " << catches << " times); largest relative imbalance " << b.worst
+            << "\n";
+}
+
+// (c, friction) The energy balance with a coupling's Coulomb friction
+// (M_f |domega| while it slides) and a spring's damper, through stick and
+// slip: the ring lags the crank, the mass on its spring runs ahead.
+TEST(Coupling, EnergyLostIsSpanFrictionAndDamperDissipation) {
+  const CoupledBalance r = coupledEnergyBalance(
+      "  rotor Ring { inertia = 2e-3 kg*m^2 }\n"
+      "  rotor Mass { inertia = 6e-3 kg*m^2 }\n"
+      "  coupling Slip { from = Crank  to = Ring  rate = 50 N*m/rad  friction = 3 N*m }\n"
+      "  coupling Spring { from = Ring  to = Mass  rate = 200 N*m/rad  damping = 0.01 "
+      "N*m*s/rad }\n",
+      20, -10, 20);
+  const testing::EnergyBalance& b = r.balance;
+  ASSERT_TRUE(b.result.ok) << b.result.message;
+  int rests = 0, slips = 0;
+  for (const auto& [name, n] : r.switches) {
+    rests += name == "coupling Slip coming to rest" ? n : 0;
+    slips += name.starts_with("coupling Slip slipping") ? n : 0;
+  }
+  EXPECT_GE(rests, 2);
+  EXPECT_GE(slips, 1);
+  EXPECT_GT(b.dissipated, 0.3 * b.initial);
+  // As for the clutch, 1e-6; the friction's power M_f |domega| does not
+  // jump (it starts to slip from domega = 0 and comes to rest at it), and
+  // the balance closes to the integration's error (measured: 2e-10).
+  EXPECT_LT(b.worst, 1e-6);
+  std::cout << "energy " << b.initial << " J, dissipated " << b.dissipated << " J over "
+            << b.result.events << " events (the coupling coming to rest " << rests
+            << " times, slipping " << slips << " times); largest relative imbalance " << b.worst
             << "\n";
 }
 

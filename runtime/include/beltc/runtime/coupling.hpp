@@ -16,15 +16,93 @@ namespace beltc::rt {
 // ------------------------------------------------------ spring-damper
 
 struct SpringCoupling {
-  double preload;  // N*m at zero relative rotation (the assembled wind-up)
-  double rate;     // N*m/rad
-  double damping;  // N*m*s/rad
+  double preload;   // N*m at zero relative rotation (the assembled wind-up)
+  double rate;      // N*m/rad
+  double damping;   // N*m*s/rad
+  double friction;  // M_f, N*m: a Coulomb term beside the spring (0: none)
 };
+
+// With friction: sliding forward (domega > 0, the friction drives the
+// driven body on), sliding back (domega < 0), or stuck (domega = 0, the
+// friction passing what keeps the bodies together, within [-M_f, M_f]).
+enum class CouplingMode : unsigned char { Stuck, SlidingForward, SlidingBack };
 
 // M = M0 + k dtheta + d domega.
 constexpr double springCouplingTorque(const SpringCoupling& s, double relativeAngle,
                                       double relativeRate) {
   return s.preload + s.rate * relativeAngle + s.damping * relativeRate;
+}
+
+// Sliding, M0 + k dtheta + d domega +- M_f. (Stuck: the torque that keeps
+// the bodies together, clutchHeldTorque, and no friction in the static
+// equilibrium, as on the tensioners' arms.)
+constexpr double frictionCouplingTorque(const SpringCoupling& s, CouplingMode mode,
+                                        double relativeAngle, double relativeRate) {
+  return springCouplingTorque(s, relativeAngle, relativeRate) +
+         (mode == CouplingMode::SlidingForward ? s.friction
+          : mode == CouplingMode::SlidingBack  ? -s.friction
+                                               : 0.0);
+}
+
+constexpr bool couplingStuck(CouplingMode mode) {
+  return mode == CouplingMode::Stuck;
+}
+
+// >= 0 while the mode holds. Sliding: guard 0, the relative rate in its
+// sense (guard 1 inactive). Stuck: the friction's share F = M - (M0 + k
+// dtheta) of the torque M that keeps the bodies together within the
+// friction, M_f - F (guard 0) and M_f + F (guard 1).
+constexpr double couplingGuard(const SpringCoupling& s, CouplingMode mode, int k,
+                               double relativeAngle, double relativeRate, double torque) {
+  if (mode == CouplingMode::SlidingForward) return k == 0 ? relativeRate : 1.0;
+  if (mode == CouplingMode::SlidingBack) return k == 0 ? -relativeRate : 1.0;
+  const double f = torque - (s.preload + s.rate * relativeAngle);
+  return k == 0 ? s.friction - f : s.friction + f;
+}
+
+inline std::string couplingGuardName(std::string_view coupling, CouplingMode mode, int k) {
+  const std::string name = "coupling " + std::string(coupling);
+  if (mode != CouplingMode::Stuck) return name + " coming to rest";
+  return name + (k == 0 ? " slipping forward" : " slipping back");
+}
+
+// The mode after guard k fired, `held` the torque that would keep the bodies
+// together now: stuck, it slips the way the friction no longer holds;
+// sliding, it came to rest and sticks if the friction can hold it, or slides
+// on the way the rest of the torque drives it.
+constexpr CouplingMode couplingModeAfterSwitch(const SpringCoupling& s, CouplingMode mode, int k,
+                                               double relativeAngle, double held) {
+  if (mode == CouplingMode::Stuck)
+    return k == 0 ? CouplingMode::SlidingForward : CouplingMode::SlidingBack;
+  const double f = held - (s.preload + s.rate * relativeAngle);
+  return f > s.friction    ? CouplingMode::SlidingForward
+         : f < -s.friction ? CouplingMode::SlidingBack
+                           : CouplingMode::Stuck;
+}
+
+// The mode from the state at a start: sliding the way the bodies move
+// against each other, or (at rest) as after coming to rest.
+constexpr CouplingMode couplingModeOf(const SpringCoupling& s, double relativeAngle,
+                                      double relativeRate, double held) {
+  return relativeRate > 0 ? CouplingMode::SlidingForward
+         : relativeRate < 0
+             ? CouplingMode::SlidingBack
+             : couplingModeAfterSwitch(s, CouplingMode::SlidingForward, 0, relativeAngle, held);
+}
+
+
+
+// 1 while stuck (the `stuck` output).
+constexpr double stuckIndicator(CouplingMode mode) {
+  return mode == CouplingMode::Stuck ? 1.0 : 0.0;
+}
+
+// What the friction takes while sliding, M_f |domega|.
+constexpr double couplingFrictionDissipation(const SpringCoupling& s, CouplingMode mode,
+                                             double relativeRate) {
+  return mode == CouplingMode::Stuck
+             ? 0.0
+             : s.friction * (relativeRate < 0 ? -relativeRate : relativeRate);
 }
 
 // The energy of the spring, M0 dtheta + k dtheta^2 / 2, and the power its
@@ -149,12 +227,14 @@ constexpr double clutchOffsetAfterSwitch(ClutchMode mode, double relativeAngle, 
   return mode == ClutchMode::Engaged ? relativeAngle : offset;
 }
 
-// The driven body's rate after a switch: held, the driving body's (the
-// speeds met to within the event's location; the constraint then keeps
-// them equal).
-constexpr double clutchDrivenRateAfterSwitch(ClutchMode mode, double drivingRate,
+// The driven body's rate at a switch, from the mode before it: where the
+// speeds met (free: it caught up; held: it engages or breaks loose), the
+// driving body's exactly, so that the next mode starts from domega = 0 (not
+// from the event location's 1e-12, whose sign would decide at once);
+// engaged (the wind-up spent, the speeds apart), its own.
+constexpr double clutchDrivenRateAfterSwitch(ClutchMode before, double drivingRate,
                                              double drivenRate) {
-  return mode == ClutchMode::Held ? drivingRate : drivenRate;
+  return before == ClutchMode::Engaged ? drivenRate : drivingRate;
 }
 
 // The mode from the state at a start (offset 0: the static equilibrium's
