@@ -1,6 +1,7 @@
 // The couplings between two bodies (physics.md §5): a rotational
-// spring-damper (`coupling`: a decoupler's spring, a damper's rubber) and a
-// one-way clutch (`clutch`: an overrunning alternator pulley). Each joins a
+// spring-damper with an optional Coulomb friction (`coupling`: a decoupler's
+// spring, a damper's rubber, a friction damper) and a one-way clutch
+// (`clutch`: an overrunning alternator pulley). Each joins a
 // driving and a driven body, pulleys or rotors; a decoupler is a clutch and a
 // coupling in series, with the hub between them a rotor.
 #include <cmath>

@@ -97,8 +97,8 @@ class ExcitationEquations : public DrivePart {
 // The rotors and the couplings between bodies (physics.md §1, §5): each
 // rotor's inertia, load and rotation (its nominal speed its pulley's), the
 // couplings' relative rotation and torque on the bodies they join, the
-// one-way clutches' modes and their guards, outputs, energy and
-// dissipation (compiler/elements/rotor_equations.cpp).
+// modes and guards of the clutches and of the couplings with friction,
+// outputs, energy and dissipation (compiler/elements/rotor_equations.cpp).
 class RotorEquations : public DrivePart {
  public:
   explicit RotorEquations(DriveContext& c) : DrivePart(c) {}

@@ -2,8 +2,11 @@
 // §5): a rotor's inertia, load and rotation deviation (from the nominal
 // rotation of the pulley its chain starts at), each coupling's relative
 // rotation and rate (driving less driven), its torque on the driven body and
-// against the driving one, the one-way clutch's engaged and free-wheeling
-// modes with their guards, the outputs, energy and dissipation.
+// against the driving one; the modes of those with a Coulomb term or a
+// one-way action (a clutch engaged, free-wheeling or held by its drag; a
+// coupling's friction stuck or sliding) with their guards, where the torque
+// that holds the two bodies together decides; the outputs, energy and
+// dissipation.
 #include <algorithm>
 
 #include "compiler/elements/equations.hpp"

@@ -1,5 +1,6 @@
-// Rotational couplings between two bodies (physics.md §5): a spring-damper
-// (a decoupler's spring, a damper's rubber) and a one-way clutch (an
+// Rotational couplings between two bodies (physics.md §5, docs/model.md): a
+// spring-damper (a decoupler's spring, a damper's rubber), optionally with a
+// Coulomb friction that sticks and slips, and a one-way clutch (an
 // overrunning alternator pulley). Each acts between a driving body a and a
 // driven body b; the relative rotation is that of a against b, deviations
 // from the nominal rotation both share: dtheta = theta_a - theta_b,
