@@ -69,7 +69,7 @@ constexpr std::array kCatalogue = {
     CodeInfo{"E801", Error, "a coupling joins two pulleys of the belt"},
     CodeInfo{"E802", Error, "a rotor no coupling reaches from the belt"},
     CodeInfo{"E803", Error, "a rotor reached by more than one chain"},
-    CodeInfo{"E804", Error, "a clutch drives a prescribed body"},
+    CodeInfo{"E804", Error, "a clutch or a coupling with friction drives a prescribed body"},
     CodeInfo{"E805", Error, "a body between two couplings with a Coulomb term"},
 };
 }  // namespace

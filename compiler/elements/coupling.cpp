@@ -70,13 +70,18 @@ void readBodies(const ast::Declaration& d, PropertyReader& r, CheckContext& c, s
                   "rotors");
           return;
         }
-        if (clutch && b.kind == ir::Body::Kind::Pulley &&
+        // A coupling's friction, stuck, holds its driven body to the driving
+        // one: the crank cannot be that body (give it as `from`).
+        if ((clutch || k.friction > 0) && b.kind == ir::Body::Kind::Pulley &&
             c.model.pulleys[static_cast<std::size_t>(i)].prescribed) {
-          c.diagnostics.report(Code::DrivenBodyPrescribed, location,
-                               "clutch `" + name + "` drives `" +
-                                   c.model.pulleys[static_cast<std::size_t>(i)].name +
-                                   "`, whose rotation is prescribed; a clutch's driven body "
-                                   "turns freely (it can overrun)");
+          c.diagnostics.report(
+              Code::DrivenBodyPrescribed, location,
+              std::string(what) + " `" + name + "` drives `" +
+                  c.model.pulleys[static_cast<std::size_t>(i)].name +
+                  "`, whose rotation is prescribed; " +
+                  (clutch ? "a clutch's driven body turns freely (it can overrun)"
+                          : "a coupling with friction holds its driven body to its driving one "
+                            "(give the prescribed body as `from`)"));
           return;
         }
         k.driven = b;

@@ -421,7 +421,7 @@ TEST(Coupling, EnergyLostIsSpanClutchDragAndSpringDamperDissipation) {
   // and rtol 1e-11: 1e-6 as for the tensioners. Where the clutch overruns,
   // the dissipated power jumps by the Coulomb drag's M |dw|, which the rule
   // takes across one sample: at most ~0.05 N*m * 10 rad/s * 0.125 us = 6e-8 J
-  // per overrun, 6e-7 of E(0) for the 9 here; measured: 1.1e-7.
+  // per overrun, 5e-7 of E(0) for the 7 here; measured: 1.1e-7.
   EXPECT_LT(b.worst, 1e-6);
   std::cout << "energy " << b.initial << " J, dissipated " << b.dissipated << " J over "
             << b.result.events << " events (the clutch free-wheeling " << overruns

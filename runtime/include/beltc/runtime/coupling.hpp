@@ -91,19 +91,19 @@ constexpr CouplingMode couplingModeOf(const SpringCoupling& s, double relativeAn
              : couplingModeAfterSwitch(s, CouplingMode::SlidingForward, 0, relativeAngle, held);
 }
 
-
-
 // 1 while stuck (the `stuck` output).
 constexpr double stuckIndicator(CouplingMode mode) {
   return mode == CouplingMode::Stuck ? 1.0 : 0.0;
 }
 
-// What the friction takes while sliding, M_f |domega|.
+// What the friction takes while sliding, its torque times domega (M_f
+// |domega| but where domega has not yet the sense of the mode, within an
+// event's location or as a slide begins from domega = 0).
 constexpr double couplingFrictionDissipation(const SpringCoupling& s, CouplingMode mode,
                                              double relativeRate) {
-  return mode == CouplingMode::Stuck
-             ? 0.0
-             : s.friction * (relativeRate < 0 ? -relativeRate : relativeRate);
+  return mode == CouplingMode::SlidingForward ? s.friction * relativeRate
+         : mode == CouplingMode::SlidingBack  ? -s.friction * relativeRate
+                                              : 0.0;
 }
 
 // The energy of the spring, M0 dtheta + k dtheta^2 / 2, and the power its
@@ -161,8 +161,8 @@ inline double clutchTorque(const ClutchParameters& c, ClutchMode mode, double wi
                            double relativeRate) {
   const double drag = c.dragViscous * relativeRate;
   if (mode == ClutchMode::Engaged) return clutchSpringTorque(c, windUp) + drag;
-  const double coulomb = relativeRate < 0 ? -c.dragCoulomb : relativeRate > 0 ? c.dragCoulomb : 0;
-  return drag + coulomb;
+  // Free: the driven side runs ahead (from domega = 0 as it breaks loose).
+  return drag - c.dragCoulomb;
 }
 
 constexpr bool clutchHeld(ClutchMode mode) {
@@ -256,14 +256,15 @@ constexpr double engagedWindUp(ClutchMode mode, double windUp) {
 }
 
 // The energy in the engaged stiffness, c |psi|^(e+1) / (e+1), and the power
-// the drag takes (nothing while held: the races do not move).
+// the drag takes, its torque times domega (nothing while held: the races do
+// not move).
 inline double clutchEnergy(const ClutchParameters& c, ClutchMode mode, double windUp) {
   if (mode != ClutchMode::Engaged) return 0.0;
   return c.stiffness * clutchPower(windUp, c.exponent) * std::abs(windUp) / (c.exponent + 1);
 }
 inline double clutchDissipation(const ClutchParameters& c, ClutchMode mode, double relativeRate) {
   const double viscous = c.dragViscous * relativeRate * relativeRate;
-  return mode == ClutchMode::Free      ? viscous + c.dragCoulomb * std::abs(relativeRate)
+  return mode == ClutchMode::Free      ? viscous - c.dragCoulomb * relativeRate
          : mode == ClutchMode::Engaged ? viscous
                                        : 0.0;
 }
