@@ -282,55 +282,45 @@ class Checker {
 
   static std::string rpm(double w) { return rt::formatRpm(w); }
 
-  // An analysis speed beyond the range of an amplitude or phase table uses the
-  // value at the table's end: say so.
+  // An analysis speed beyond the range of a table over engine speed (an
+  // order's amplitude or phase, a load) uses the value at the table's end:
+  // say so, once per analysis and table.
   void checkSpeedsInTables() {
-    checkSpeedsInLoadTables();
+    const auto loads = [&](const std::string& what, const ir::LoadTorque& l) {
+      if (l.kind != ir::LoadTorque::Kind::OverEngineSpeed &&
+          l.kind != ir::LoadTorque::Kind::PowerOverEngineSpeed)
+        return;
+      for (const ir::Analysis& a : model_.analyses)
+        speedsOutside(a, l.table, "the load table of " + what, l.location);
+    };
+    for (const ir::Pulley& p : model_.pulleys) loads("pulley `" + p.name + "`", p.load);
+    for (const ir::Rotor& r : model_.rotors) loads("rotor `" + r.name + "`", r.load);
     if (model_.crank < 0) return;
     const int e = model_.pulleys[static_cast<std::size_t>(model_.crank)].excitation;
     if (e < 0) return;
     const ir::Excitation& ex = model_.excitations[static_cast<std::size_t>(e)];
-    for (std::size_t i = 0; i < model_.analyses.size(); ++i) {
-      for (const ir::Harmonic& h : ex.harmonics) {
-        for (const auto* v : {&h.amplitude, &h.phase}) {
-          if (!v->isTable) continue;
-          const double lo = v->table.keys.front(), hi = v->table.keys.back();
-          for (const double speed : model_.analyses[i].speeds) {
-            if (speed >= lo * (1 - 1e-12) && speed <= hi * (1 + 1e-12)) continue;
-            diagnostics_.report(Code::SpeedOutsideTable, model_.analyses[i].speedLocation,
-                                "analysis `" + model_.analyses[i].name + "` runs at " + rpm(speed) +
-                                    " rpm, outside the table of order " + rt::roundTrip(h.order) +
-                                    " of excitation `" + ex.name + "` (" + rpm(lo) + " to " +
-                                    rpm(hi) + " rpm); the value at the nearest end is used");
-            diagnostics_.note(h.location, "the table");
-            break;
-          }
-        }
-      }
-    }
+    for (const ir::Analysis& a : model_.analyses)
+      for (const ir::Harmonic& h : ex.harmonics)
+        for (const auto* v : {&h.amplitude, &h.phase})
+          if (v->isTable)
+            speedsOutside(
+                a, v->table,
+                "the table of order " + rt::roundTrip(h.order) + " of excitation `" + ex.name + "`",
+                h.location);
   }
 
-  // A load over engine speed at each analysis speed.
-  void checkSpeedsInLoadTables() {
-    const auto check = [&](const std::string& what, const ir::LoadTorque& l) {
-      if (l.kind != ir::LoadTorque::Kind::OverEngineSpeed &&
-          l.kind != ir::LoadTorque::Kind::PowerOverEngineSpeed)
-        return;
-      const double lo = l.table.keys.front(), hi = l.table.keys.back();
-      for (const ir::Analysis& a : model_.analyses) {
-        for (const double speed : a.speeds) {
-          if (speed >= lo * (1 - 1e-12) && speed <= hi * (1 + 1e-12)) continue;
-          diagnostics_.report(Code::SpeedOutsideTable, a.speedLocation,
-                              "analysis `" + a.name + "` runs at " + rpm(speed) +
-                                  " rpm, outside the load table of " + what + " (" + rpm(lo) +
-                                  " to " + rpm(hi) + " rpm); the value at the nearest end is used");
-          diagnostics_.note(l.location, "the table");
-          break;
-        }
-      }
-    };
-    for (const ir::Pulley& p : model_.pulleys) check("pulley `" + p.name + "`", p.load);
-    for (const ir::Rotor& r : model_.rotors) check("rotor `" + r.name + "`", r.load);
+  void speedsOutside(const ir::Analysis& a, const ir::Table& t, const std::string& what,
+                     const Location& table) {
+    const double lo = t.keys.front(), hi = t.keys.back();
+    for (const double speed : a.speeds) {
+      if (speed >= lo * (1 - 1e-12) && speed <= hi * (1 + 1e-12)) continue;
+      diagnostics_.report(Code::SpeedOutsideTable, a.speedLocation,
+                          "analysis `" + a.name + "` runs at " + rpm(speed) + " rpm, outside " +
+                              what + " (" + rpm(lo) + " to " + rpm(hi) +
+                              " rpm); the value at the nearest end is used");
+      diagnostics_.note(table, "the table");
+      return;
+    }
   }
 
   // At each analysis speed: the crank keeps turning forwards under its

@@ -69,24 +69,24 @@ void DrivePart::loadConstants(const std::string& name, const ir::LoadTorque& l, 
 void DrivePart::loadAtOperatingPoint(Block& op, const std::string& name, const ir::LoadTorque& l,
                                      BodySlots& s) {
   if (s.power >= 0) {
-    s.powerTorque = b_.slot("loadTorque_" + name, Type::Real, Storage::Parameter, "N*m",
+    s.pointTorque = b_.slot("loadTorque_" + name, Type::Real, Storage::Parameter, "N*m",
                             "the load of " + name + ": its power over its nominal speed");
-    b_.set(op, s.powerTorque, call(Kernel::Divide, {ref(s.power), ref(s.nominalSpeed)}));
+    b_.set(op, s.pointTorque, call(Kernel::Divide, {ref(s.power), ref(s.nominalSpeed)}));
   } else if (s.overEngineSpeed.first >= 0) {
     const bool power = l.kind == ir::LoadTorque::Kind::PowerOverEngineSpeed;
     const NodeId atSpeed =
         call(Kernel::InterpolateClamped,
              {ref(s.overEngineSpeed.first), ref(s.overEngineSpeed.second), ref(p_.crankSpeed)});
-    s.powerTorque = b_.slot("loadTorque_" + name, Type::Real, Storage::Parameter, "N*m",
+    s.pointTorque = b_.slot("loadTorque_" + name, Type::Real, Storage::Parameter, "N*m",
                             "the load of " + name + " at the engine speed" +
                                 (power ? ": its power there over its nominal speed" : ""));
-    b_.set(op, s.powerTorque,
+    b_.set(op, s.pointTorque,
            power ? call(Kernel::Divide, {atSpeed, ref(s.nominalSpeed)}) : atSpeed);
   }
 }
 
 NodeId DrivePart::loadNow(const ir::LoadTorque& l, const BodySlots& s) {
-  if (s.powerTorque >= 0) return ref(s.powerTorque);
+  if (s.pointTorque >= 0) return ref(s.pointTorque);
   if (l.kind == ir::LoadTorque::Kind::OverSpeed)
     return call(Kernel::LoadAtSpeed,
                 {ref(s.load), call(Kernel::Add, {ref(s.nominalSpeed), ref(s.rate)})});
@@ -103,9 +103,10 @@ NodeId DrivePart::beltTorque(const ir::Pulley& p) {
                                    force(spanIndexOf(p, true)), num(1.0)});
 }
 
-NodeId DrivePart::withCouplings(NodeId q, const BodySlots& s) {
+NodeId DrivePart::withCouplings(NodeId q, const BodySlots& s, int except) {
   for (const CouplingTorque& c : s.couplings)
-    q = call(c.against ? Kernel::Subtract : Kernel::Add, {q, ref(c.torque)});
+    if (c.coupling != except)
+      q = call(c.against ? Kernel::Subtract : Kernel::Add, {q, ref(c.torque)});
   return q;
 }
 

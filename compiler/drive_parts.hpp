@@ -36,7 +36,7 @@ struct BodySlots {
   SlotId angle = -1, rate = -1;  // the state, if free
   // A load given as power, or (keys, values) of a table over engine speed,
   // and its torque at the operating point.
-  SlotId power = -1, powerTorque = -1;
+  SlotId power = -1, pointTorque = -1;
   std::pair<SlotId, SlotId> overEngineSpeed{-1, -1};
   std::vector<CouplingTorque> couplings;
 };
@@ -121,8 +121,8 @@ class DrivePart {
   }
   // The belt's torque on a pulley, Q = r (F_leave - F_arrive).
   NodeId beltTorque(const ir::Pulley& p);
-  // Q plus the couplings' torques on the body.
-  NodeId withCouplings(NodeId q, const BodySlots& s);
+  // Q plus the couplings' torques on the body (but coupling `except`'s).
+  NodeId withCouplings(NodeId q, const BodySlots& s, int except = -1);
   // 0.5 J w^2, evaluated as ((0.5 J) w) w.
   NodeId kinetic(SlotId inertia, NodeId rate);
   // A message after where its element is declared.

@@ -319,8 +319,7 @@ void Feasibility::stiffness() {
     const double rate = std::max(std::sqrt(stiffness * perInertia), damping * perInertia);
     if (rate > fastest)
       fastest = rate,
-      which = std::string(c.kind == ir::Coupling::Kind::Spring ? "coupling `" : "clutch `") +
-              c.name + "` turns its bodies against each other",
+      which = std::string(c.keyword()) + " `" + c.name + "` turns its bodies against each other",
       name = c.name, where = c.location;
   }
   if (which.empty()) return;

@@ -57,6 +57,12 @@ struct Model {
   std::vector<StateEntry> stateLayout;  // the state is [q, dq/dt, z]
 };
 
+// The name of a body a coupling joins.
+inline const std::string& nameOf(const Model& m, const Body& b) {
+  return b.kind == Body::Kind::Pulley ? m.pulleys[static_cast<std::size_t>(b.index)].name
+                                      : m.rotors[static_cast<std::size_t>(b.index)].name;
+}
+
 // The model as text; without `positions`, nothing of where the drive file
 // says it (no lines, no source hash): what the results depend on.
 std::string print(const Model& model, bool positions = true);

@@ -155,12 +155,8 @@ std::string print(const Model& m, bool positions) {
         << (r.pulley >= 0 ? m.pulleys[static_cast<std::size_t>(r.pulley)].name : "?")
         << ", coordinate " << r.coordinate << "\n";
   for (const Coupling& c : m.couplings) {
-    const auto body = [&m](const Body& b) {
-      return b.kind == Body::Kind::Pulley ? m.pulleys[static_cast<std::size_t>(b.index)].name
-                                          : m.rotors[static_cast<std::size_t>(b.index)].name;
-    };
-    out << "  " << (c.kind == Coupling::Kind::Spring ? "coupling " : "clutch ") << c.name
-        << line(c.location) << ": " << body(c.driving) << " drives " << body(c.driven);
+    out << "  " << c.keyword() << " " << c.name << line(c.location) << ": " << nameOf(m, c.driving)
+        << " drives " << nameOf(m, c.driven);
     if (c.kind == Coupling::Kind::Spring)
       out << ", preload " << roundTrip(c.preload) << " N*m, rate " << roundTrip(c.rate)
           << " N*m/rad, damping " << roundTrip(c.damping) << " N*m*s/rad, friction "

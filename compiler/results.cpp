@@ -30,8 +30,7 @@ std::vector<SourceElement> sourceElements(const ir::Model& model) {
     elements.push_back({"tensioner " + t.name, t.location});
   for (const ir::Rotor& r : model.rotors) elements.push_back({"rotor " + r.name, r.location});
   for (const ir::Coupling& c : model.couplings)
-    elements.push_back(
-        {(c.kind == ir::Coupling::Kind::Spring ? "coupling " : "clutch ") + c.name, c.location});
+    elements.push_back({std::string(c.keyword()) + " " + c.name, c.location});
   for (const ir::Excitation& e : model.excitations)
     elements.push_back({"excitation " + e.name, e.location});
   for (const ir::Analysis& a : model.analyses)

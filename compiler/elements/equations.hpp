@@ -131,14 +131,7 @@ class RotorEquations : public DrivePart {
   BodySlots& body(const ir::Body& b);
   NodeId angleOf(const ir::Body& b);
   NodeId rateOf(const ir::Body& b);
-  const std::string& nameOf(const ir::Body& b) const;
-  static bool isClutch(const ir::Coupling& k) { return k.kind == ir::Coupling::Kind::OneWayClutch; }
-  // Whether a coupling's Coulomb term can hold its bodies together: a
-  // clutch's drag (its Held mode and second guard), a spring's friction (its
-  // stick-slip modes and guards).
-  static bool holds(const ir::Coupling& k) {
-    return isClutch(k) ? k.dragCoulomb > 0 : k.friction > 0;
-  }
+  const std::string& nameOf(const ir::Body& b) const { return ir::nameOf(m_, b); }
   void frictionGuards(std::size_t k);
   bool prescribed(const ir::Body& b) const;
   NodeId otherTorque(const ir::Body& b, std::size_t except);

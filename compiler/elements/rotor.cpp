@@ -31,15 +31,6 @@ void check(const ast::Declaration& d, CheckContext& c) {
   c.model.rotors.push_back(std::move(rotor));
 }
 
-namespace {
-
-std::string nameOf(const ir::Model& m, const ir::Body& b) {
-  return b.kind == ir::Body::Kind::Pulley ? m.pulleys[static_cast<std::size_t>(b.index)].name
-                                          : m.rotors[static_cast<std::size_t>(b.index)].name;
-}
-
-}  // namespace
-
 // The couplings join the bodies into trees, each hanging from one pulley of
 // the belt: every rotor is reached from the belt by exactly one chain of
 // couplings (a rotor no coupling reaches would turn on its own; one reached
@@ -79,7 +70,7 @@ void resolved(CheckContext& c) {
               Code::RotorReachedTwice, coupling.location,
               "rotor `" + m.rotors[static_cast<std::size_t>(twice.index)].name +
                   "` is reached from the belt a second time, by `" + coupling.name + "` (from `" +
-                  nameOf(m, coupling.driving) + "` to `" + nameOf(m, coupling.driven) +
+                  ir::nameOf(m, coupling.driving) + "` to `" + ir::nameOf(m, coupling.driven) +
                   "`); a rotor hangs from the belt by one chain of couplings (a loop of "
                   "couplings, or chains from two pulleys, would give it two speeds)");
           c.diagnostics.note(m.couplings[static_cast<std::size_t>(first)].location,
@@ -96,17 +87,13 @@ void resolved(CheckContext& c) {
   // A clutch held by its drag, or a coupling stuck by its friction, passes
   // the torque that keeps its bodies together, given the other torques on
   // them: two such on one free body would each need the other's.
-  const auto holds = [](const ir::Coupling& k) {
-    return k.kind == ir::Coupling::Kind::OneWayClutch ? k.dragCoulomb > 0 : k.friction > 0;
-  };
   const auto named = [](const ir::Coupling& k) {
-    return std::string(k.kind == ir::Coupling::Kind::OneWayClutch ? "clutch `" : "coupling `") +
-           k.name + "`";
+    return std::string(k.keyword()) + " `" + k.name + "`";
   };
   std::vector<std::pair<ir::Body, int>> held;  // a body and the holding coupling on it
   for (std::size_t k = 0; k < m.couplings.size(); ++k) {
     const ir::Coupling& coupling = m.couplings[k];
-    if (!holds(coupling) || coupling.driving.index < 0 || coupling.driven.index < 0) continue;
+    if (!coupling.holds() || coupling.driving.index < 0 || coupling.driven.index < 0) continue;
     for (const ir::Body& b : {coupling.driving, coupling.driven}) {
       // A prescribed body (the crank) moves as it must whatever acts on it.
       if (b.kind == ir::Body::Kind::Pulley &&
@@ -117,7 +104,7 @@ void resolved(CheckContext& c) {
         const ir::Coupling& before = m.couplings[static_cast<std::size_t>(first)];
         c.diagnostics.report(
             Code::TwoDraggingClutches, coupling.location,
-            named(coupling) + " and " + named(before) + " both act on `" + nameOf(m, b) +
+            named(coupling) + " and " + named(before) + " both act on `" + ir::nameOf(m, b) +
                 "` with a Coulomb term (a clutch's `drag_torque`, a coupling's `friction`); the "
                 "torque that holds a coupling's bodies together is found from the other "
                 "torques on them, so only one such coupling may act on a body");

@@ -41,6 +41,13 @@ struct Coupling {
   double preload = 0, rate = 0, damping = 0, friction = 0;
   // One-way clutch: M = stiffness psi^exponent engaged; drag always.
   double stiffness = 0, exponent = 1, dragViscous = 0, dragCoulomb = 0;
+
+  bool isClutch() const { return kind == Kind::OneWayClutch; }
+  // Its declaration's keyword: "coupling", "clutch".
+  const char* keyword() const { return isClutch() ? "clutch" : "coupling"; }
+  // Whether a Coulomb term can hold its bodies together: a clutch's drag
+  // (its Held mode), a spring's friction (stick-slip).
+  bool holds() const { return isClutch() ? dragCoulomb > 0 : friction > 0; }
 };
 
 }  // namespace beltc::ir

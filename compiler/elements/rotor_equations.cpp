@@ -23,11 +23,6 @@ BodySlots& RotorEquations::body(const ir::Body& b) {
   return c_.rotors[static_cast<std::size_t>(b.index)];
 }
 
-const std::string& RotorEquations::nameOf(const ir::Body& b) const {
-  return b.kind == ir::Body::Kind::Pulley ? pulley(b.index).name
-                                          : m_.rotors[static_cast<std::size_t>(b.index)].name;
-}
-
 bool RotorEquations::prescribed(const ir::Body& b) const {
   return b.kind == ir::Body::Kind::Pulley && pulley(b.index).prescribed;
 }
@@ -60,10 +55,10 @@ void RotorEquations::constants() {
   couplings_.resize(m_.couplings.size());
   for (std::size_t k = 0; k < m_.couplings.size(); ++k) {
     const ir::Coupling& c = m_.couplings[k];
-    const std::string what = std::string(isClutch(c) ? "clutch " : "coupling ") + c.name + ": " +
-                             nameOf(c.driving) + " drives " + nameOf(c.driven);
+    const std::string what = std::string(c.keyword()) + " " + c.name + ": " + nameOf(c.driving) +
+                             " drives " + nameOf(c.driven);
     couplings_[k].parameters =
-        isClutch(c)
+        c.isClutch()
             ? b_.constant(
                   "kClutch_" + c.name,
                   call(Kernel::MakeClutch,
@@ -95,8 +90,8 @@ void RotorEquations::states() {
 void RotorEquations::modes() {
   for (std::size_t k = 0; k < m_.couplings.size(); ++k) {
     const ir::Coupling& c = m_.couplings[k];
-    if (!isClutch(c)) {
-      if (holds(c))
+    if (!c.isClutch()) {
+      if (c.holds())
         couplings_[k].mode = b_.slot("couplingMode_" + c.name, Type::CouplingMode, Storage::Mode,
                                      "", "stuck or sliding, forward or back");
       continue;
@@ -122,10 +117,9 @@ void RotorEquations::operatingPoint(Block& op) {
 // are set), less its load: T in J dw/dt = T + M.
 NodeId RotorEquations::otherTorque(const ir::Body& b, std::size_t except) {
   const BodySlots& s = body(b);
-  NodeId q = b.kind == ir::Body::Kind::Pulley ? beltTorque(pulley(b.index)) : num(0.0);
-  for (const CouplingTorque& t : s.couplings)
-    if (t.coupling != static_cast<int>(except))
-      q = call(t.against ? Kernel::Subtract : Kernel::Add, {q, ref(t.torque)});
+  const NodeId q =
+      withCouplings(b.kind == ir::Body::Kind::Pulley ? beltTorque(pulley(b.index)) : num(0.0), s,
+                    static_cast<int>(except));
   const ir::LoadTorque& load = b.kind == ir::Body::Kind::Pulley
                                    ? pulley(b.index).load
                                    : m_.rotors[static_cast<std::size_t>(b.index)].load;
@@ -156,7 +150,7 @@ void RotorEquations::kinematics() {
     s.relativeRate =
         b_.kinematic("relativeRate_" + c.name,
                      call(Kernel::Subtract, {rateOf(c.driving), rateOf(c.driven)}), "rad/s");
-    if (isClutch(c))
+    if (c.isClutch())
       s.windUp =
           b_.kinematic("windUp_" + c.name,
                        call(Kernel::ClutchWindUp, {ref(s.relativeAngle), ref(s.offset)}), "rad");
@@ -165,8 +159,8 @@ void RotorEquations::kinematics() {
     for (std::size_t k = 0; k < m_.couplings.size(); ++k) {
       const ir::Coupling& c = m_.couplings[k];
       CouplingSlots& s = couplings_[k];
-      if (holds(c) != holding) continue;
-      if (!isClutch(c)) {
+      if (c.holds() != holding) continue;
+      if (!c.isClutch()) {
         const NodeId spring = call(Kernel::SpringCouplingTorque,
                                    {ref(s.parameters), ref(s.relativeAngle), ref(s.relativeRate)});
         // With friction: stuck, what keeps the bodies together; sliding,
@@ -241,12 +235,12 @@ void RotorEquations::frictionGuards(std::size_t k) {
 void RotorEquations::guards() {
   for (std::size_t k = 0; k < m_.couplings.size(); ++k) {
     const ir::Coupling& c = m_.couplings[k];
-    if (!isClutch(c)) {
-      if (holds(c)) frictionGuards(k);
+    if (!c.isClutch()) {
+      if (c.holds()) frictionGuards(k);
       continue;
     }
     const CouplingSlots& s = couplings_[k];
-    for (int side = 0; side < (holds(c) ? 2 : 1); ++side) {
+    for (int side = 0; side < (c.holds() ? 2 : 1); ++side) {
       Guard& g = guard(
           "kGuard_" + c.name + "_Clutch" + std::to_string(side),
           side == 0
@@ -280,9 +274,9 @@ void RotorEquations::reset(Block& r) {
   for (std::size_t k = 0; k < m_.couplings.size(); ++k) {
     const ir::Coupling& c = m_.couplings[k];
     const CouplingSlots& s = couplings_[k];
-    if (!isClutch(c)) {
+    if (!c.isClutch()) {
       // With friction: sliding the way the bodies move, or as come to rest.
-      if (holds(c))
+      if (c.holds())
         b_.set(r, s.mode,
                b_.select(isStatic(), b_.number(0, Type::CouplingMode),
                          call(Kernel::CouplingModeOf, {ref(s.parameters), ref(s.relativeAngle),
@@ -310,12 +304,12 @@ void RotorEquations::outputs() {
            ref(s.relativeRate));
     output(c.name + ".torque", "N*m", 1.0, rt::Statistic::MinMax, ref(s.torque));
     output(c.name + ".windup", "deg", kDegrees, rt::Statistic::MinMax,
-           isClutch(c) ? call(Kernel::EngagedWindUp, {ref(s.mode), ref(s.windUp)})
-                       : ref(s.relativeAngle));
-    if (isClutch(c))
+           c.isClutch() ? call(Kernel::EngagedWindUp, {ref(s.mode), ref(s.windUp)})
+                        : ref(s.relativeAngle));
+    if (c.isClutch())
       output(c.name + ".engaged", "1", 1.0, rt::Statistic::Fraction,
              call(Kernel::EngagedFraction, {ref(s.mode)}));
-    else if (holds(c))
+    else if (c.holds())
       output(c.name + ".stuck", "1", 1.0, rt::Statistic::Fraction,
              call(Kernel::StuckFraction, {ref(s.mode)}));
   }
@@ -328,7 +322,7 @@ void RotorEquations::energy(Block& e, SlotId sum) {
     const CouplingSlots& s = couplings_[k];
     b_.accumulate(
         e, sum,
-        isClutch(m_.couplings[k])
+        m_.couplings[k].isClutch()
             ? call(Kernel::ClutchEnergy, {ref(s.parameters), ref(s.mode), ref(s.windUp)})
             : call(Kernel::SpringCouplingEnergy, {ref(s.parameters), ref(s.relativeAngle)}));
   }
@@ -340,10 +334,10 @@ void RotorEquations::dissipation(Block& d, SlotId sum) {
     const CouplingSlots& s = couplings_[k];
     b_.accumulate(
         d, sum,
-        isClutch(c)
+        c.isClutch()
             ? call(Kernel::ClutchDissipation, {ref(s.parameters), ref(s.mode), ref(s.relativeRate)})
             : call(Kernel::SpringCouplingDissipation, {ref(s.parameters), ref(s.relativeRate)}));
-    if (!isClutch(c) && holds(c))
+    if (!c.isClutch() && c.holds())
       b_.accumulate(d, sum,
                     call(Kernel::CouplingFrictionDissipation,
                          {ref(s.parameters), ref(s.mode), ref(s.relativeRate)}));
