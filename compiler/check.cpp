@@ -239,27 +239,57 @@ class Checker {
                           "pulley `" + p.name + "` is not in the route");
       diagnostics_.note(route.location, "the route");
     }
-    std::vector<const ir::Pulley*> driven;
-    for (const ir::Pulley& p : model_.pulleys)
-      if (p.prescribed) driven.push_back(&p);
+    // One driven body: the crank pulley, or the crank's hub (a rotor) whose
+    // chain of couplings reaches the crank pulley (a crank damper).
+    struct Driven {
+      ir::Body body;
+      std::string name;
+      Location location;
+      int excitation;
+    };
+    std::vector<Driven> driven;
+    for (std::size_t i = 0; i < model_.pulleys.size(); ++i) {
+      const ir::Pulley& p = model_.pulleys[i];
+      if (p.prescribed)
+        driven.push_back(
+            {{ir::Body::Kind::Pulley, static_cast<int>(i)}, p.name, p.location, p.excitation});
+    }
+    for (std::size_t i = 0; i < model_.rotors.size(); ++i) {
+      const ir::Rotor& r = model_.rotors[i];
+      if (r.prescribed)
+        driven.push_back(
+            {{ir::Body::Kind::Rotor, static_cast<int>(i)}, r.name, r.location, r.excitation});
+    }
+    // In the order the file declares them.
+    std::stable_sort(driven.begin(), driven.end(), [](const Driven& a, const Driven& b) {
+      return std::pair(a.location.line, a.location.column) <
+             std::pair(b.location.line, b.location.column);
+    });
     if (driven.empty()) {
       diagnostics_.report(Code::PrescribedPulleyCount, route.location,
                           "no pulley is driven; give the crank pulley `driven by <excitation>` "
-                          "(or `driven` for uniform rotation)");
+                          "(or `driven` for uniform rotation), or the crank's hub (a rotor) "
+                          "that turns it");
     }
     for (std::size_t i = 1; i < driven.size(); ++i) {
-      diagnostics_.report(
-          Code::PrescribedPulleyCount, driven[i]->location,
-          "only one pulley can be driven; `" + driven[i]->name + "` is a second one");
-      diagnostics_.note(driven[0]->location, "`" + driven[0]->name + "` is driven");
+      diagnostics_.report(Code::PrescribedPulleyCount, driven[i].location,
+                          "only one body can be driven (the crank, or the crank's hub); `" +
+                              driven[i].name + "` is a second one");
+      diagnostics_.note(driven[0].location, "`" + driven[0].name + "` is driven");
     }
-    if (driven.size() == 1) model_.crank = pulleyIndex(driven[0]->name);
+    if (driven.size() != 1) return;
+    model_.driven = driven[0].body;
+    model_.excitation = driven[0].excitation;
+    // A hub no coupling joins to the belt was reported (E802).
+    model_.crank = driven[0].body.kind == ir::Body::Kind::Pulley
+                       ? driven[0].body.index
+                       : model_.rotors[static_cast<std::size_t>(driven[0].body.index)].pulley;
   }
 
   // A series over time belongs to one engine speed.
   void checkSeriesSpeeds() {
     if (model_.crank < 0) return;
-    const int e = model_.pulleys[static_cast<std::size_t>(model_.crank)].excitation;
+    const int e = model_.excitation;
     if (e < 0) return;
     const ir::Excitation& ex = model_.excitations[static_cast<std::size_t>(e)];
     if (ex.kind != ir::Excitation::Kind::TimeSeries || ex.series.crankAngle.empty() ||
@@ -296,7 +326,7 @@ class Checker {
     for (const ir::Pulley& p : model_.pulleys) loads("pulley `" + p.name + "`", p.load);
     for (const ir::Rotor& r : model_.rotors) loads("rotor `" + r.name + "`", r.load);
     if (model_.crank < 0) return;
-    const int e = model_.pulleys[static_cast<std::size_t>(model_.crank)].excitation;
+    const int e = model_.excitation;
     if (e < 0) return;
     const ir::Excitation& ex = model_.excitations[static_cast<std::size_t>(e)];
     for (const ir::Analysis& a : model_.analyses)
@@ -329,7 +359,7 @@ class Checker {
   // summary's minima, maxima and means come from them.
   void checkExcitationAtSpeeds() {
     if (model_.crank < 0) return;
-    const int e = model_.pulleys[static_cast<std::size_t>(model_.crank)].excitation;
+    const int e = model_.excitation;
     const ir::Excitation* ex = e >= 0 ? &model_.excitations[static_cast<std::size_t>(e)] : nullptr;
     const double cycleAngle = ex && ex->strokes == 2 ? 2 * kPi : 4 * kPi;
     for (std::size_t i = 0; i < model_.analyses.size(); ++i) {

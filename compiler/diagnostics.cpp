@@ -42,7 +42,7 @@ constexpr std::array kCatalogue = {
     CodeInfo{"E500", Error, "no route"},
     CodeInfo{"E501", Error, "route too short"},
     CodeInfo{"E502", Error, "pulley twice in the route"},
-    CodeInfo{"E503", Error, "not exactly one driven pulley"},
+    CodeInfo{"E503", Error, "not exactly one driven body (the crank or its hub)"},
     CodeInfo{"E504", Error, "pulley not in the route"},
     CodeInfo{"E505", Error, "second route"},
     CodeInfo{"E506", Error, "route names something that is not a pulley"},

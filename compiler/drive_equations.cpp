@@ -321,8 +321,7 @@ class DriveEquations : public DrivePart {
 
   void outputs() {
     b_.compute(p_.outputs);
-    const ir::Pulley& crank = pulley(m_.crank);
-    output(crank.name + ".angle", "deg", kDegrees, rt::Statistic::None,
+    output(ir::nameOf(m_, m_.driven) + ".angle", "deg", kDegrees, rt::Statistic::None,
            call(Kernel::Add, {call(Kernel::Multiply, {ref(p_.crankSpeed), ref(p_.time)}),
                               call(Kernel::CrankAngle, {ref(c_.crank)})}));
     pulleyPart_.outputSpeeds();

@@ -296,10 +296,10 @@ void Feasibility::stiffness() {
       where = p.location;
   }
   const auto inverseInertia = [&](const ir::Body& b) {
-    if (b.kind == ir::Body::Kind::Rotor)
-      return 1 / m_.rotors[static_cast<std::size_t>(b.index)].inertia;
-    const ir::Pulley& p = m_.pulleys[static_cast<std::size_t>(b.index)];
-    return p.prescribed ? 0.0 : 1 / p.inertia;
+    if (ir::prescribed(m_, b)) return 0.0;
+    return 1 / (b.kind == ir::Body::Kind::Rotor
+                    ? m_.rotors[static_cast<std::size_t>(b.index)].inertia
+                    : m_.pulleys[static_cast<std::size_t>(b.index)].inertia);
   };
   for (const ir::Coupling& c : m_.couplings) {
     const double perInertia = inverseInertia(c.driving) + inverseInertia(c.driven);

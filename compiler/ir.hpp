@@ -46,16 +46,29 @@ struct Model {
   std::vector<Rig> rigs;
   // A file with rigs and tensioners only (no belt, pulleys or route).
   bool rigOnly = false;
+  // The crank pulley: the belt's pulley the engine turns, at the engine
+  // speed (the belt speed is its radius times that). The driven pulley, or
+  // the pulley a driven rotor's chain of couplings reaches (a crank
+  // damper's belt pulley, on its rubber on the crank's hub).
+  int crank = -1;
+  Body driven;          // the body the excitation prescribes: the crank pulley or the hub
+  int excitation = -1;  // index into excitations, -1: uniform rotation
   // Lowering:
   std::vector<int> route;      // pulley indices in the order the belt travels
   std::vector<Span> spans;     // spans[k] leaves route[k]
-  int crank = -1;              // index of the prescribed pulley
   int loopSense = 0;           // +1: the belt circulates counter-clockwise, -1 clockwise
   double cycleAngle = 0;       // crank rotation per engine cycle, rad (4*pi for four-stroke)
   int coordinateCount = 0;     // second-order coordinates q (pulley rotations, arm angles, rotors)
   int internalStateCount = 0;  // first-order internal states z (hydraulic dampers)
   std::vector<StateEntry> stateLayout;  // the state is [q, dq/dt, z]
 };
+
+// Whether the excitation prescribes a body's rotation (the crank, or the
+// crank's hub).
+inline bool prescribed(const Model& m, const Body& b) {
+  return b.kind == Body::Kind::Pulley ? m.pulleys[static_cast<std::size_t>(b.index)].prescribed
+                                      : m.rotors[static_cast<std::size_t>(b.index)].prescribed;
+}
 
 // The name of a body a coupling joins.
 inline const std::string& nameOf(const Model& m, const Body& b) {

@@ -74,6 +74,12 @@ std::string load(const LoadTorque& l) {
   return out.str();
 }
 
+// A prescribed body's excitation.
+std::string drivenBy(const Model& m, int excitation) {
+  return "driven by " + (excitation >= 0 ? m.excitations[static_cast<std::size_t>(excitation)].name
+                                         : std::string("uniform rotation"));
+}
+
 }  // namespace
 
 std::string print(const Model& m, bool positions) {
@@ -99,9 +105,7 @@ std::string print(const Model& m, bool positions) {
         << (p.rotationSense > 0 ? "counter-clockwise" : "clockwise") << ", wrap "
         << roundTrip(p.wrapAngle) << " rad";
     if (p.prescribed) {
-      out << ", driven by "
-          << (p.excitation >= 0 ? m.excitations[static_cast<std::size_t>(p.excitation)].name
-                                : std::string("uniform rotation"));
+      out << ", " << drivenBy(m, p.excitation);
     } else {
       out << ", inertia " << roundTrip(p.inertia) << " kg*m^2, load " << load(p.load);
       out << ", coordinate " << p.coordinate;
@@ -149,11 +153,17 @@ std::string print(const Model& m, bool positions) {
           << " N*m*s/rad)";
     out << "\n";
   }
-  for (const Rotor& r : m.rotors)
-    out << "  rotor " << r.name << line(r.location) << ": inertia " << roundTrip(r.inertia)
-        << " kg*m^2, load " << load(r.load) << ", turns with "
-        << (r.pulley >= 0 ? m.pulleys[static_cast<std::size_t>(r.pulley)].name : "?")
-        << ", coordinate " << r.coordinate << "\n";
+  for (const Rotor& r : m.rotors) {
+    out << "  rotor " << r.name << line(r.location) << ": ";
+    if (r.prescribed)
+      out << drivenBy(m, r.excitation);
+    else
+      out << "inertia " << roundTrip(r.inertia) << " kg*m^2, load " << load(r.load);
+    out << ", turns with "
+        << (r.pulley >= 0 ? m.pulleys[static_cast<std::size_t>(r.pulley)].name : "?");
+    if (!r.prescribed) out << ", coordinate " << r.coordinate;
+    out << "\n";
+  }
   for (const Coupling& c : m.couplings) {
     out << "  " << c.keyword() << " " << c.name << line(c.location) << ": " << nameOf(m, c.driving)
         << " drives " << nameOf(m, c.driven);

@@ -295,7 +295,7 @@ class Lowering {
     int q = 0;
     for (ir::Pulley& p : m_.pulleys) p.coordinate = p.prescribed ? -1 : q++;
     for (ir::Tensioner& t : m_.tensioners) t.coordinate = q++;
-    for (ir::Rotor& r : m_.rotors) r.coordinate = q++;
+    for (ir::Rotor& r : m_.rotors) r.coordinate = r.prescribed ? -1 : q++;
     m_.coordinateCount = q;
     int z = 0;
     for (ir::Tensioner& t : m_.tensioners)
@@ -306,14 +306,15 @@ class Lowering {
     for (const ir::Tensioner& t : m_.tensioners)
       m_.stateLayout.push_back({t.coordinate, t.name, "arm angle", "rad"});
     for (const ir::Rotor& r : m_.rotors)
-      m_.stateLayout.push_back({r.coordinate, r.name, "rotation", "rad"});
+      if (r.coordinate >= 0) m_.stateLayout.push_back({r.coordinate, r.name, "rotation", "rad"});
     for (const ir::Pulley& p : m_.pulleys)
       if (p.coordinate >= 0)
         m_.stateLayout.push_back({q + p.coordinate, p.name, "rotation rate", "rad/s"});
     for (const ir::Tensioner& t : m_.tensioners)
       m_.stateLayout.push_back({q + t.coordinate, t.name, "arm angle rate", "rad/s"});
     for (const ir::Rotor& r : m_.rotors)
-      m_.stateLayout.push_back({q + r.coordinate, r.name, "rotation rate", "rad/s"});
+      if (r.coordinate >= 0)
+        m_.stateLayout.push_back({q + r.coordinate, r.name, "rotation rate", "rad/s"});
     for (const ir::Tensioner& t : m_.tensioners)
       if (t.internalState >= 0)
         m_.stateLayout.push_back({t.internalState, t.name, "damper force", "N"});
@@ -322,10 +323,8 @@ class Lowering {
   // The engine cycle the analyses record: two crank turns for a four-stroke
   // engine, one for a two-stroke.
   void cycleAngle() {
-    const ir::Pulley& crank = m_.pulleys[static_cast<std::size_t>(m_.crank)];
-    const int strokes = crank.excitation >= 0
-                            ? m_.excitations[static_cast<std::size_t>(crank.excitation)].strokes
-                            : 4;
+    const int strokes =
+        m_.excitation >= 0 ? m_.excitations[static_cast<std::size_t>(m_.excitation)].strokes : 4;
     m_.cycleAngle = strokes == 4 ? 4 * kPi : 2 * kPi;
   }
 

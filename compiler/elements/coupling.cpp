@@ -71,13 +71,11 @@ void readBodies(const ast::Declaration& d, PropertyReader& r, CheckContext& c, s
           return;
         }
         // A coupling's friction, stuck, holds its driven body to the driving
-        // one: the crank cannot be that body (give it as `from`).
-        if ((clutch || k.friction > 0) && b.kind == ir::Body::Kind::Pulley &&
-            c.model.pulleys[static_cast<std::size_t>(i)].prescribed) {
+        // one: the crank (or its hub) cannot be that body (give it as `from`).
+        if ((clutch || k.friction > 0) && ir::prescribed(c.model, b)) {
           c.diagnostics.report(
               Code::DrivenBodyPrescribed, location,
-              std::string(what) + " `" + name + "` drives `" +
-                  c.model.pulleys[static_cast<std::size_t>(i)].name +
+              std::string(what) + " `" + name + "` drives `" + ir::nameOf(c.model, b) +
                   "`, whose rotation is prescribed; " +
                   (clutch ? "a clutch's driven body turns freely (it can overrun)"
                           : "a coupling with friction holds its driven body to its driving one "

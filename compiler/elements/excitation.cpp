@@ -239,16 +239,18 @@ void check(const ast::Declaration& d, CheckContext& c) {
   c.model.excitations.push_back(std::move(e));
 }
 
-// Every excitation drives a pulley.
+// Every excitation drives a pulley or a rotor (the crank's hub).
 void resolved(CheckContext& c) {
   std::vector<bool> used(c.model.excitations.size(), false);
   for (const ir::Pulley& p : c.model.pulleys)
     if (p.excitation >= 0) used[static_cast<std::size_t>(p.excitation)] = true;
+  for (const ir::Rotor& r : c.model.rotors)
+    if (r.excitation >= 0) used[static_cast<std::size_t>(r.excitation)] = true;
   for (std::size_t i = 0; i < used.size(); ++i) {
     if (used[i]) continue;
     c.diagnostics.report(Code::UnusedElement, c.model.excitations[i].location,
                          "excitation `" + c.model.excitations[i].name +
-                             "` is not used: no pulley is `driven by` it");
+                             "` is not used: no pulley or rotor is `driven by` it");
   }
 }
 

@@ -20,7 +20,7 @@ std::string orderName(double order) {
 }  // namespace
 
 const ir::Excitation* ExcitationEquations::excitation() const {
-  const int e = pulley(m_.crank).excitation;
+  const int e = m_.excitation;
   return e >= 0 ? &m_.excitations[static_cast<std::size_t>(e)] : nullptr;
 }
 

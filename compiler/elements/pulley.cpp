@@ -35,11 +35,7 @@ const ElementSchema& schema() {
            .meaning = "`inner`: inside the belt loop, on the ribbed side; `back`: the belt's "
                       "back runs on it",
            .keywords = {"inner", "back"}},
-          {.key = "driven by",
-           .shape = ValueShape::Reference,
-           .fallback = "—",
-           .meaning = "the crank: rotation prescribed by excitation `E` (`driven by E`); "
-                      "`driven` alone is uniform rotation"},
+          drivenProperty("the crank"),
           inertiaProperty({.key = "inertia",
                            .fallback = "required unless driven",
                            .meaning = "moment of inertia of a free pulley (with everything "
@@ -47,6 +43,43 @@ const ElementSchema& schema() {
           loadProperty("pulley"),
       }};
   return s;
+}
+
+PropertySchema drivenProperty(const std::string& body) {
+  return {.key = "driven by",
+          .shape = ValueShape::Reference,
+          .fallback = "—",
+          .meaning = body +
+                     ": rotation prescribed by excitation `E` (`driven by E`); `driven` "
+                     "alone is uniform rotation"};
+}
+
+bool drivenBy(PropertyReader& r, CheckContext& c, const ast::Declaration& d,
+              const std::string& body, std::function<void(int)> setExcitation) {
+  const ast::Property* driven = r.find("driven by");
+  if (!driven) {
+    if (!r.has("inertia")) {
+      c.diagnostics.report(Code::MissingProperty, d.closeLocation,
+                           d.kind + " `" + d.name + "` needs `inertia` (a free " + d.kind +
+                               ", e.g. `inertia = 2e-4 kg*m^2`) or `driven by` (" + body +
+                               ", whose rotation is prescribed)");
+    }
+    return false;
+  }
+  if (driven->value) {
+    const ast::NameRef excitation{std::get<ast::NameValue>(driven->value->kind).name,
+                                  driven->value->location};
+    c.refer("excitation", excitation, std::move(setExcitation));
+  }
+  for (const char* key : {"inertia", "load"}) {
+    if (const ast::Property* extra = r.find(key)) {
+      c.diagnostics.report(Code::ConflictingProperties, extra->keyLocation,
+                           d.kind + " `" + d.name + "` is driven (its rotation is prescribed); `" +
+                               key + "` has no effect on it");
+      c.diagnostics.note(driven->keyLocation, "driven here");
+    }
+  }
+  return true;
 }
 
 // A load given as the power the accessory takes (`load = 1.3 kW`).
@@ -151,30 +184,9 @@ void check(const ast::Declaration& d, CheckContext& c) {
   }
   p.radius = r.required("radius").value_or(1);
   if (const auto side = r.keyword("side")) p.side = *side == 0 ? ir::Side::Inner : ir::Side::Back;
-  const ast::Property* driven = r.find("driven by");
-  p.prescribed = driven != nullptr;
-  if (driven) {
-    if (driven->value) {
-      const ast::NameRef excitation{std::get<ast::NameValue>(driven->value->kind).name,
-                                    driven->value->location};
-      c.refer("excitation", excitation,
-              [&c, index](int e) { c.model.pulleys[index].excitation = e; });
-    }
-    for (const char* key : {"inertia", "load"}) {
-      if (const ast::Property* extra = r.find(key)) {
-        c.diagnostics.report(Code::ConflictingProperties, extra->keyLocation,
-                             "pulley `" + d.name + "` is driven (its rotation is prescribed); `" +
-                                 key + "` has no effect on it");
-        c.diagnostics.note(driven->keyLocation, "driven here");
-      }
-    }
-  } else {
-    if (!r.has("inertia")) {
-      c.diagnostics.report(Code::MissingProperty, d.closeLocation,
-                           "pulley `" + d.name +
-                               "` needs `inertia` (a free pulley, e.g. `inertia = 2e-4 kg*m^2`) "
-                               "or `driven by` (the crank, whose rotation is prescribed)");
-    }
+  p.prescribed =
+      drivenBy(r, c, d, "the crank", [&c, index](int e) { c.model.pulleys[index].excitation = e; });
+  if (!p.prescribed) {
     p.inertia = r.quantity("inertia").value_or(1);
     if (const ast::Property* load = r.find("load")) p.load = loadTorque(r, *load);
   }

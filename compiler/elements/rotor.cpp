@@ -11,9 +11,12 @@ const ElementSchema& schema() {
       "rotor",
       {
           inertiaProperty({.key = "inertia",
+                           .fallback = "required unless driven",
                            .example = "inertia = 2.7e-3 kg*m^2",
                            .meaning = "moment of inertia (with everything rigidly coupled to it)"}),
           pulley::loadProperty("rotor"),
+          pulley::drivenProperty("the crank's hub (a crank damper's, whose belt pulley turns on "
+                                 "a coupling)"),
       }};
   return s;
 }
@@ -24,8 +27,13 @@ void check(const ast::Declaration& d, CheckContext& c) {
   ir::Rotor rotor;
   rotor.name = d.name;
   rotor.location = d.nameLocation;
-  rotor.inertia = r.required("inertia").value_or(1);
-  if (const ast::Property* load = r.find("load")) rotor.load = pulley::loadTorque(r, *load);
+  const std::size_t index = c.model.rotors.size();
+  rotor.prescribed = pulley::drivenBy(r, c, d, "the crank's hub",
+                                      [&c, index](int e) { c.model.rotors[index].excitation = e; });
+  if (!rotor.prescribed) {
+    rotor.inertia = r.quantity("inertia").value_or(1);
+    if (const ast::Property* load = r.find("load")) rotor.load = pulley::loadTorque(r, *load);
+  }
   c.noBlocks(d);
   r.finish();
   c.model.rotors.push_back(std::move(rotor));
@@ -95,10 +103,9 @@ void resolved(CheckContext& c) {
     const ir::Coupling& coupling = m.couplings[k];
     if (!coupling.holds() || coupling.driving.index < 0 || coupling.driven.index < 0) continue;
     for (const ir::Body& b : {coupling.driving, coupling.driven}) {
-      // A prescribed body (the crank) moves as it must whatever acts on it.
-      if (b.kind == ir::Body::Kind::Pulley &&
-          m.pulleys[static_cast<std::size_t>(b.index)].prescribed)
-        continue;
+      // A prescribed body (the crank, its hub) moves as it must whatever
+      // acts on it.
+      if (ir::prescribed(m, b)) continue;
       for (const auto& [other, first] : held) {
         if (other != b) continue;
         const ir::Coupling& before = m.couplings[static_cast<std::size_t>(first)];

@@ -15,11 +15,13 @@ namespace beltc::ir {
 struct Rotor {
   std::string name;
   Location location;
-  double inertia = 0;  // kg*m^2
-  LoadTorque load;     // opposing the nominal rotation
+  bool prescribed = false;  // the crank's hub: rotation prescribed by the excitation
+  int excitation = -1;      // index into Model::excitations, -1: uniform rotation
+  double inertia = 0;       // kg*m^2 (free rotors)
+  LoadTorque load;          // opposing the nominal rotation
   // Lowering:
   int pulley = -1;  // the pulley its chain of couplings starts at: it turns at its nominal speed
-  int coordinate = -1;  // index of the rotation deviation in the state
+  int coordinate = -1;  // index of the rotation deviation in the state, -1 if prescribed
 };
 
 // A body a coupling joins: a pulley or a rotor, by index.

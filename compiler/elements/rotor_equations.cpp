@@ -24,10 +24,10 @@ BodySlots& RotorEquations::body(const ir::Body& b) {
 }
 
 bool RotorEquations::prescribed(const ir::Body& b) const {
-  return b.kind == ir::Body::Kind::Pulley && pulley(b.index).prescribed;
+  return ir::prescribed(m_, b);
 }
 
-// A prescribed pulley (the crank) turns with the crank's motion.
+// A prescribed body (the crank, or its hub) turns with the crank's motion.
 NodeId RotorEquations::angleOf(const ir::Body& b) {
   if (prescribed(b)) return call(Kernel::CrankAngle, {ref(c_.crank)});
   return ref(body(b).angle);
@@ -39,7 +39,8 @@ NodeId RotorEquations::rateOf(const ir::Body& b) {
 }
 
 void RotorEquations::coordinateSources() {
-  for (const ir::Rotor& r : m_.rotors) coordinateSource(r.coordinate, r.location);
+  for (const ir::Rotor& r : m_.rotors)
+    if (r.coordinate >= 0) coordinateSource(r.coordinate, r.location);
 }
 
 void RotorEquations::constants() {
@@ -47,9 +48,9 @@ void RotorEquations::constants() {
   for (std::size_t i = 0; i < m_.rotors.size(); ++i) {
     const ir::Rotor& r = m_.rotors[i];
     BodySlots& s = c_.rotors[i];
-    s.inertia =
-        b_.constant("kInertia_" + r.name, r.inertia, "kg*m^2",
-                    "rotor " + r.name + ": turns with " + pulley(r.pulley).name, r.location);
+    const std::string what = "rotor " + r.name + ": turns with " + pulley(r.pulley).name;
+    if (r.prescribed) continue;  // the crank's hub: it turns with the crank's motion
+    s.inertia = b_.constant("kInertia_" + r.name, r.inertia, "kg*m^2", what, r.location);
     loadConstants(r.name, r.load, s);
   }
   couplings_.resize(m_.couplings.size());
@@ -80,6 +81,7 @@ void RotorEquations::states() {
   const int q = m_.coordinateCount;
   for (std::size_t i = 0; i < m_.rotors.size(); ++i) {
     const ir::Rotor& r = m_.rotors[i];
+    if (r.prescribed) continue;
     c_.rotors[i].angle = b_.state("kAngle_" + r.name, r.coordinate, "rad",
                                   r.name + " rotation deviation", r.location);
     c_.rotors[i].rate = b_.state("kRate_" + r.name, q + r.coordinate, "rad/s",
@@ -187,7 +189,8 @@ void RotorEquations::kinematics() {
             "on " + nameOf(c.driven) + ": M = c psi^e engaged, plus drag" +
                 (holding ? "; held by the drag, what keeps the bodies together" : ""));
       }
-      body(c.driven).couplings.push_back({s.torque, false, static_cast<int>(k)});
+      if (!prescribed(c.driven))
+        body(c.driven).couplings.push_back({s.torque, false, static_cast<int>(k)});
       if (!prescribed(c.driving))
         body(c.driving).couplings.push_back({s.torque, true, static_cast<int>(k)});
     }
@@ -197,6 +200,7 @@ void RotorEquations::kinematics() {
 void RotorEquations::rhs(Block& r) {
   for (std::size_t i = 0; i < m_.rotors.size(); ++i) {
     const ir::Rotor& rotor = m_.rotors[i];
+    if (rotor.prescribed) continue;
     const BodySlots& s = c_.rotors[i];
     b_.derivative(r, s.angle, ref(s.rate),
                   rotor.name + ": J dw/dt = the couplings' torques - M_load", rotor.location);
@@ -293,7 +297,8 @@ void RotorEquations::reset(Block& r) {
 void RotorEquations::outputSpeeds() {
   for (std::size_t i = 0; i < m_.rotors.size(); ++i)
     output(m_.rotors[i].name + ".speed", "rpm", kRpm, rt::Statistic::Irregularity,
-           call(Kernel::Add, {ref(c_.rotors[i].nominalSpeed), ref(c_.rotors[i].rate)}));
+           call(Kernel::Add, {ref(c_.rotors[i].nominalSpeed),
+                              rateOf({ir::Body::Kind::Rotor, static_cast<int>(i)})}));
 }
 
 void RotorEquations::outputs() {
@@ -317,7 +322,8 @@ void RotorEquations::outputs() {
 
 void RotorEquations::energy(Block& e, SlotId sum) {
   for (std::size_t i = 0; i < m_.rotors.size(); ++i)
-    b_.accumulate(e, sum, kinetic(c_.rotors[i].inertia, ref(c_.rotors[i].rate)));
+    if (!m_.rotors[i].prescribed)
+      b_.accumulate(e, sum, kinetic(c_.rotors[i].inertia, ref(c_.rotors[i].rate)));
   for (std::size_t k = 0; k < m_.couplings.size(); ++k) {
     const CouplingSlots& s = couplings_[k];
     b_.accumulate(

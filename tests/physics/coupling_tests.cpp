@@ -5,7 +5,9 @@
 // reference drive.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
+#include <complex>
 #include <iostream>
 #include <map>
 #include <numbers>
@@ -467,6 +469,7 @@ TEST(Coupling, EnergyLostIsSpanFrictionAndDamperDissipation) {
 // speed slightly (it runs on through the pulley's slow phases).
 struct Figures {
   double tightFluctuation = 0, slackFluctuation = 0, irregularity = 0, meanSpeed = 0;
+  double crankPulleyIrregularity = 0;  // the belt's crank pulley
 };
 
 Figures referenceAt800(const std::string& example, const std::string& rotor) {
@@ -485,6 +488,8 @@ Figures referenceAt800(const std::string& example, const std::string& rotor) {
   const auto speed = stats(rotor + ".speed");
   f.meanSpeed = speed.mean();
   f.irregularity = (speed.max - speed.min) / speed.mean();
+  const auto crank = stats("Crank.speed");
+  f.crankPulleyIrregularity = (crank.max - crank.min) / crank.mean();
   return f;
 }
 
@@ -502,6 +507,137 @@ TEST(Coupling, TheOverrunningAlternatorPulleyCalmsTheReferenceDriveAt800Rpm) {
             << oap.slackFluctuation << " N; rotor speed irregularity " << 100 * rigid.irregularity
             << " / " << 100 * oap.irregularity << " %, mean " << rigid.meanSpeed << " / "
             << oap.meanSpeed << " rpm\n";
+}
+
+// The crank damper of crank-damper.belt (the reference drive with its belt
+// pulley on a rubber, natural frequency below the second order at 800 rpm)
+// isolates the belt from the crank: the belt pulley's speed irregularity is
+// below the hub's, and the alternator's span forces fluctuate less than on
+// reference.belt.
+TEST(Coupling, TheCrankDamperIsolatesTheReferenceDriveFromTheCrankAt800Rpm) {
+  const Figures plain = referenceAt800("reference.belt", "Crank");
+  const Figures damped = referenceAt800("crank-damper.belt", "CrankHub");
+  EXPECT_NEAR(damped.irregularity, plain.crankPulleyIrregularity, 1e-9);  // the same excitation
+  EXPECT_LT(damped.crankPulleyIrregularity, 0.5 * damped.irregularity);
+  EXPECT_LT(damped.tightFluctuation, plain.tightFluctuation);
+  EXPECT_LT(damped.slackFluctuation, plain.slackFluctuation);
+  std::cout << "at 800 rpm, crank hub / belt pulley speed irregularity "
+            << 100 * damped.irregularity << " / " << 100 * damped.crankPulleyIrregularity
+            << " %; force fluctuation without / with the damper: Alternator->Idler "
+            << plain.tightFluctuation << " / " << damped.tightFluctuation
+            << " N, WaterPump->Alternator " << plain.slackFluctuation << " / "
+            << damped.slackFluctuation << " N\n";
+}
+
+// A crank damper (an isolating crank pulley): the crank's hub prescribed,
+// hub angle dtheta_h = A sin(n W t + phi), the belt's crank pulley (J_c, radius
+// r_c) on a rubber of rate k and damping d, an idler (J_i, r_i) under a
+// constant load L. Both spans are taut throughout, the centres fixed: each
+// span's force is F_0 + (EA u + DA du/dt) / l_0 with u the arriving pulley's
+// belt displacement less the leaving one's (physics.md §2, eqs 3 and 6).
+std::string crankDamper(const std::string& hub) {
+  return "drive CrankDamper {\n"
+         "  belt PK6 { EA = 120 kN  DA = 15 N*s  mass = 0.1 kg/m  tension = 300 N }\n"
+         "  rotor Hub { " +
+         hub +
+         " }\n"
+         "  pulley Crank { center = (0, 0) mm  radius = 80 mm  inertia = 4e-3 kg*m^2 }\n"
+         "  coupling Rubber { from = Hub  to = Crank  rate = 200 N*m/rad  damping = 0.3 "
+         "N*m*s/rad }\n"
+         "  pulley Idler { center = (0, 300) mm  radius = 40 mm  inertia = 1e-3 kg*m^2  load = 2 "
+         "N*m }\n"
+         "  route Crank -> Idler\n"
+         "  excitation E { order 2 { amplitude = 0.5 deg  phase = 30 deg } }\n"
+         "  analysis Run { speed = 955 rpm }\n"
+         "}\n";
+}
+
+// In the static equilibrium the idler's load reaches the crank pulley as
+// r_c L / r_i (the span forces' difference is the same at both pulleys),
+// which the rubber passes from the hub: its wind-up is r_c L / (r_i k). (The
+// hub turning uniformly: with the excitation its rate at t = 0 would add
+// the rubber's damping to the torque.)
+TEST(Coupling, ACrankDampersRubberWindsUpByTheBeltTorqueOverItsRate) {
+  const ir::Model ir = compiledModel(crankDamper("driven"));
+  ASSERT_EQ(ir.crank, 0);  // the belt's crank pulley, on the hub
+  InterpretedModel model(ir);
+  model.setOperatingPoint(100);
+  InterpretedModel::State y(model.stateSize());
+  std::string message;
+  ASSERT_TRUE(rt::staticEquilibrium(model, y, message)) << message;
+  std::vector<double> out(model.outputColumns().size());
+  model.outputs(0, y, out.data());
+  const double windUp = 0.08 * 2 / (0.04 * 200);
+  // Newton's method stops where the residual torques are below its
+  // tolerance (1e-10 N*m on a 0.02 rad wind-up; measured: exact).
+  EXPECT_NEAR(out[testing::column(model, "Rubber.windup")], windUp, 1e-12);
+  EXPECT_NEAR(out[testing::column(model, "Rubber.torque")], 200 * windUp, 1e-10);
+  std::cout << "static wind-up " << out[testing::column(model, "Rubber.windup")]
+            << " rad (closed form " << windUp << ", difference "
+            << out[testing::column(model, "Rubber.windup")] - windUp << " rad)\n";
+}
+
+// Linear in steady state: with complex amplitudes at w = n W and the spans'
+// K = EA (1/l_1 + 1/l_2), C = DA (1/l_1 + 1/l_2), Z = K + i w C,
+//   (k + i w d - w^2 J_c + r_c^2 Z) T_c - r_c r_i Z T_i = (k + i w d) H
+//   -r_c r_i Z T_c + (r_i^2 Z - w^2 J_i) T_i = 0
+// with H = A e^(i (phi - pi/2)) the hub's. The crank pulley's speed
+// deviation, fitted over the last periods of a long run, is i w T_c.
+TEST(Coupling, ACrankDampersBeltPulleyFollowsTheHubAsTheLinearClosedFormSays) {
+  const ir::Model ir = compiledModel(crankDamper("driven by E"));
+  InterpretedModel model(ir);
+  const double W = 100, w = 2 * W, A = 0.5 * kPi / 180, phi = 30 * kPi / 180;
+  model.setOperatingPoint(W);
+  InterpretedModel::State y(model.stateSize());
+  std::string message;
+  ASSERT_TRUE(rt::staticEquilibrium(model, y, message)) << message;
+  const double rc = 0.08, ri = 0.04, Jc = 4e-3, Ji = 1e-3, k = 200, d = 0.3;
+  const double l = std::sqrt(0.3 * 0.3 - (rc - ri) * (rc - ri));  // both spans
+  const std::complex<double> i(0, 1);
+  const std::complex<double> Z = 120e3 * 2 / l + i * w * 15.0 * 2.0 / l;
+  const std::complex<double> a11 = k + i * w * d - w * w * Jc + rc * rc * Z, a12 = -rc * ri * Z,
+                             a22 = ri * ri * Z - w * w * Ji;
+  const std::complex<double> H = A * std::exp(i * (phi - kPi / 2));
+  const std::complex<double> Tc = (k + i * w * d) * H * a22 / (a11 * a22 - a12 * a12);
+  const std::complex<double> expected = i * w * Tc;
+  // The slowest transient, the rubber's mode (about 25 Hz, damping ratio
+  // 0.1), decays as e^(-18 t): after 2 s to 1e-15 of its start.
+  const double period = 2 * kPi / w, settle = 2.0;
+  const int perPeriod = 64, periods = 10;
+  const std::size_t speed = testing::column(model, "Crank.speed");
+  const std::size_t hub = testing::column(model, "Hub.speed");
+  Eigen::MatrixXd basis(perPeriod * periods, 3);
+  Eigen::VectorXd deviation(perPeriod * periods), hubDeviation(perPeriod * periods);
+  std::vector<double> out(model.outputColumns().size());
+  int n = 0;
+  rt::DormandPrince54<InterpretedModel> integrator(model, rt::Tolerances{1e-11, 1e-13});
+  model.resetModes(0, y);
+  const rt::SimulationResult result =
+      rt::simulate(integrator, model, 0.0, y, settle + periods * period,
+                   rt::OutputGrid{settle, period / perPeriod, perPeriod * periods},
+                   [&](double t, const InterpretedModel::State& state) {
+                     if (n >= perPeriod * periods) return;
+                     model.outputs(t, state, out.data());
+                     basis.row(n) << 1, std::cos(w * t), std::sin(w * t);
+                     deviation[n] = out[speed] - W;  // the crank pulley turns nominally at W
+                     hubDeviation[n] = out[hub] - W;
+                     ++n;
+                   });
+  ASSERT_TRUE(result.ok) << result.message;
+  ASSERT_EQ(n, perPeriod * periods);
+  const Eigen::Vector3d fit = basis.colPivHouseholderQr().solve(deviation);
+  const Eigen::Vector3d hubFit = basis.colPivHouseholderQr().solve(hubDeviation);
+  const std::complex<double> measured(fit[1], -fit[2]), measuredHub(hubFit[1], -hubFit[2]);
+  // The hub is the excitation, exactly.
+  EXPECT_NEAR(std::abs(measuredHub - i * w * H), 0, 1e-12 * w * A);
+  // rtol 1e-11 on the state, a residue of the transients below 1e-14: the
+  // fit agrees to 1e-8 of the amplitude, with margin (measured: ~1e-10).
+  EXPECT_NEAR(std::abs(measured - expected) / std::abs(expected), 0, 1e-8);
+  std::cout << "crank pulley speed amplitude " << std::abs(measured) << " rad/s, phase "
+            << std::arg(measured) * 180 / kPi << " deg (closed form " << std::abs(expected) << ", "
+            << std::arg(expected) * 180 / kPi << " deg; relative difference "
+            << std::abs(measured - expected) / std::abs(expected) << "); transmissibility "
+            << std::abs(Tc / H) << "\n";
 }
 
 }  // namespace
