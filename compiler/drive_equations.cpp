@@ -269,6 +269,11 @@ class DriveEquations : public DrivePart {
     c_.beltSpeed = b_.slot("beltSpeed_", Type::Real, Storage::Parameter, "m/s", "belt speed");
     b_.set(op, c_.beltSpeed,
            call(Kernel::Multiply, {ref(slots(crank).radius), ref(p_.crankSpeed)}));
+    c_.centrifugal = b_.slot("centrifugal_", Type::Real, Storage::Parameter, "N",
+                             "m' v^2, the centrifugal tension the belt carries itself");
+    b_.set(op, c_.centrifugal,
+           call(Kernel::Multiply, {call(Kernel::Multiply, {ref(massPerLength_), ref(c_.beltSpeed)}),
+                                   ref(c_.beltSpeed)}));
     pulleyPart_.operatingPoint(op);
     rotorPart_.operatingPoint(op);
     excitationPart_.operatingPoint(op);
@@ -327,12 +332,7 @@ class DriveEquations : public DrivePart {
     pulleyPart_.outputSpeeds();
     rotorPart_.outputSpeeds();
     spanPart_.outputs();
-    const SlotId centrifugal =
-        b_.slot("centrifugal", Type::Real, Storage::Local, "N", "m' v^2, carried by the belt");
-    b_.set(p_.outputs, centrifugal,
-           call(Kernel::Multiply, {call(Kernel::Multiply, {ref(massPerLength_), ref(c_.beltSpeed)}),
-                                   ref(c_.beltSpeed)}));
-    pulleyPart_.outputHubLoads(centrifugal);
+    pulleyPart_.outputHubLoads(c_.centrifugal);
     tensionerPart_.outputs();
     rotorPart_.outputs();
   }

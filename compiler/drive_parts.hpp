@@ -68,6 +68,7 @@ struct DriveContext {
   std::vector<SpanSlots> spans;         // by the model's span index
   std::vector<SourceElement> elements;  // the source table's entries (sourceTable)
   SlotId beltSpeed = -1;                // the operating point's belt speed, m/s
+  SlotId centrifugal = -1;              // its centrifugal tension m' v^2, N
   SlotId crank = -1;                    // the crank's motion (an rt::CrankMotion)
   NodeId crankAcceleration = -1;        // its acceleration, an expression
 };

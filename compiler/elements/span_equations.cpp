@@ -132,6 +132,11 @@ void SpanEquations::outputs() {
 void SpanEquations::energy(Block& e, SlotId sum) {
   for (const SpanSlots& sp : spans_)
     b_.accumulate(e, sum, call(Kernel::SpanStrainEnergy, {ref(sp.parameters), ref(sp.stretch)}));
+  // The arms' share of the centrifugal tension (tensioner_equations.cpp): its
+  // potential, zero where no centre moves (the stretches' sum is then 0).
+  if (m_.tensioners.empty()) return;
+  for (const SpanSlots& sp : spans_)
+    b_.accumulate(e, sum, call(Kernel::CentrifugalEnergy, {ref(c_.centrifugal), ref(sp.stretch)}));
 }
 
 void SpanEquations::dissipation(Block& d, SlotId sum) {

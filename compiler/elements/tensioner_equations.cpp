@@ -153,11 +153,17 @@ void TensionerEquations::armTorques(const ir::Tensioner& t) {
   const ir::Pulley& p = pulley(t.pulley);
   const std::size_t leaving = spanIndexOf(p, false), arriving = spanIndexOf(p, true);
   const std::string& n = t.name;
+  // Through the pulley's centre the spans act by their hub share, less the
+  // centrifugal tension the wrapped belt carries itself (physics.md §2): the
+  // force the reported hub load is made of.
+  const auto share = [&](std::size_t span) {
+    return call(Kernel::HubShare, {force(span), ref(c_.centrifugal)});
+  };
   a.belt = b_.kinematic(
       "belt_" + n,
       call(Kernel::ArmBeltTorque,
-           {call(Kernel::PositionPerAngle, {ref(a.position)}), force(leaving),
-            call(Kernel::PartialsByLeavingCenter, {ref(spans_[leaving].partials)}), force(arriving),
+           {call(Kernel::PositionPerAngle, {ref(a.position)}), share(leaving),
+            call(Kernel::PartialsByLeavingCenter, {ref(spans_[leaving].partials)}), share(arriving),
             call(Kernel::PartialsByArrivingCenter, {ref(spans_[arriving].partials)})}),
       "N*m", n + ": torques on the arm", t.location);
   // The static equilibrium is sought without the stops (analysis.hpp).

@@ -544,10 +544,13 @@ TEST(Results, DoubtfulOperatingPointsCarryWarnings) {
 }
 
 // Newton's method failing on the static equilibrium names the balance that
-// fails most (here an arm without spring: nothing holds it).
+// fails most (here an arm without spring: nothing holds it; on a massless
+// belt, since with m' v^2 the arm comes to rest where its spans carry just
+// the centrifugal tension, which presses on no pulley).
 TEST(Results, AFailedStaticEquilibriumNamesTheBalanceThatFailsMost) {
   const fs::path work = workDirectory();
   std::string text = testing::readExample("reference.belt");
+  text.replace(text.find("mass = 0.10 kg/m"), 16, "mass = 0 kg/m");
   text.replace(text.find("spring_rate = 25 N*m/rad"), 24, "spring_rate = 0 N*m/rad");
   text.replace(text.find("spring_torque = 36 N*m"), 22, "spring_torque = 0 N*m");
   text.replace(text.find("stops = [-120, -60] deg"), 23, "");

@@ -208,6 +208,7 @@ class Drive {
   void setOperatingPoint(double crankSpeed) {
     crankSpeed_ = crankSpeed;
     beltSpeed_ = kRadius_Crank * crankSpeed_;
+    centrifugal_ = kMassPerLength * beltSpeed_ * beltSpeed_;
     nominalSpeed_Crank = beltSpeed_ / kRadius_Crank;
     nominalSpeed_WaterPump = beltSpeed_ / kRadius_WaterPump;
     nominalSpeed_Alternator = beltSpeed_ / kRadius_Alternator;
@@ -426,7 +427,6 @@ class Drive {
         rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler);
     out[kOutput_Idler__AC_force] = rt::spanForce(mode_Idler__AC, k.tension_Idler__AC);
     out[kOutput_AC__Crank_force] = rt::spanForce(mode_AC__Crank, k.tension_AC__Crank);
-    const double centrifugal = kMassPerLength * beltSpeed_ * beltSpeed_;
     out[kOutput_Crank_hub_load] = rt::hubLoad(
         rt::spanForce(mode_AC__Crank, k.tension_AC__Crank),
         kDirectionX_AC__Crank,
@@ -434,7 +434,7 @@ class Drive {
         rt::spanForce(mode_Crank__WaterPump, k.tension_Crank__WaterPump),
         kDirectionX_Crank__WaterPump,
         kDirectionY_Crank__WaterPump,
-        centrifugal);
+        centrifugal_);
     out[kOutput_WaterPump_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Crank__WaterPump, k.tension_Crank__WaterPump),
         kDirectionX_Crank__WaterPump,
@@ -442,7 +442,7 @@ class Drive {
         rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
         kDirectionX_WaterPump__Alternator,
         kDirectionY_WaterPump__Alternator,
-        centrifugal);
+        centrifugal_);
     out[kOutput_Alternator_hub_load] = rt::hubLoad(
         rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
         kDirectionX_WaterPump__Alternator,
@@ -450,7 +450,7 @@ class Drive {
         rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
         kDirectionX_Alternator__Idler,
         kDirectionY_Alternator__Idler,
-        centrifugal);
+        centrifugal_);
     out[kOutput_Idler_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
         kDirectionX_Alternator__Idler,
@@ -458,7 +458,7 @@ class Drive {
         rt::spanForce(mode_Idler__AC, k.tension_Idler__AC),
         kDirectionX_Idler__AC,
         kDirectionY_Idler__AC,
-        centrifugal);
+        centrifugal_);
     out[kOutput_AC_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Idler__AC, k.tension_Idler__AC),
         kDirectionX_Idler__AC,
@@ -466,7 +466,7 @@ class Drive {
         rt::spanForce(mode_AC__Crank, k.tension_AC__Crank),
         kDirectionX_AC__Crank,
         kDirectionY_AC__Crank,
-        centrifugal);
+        centrifugal_);
     out[kOutput_OAP_speed_difference] = k.relativeRate_OAP;
     out[kOutput_OAP_torque] = k.torque_OAP;
     out[kOutput_OAP_windup] = rt::engagedWindUp(clutchMode_OAP, k.windUp_OAP);
@@ -643,6 +643,8 @@ class Drive {
   double clutchOffset_OAP{};
   // belt speed
   double beltSpeed_{};
+  // m' v^2, the centrifugal tension the belt carries itself
+  double centrifugal_{};
   // nominal speed of Crank
   double nominalSpeed_Crank{};
   // nominal speed of WaterPump

@@ -22,6 +22,7 @@ slots (storage, type, unit, what)
   mode clutchMode_OAP: ClutchMode: engaged, free-wheeling or held by its drag
   mode clutchOffset_OAP: double, rad: the relative rotation at which it engaged: the wind-up is counted from it
   parameter beltSpeed_: double, m/s: belt speed
+  parameter centrifugal_: double, N: m' v^2, the centrifugal tension the belt carries itself
   parameter nominalSpeed_Crank: double, rad/s: nominal speed of Crank
   parameter nominalSpeed_WaterPump: double, rad/s: nominal speed of WaterPump
   parameter nominalSpeed_Alternator: double, rad/s: nominal speed of Alternator
@@ -76,6 +77,7 @@ constants
 
 operating point (from crankSpeed_)
   beltSpeed_ = kRadius_Crank * crankSpeed_
+  centrifugal_ = kMassPerLength * beltSpeed_ * beltSpeed_
   nominalSpeed_Crank = beltSpeed_ / kRadius_Crank
   nominalSpeed_WaterPump = beltSpeed_ / kRadius_WaterPump
   nominalSpeed_Alternator = beltSpeed_ / kRadius_Alternator
@@ -185,12 +187,11 @@ outputs
   out 9 Alternator->Idler.force [N] = SpanForce(mode_Alternator__Idler, tension_Alternator__Idler)
   out 10 Idler->AC.force [N] = SpanForce(mode_Idler__AC, tension_Idler__AC)
   out 11 AC->Crank.force [N] = SpanForce(mode_AC__Crank, tension_AC__Crank)
-  centrifugal: double [N] = kMassPerLength * beltSpeed_ * beltSpeed_
-  out 12 Crank.hub_load [N] = HubLoad(SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, SpanForce(mode_Crank__WaterPump, tension_Crank__WaterPump), kDirectionX_Crank__WaterPump, kDirectionY_Crank__WaterPump, centrifugal)
-  out 13 WaterPump.hub_load [N] = HubLoad(SpanForce(mode_Crank__WaterPump, tension_Crank__WaterPump), kDirectionX_Crank__WaterPump, kDirectionY_Crank__WaterPump, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, centrifugal)
-  out 14 Alternator.hub_load [N] = HubLoad(SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, centrifugal)
-  out 15 Idler.hub_load [N] = HubLoad(SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, centrifugal)
-  out 16 AC.hub_load [N] = HubLoad(SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, centrifugal)
+  out 12 Crank.hub_load [N] = HubLoad(SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, SpanForce(mode_Crank__WaterPump, tension_Crank__WaterPump), kDirectionX_Crank__WaterPump, kDirectionY_Crank__WaterPump, centrifugal_)
+  out 13 WaterPump.hub_load [N] = HubLoad(SpanForce(mode_Crank__WaterPump, tension_Crank__WaterPump), kDirectionX_Crank__WaterPump, kDirectionY_Crank__WaterPump, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, centrifugal_)
+  out 14 Alternator.hub_load [N] = HubLoad(SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, centrifugal_)
+  out 15 Idler.hub_load [N] = HubLoad(SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, centrifugal_)
+  out 16 AC.hub_load [N] = HubLoad(SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, centrifugal_)
   out 17 OAP.speed_difference [rpm] = relativeRate_OAP
   out 18 OAP.torque [N*m] = torque_OAP
   out 19 OAP.windup [deg] = EngagedWindUp(clutchMode_OAP, windUp_OAP)

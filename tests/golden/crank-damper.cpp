@@ -316,6 +316,7 @@ class Drive {
   void setOperatingPoint(double crankSpeed) {
     crankSpeed_ = crankSpeed;
     beltSpeed_ = kRadius_Crank * crankSpeed_;
+    centrifugal_ = kMassPerLength * beltSpeed_ * beltSpeed_;
     nominalSpeed_Crank = beltSpeed_ / kRadius_Crank;
     nominalSpeed_TensionerPulley = beltSpeed_ / kRadius_TensionerPulley;
     nominalSpeed_WaterPump = beltSpeed_ / kRadius_WaterPump;
@@ -694,7 +695,6 @@ class Drive {
     out[kOutput_SteeringPump__AC_force] =
         rt::spanForce(mode_SteeringPump__AC, k.tension_SteeringPump__AC);
     out[kOutput_AC__Crank_force] = rt::spanForce(mode_AC__Crank, k.tension_AC__Crank);
-    const double centrifugal = kMassPerLength * beltSpeed_ * beltSpeed_;
     out[kOutput_Crank_hub_load] = rt::hubLoad(
         rt::spanForce(mode_AC__Crank, k.tension_AC__Crank),
         kDirectionX_AC__Crank,
@@ -702,7 +702,7 @@ class Drive {
         rt::spanForce(mode_Crank__TensionerPulley, k.tension_Crank__TensionerPulley),
         k.partials_Crank__TensionerPulley.unit.x,
         k.partials_Crank__TensionerPulley.unit.y,
-        centrifugal);
+        centrifugal_);
     out[kOutput_TensionerPulley_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Crank__TensionerPulley, k.tension_Crank__TensionerPulley),
         k.partials_Crank__TensionerPulley.unit.x,
@@ -710,7 +710,7 @@ class Drive {
         rt::spanForce(mode_TensionerPulley__WaterPump, k.tension_TensionerPulley__WaterPump),
         k.partials_TensionerPulley__WaterPump.unit.x,
         k.partials_TensionerPulley__WaterPump.unit.y,
-        centrifugal);
+        centrifugal_);
     out[kOutput_WaterPump_hub_load] = rt::hubLoad(
         rt::spanForce(mode_TensionerPulley__WaterPump, k.tension_TensionerPulley__WaterPump),
         k.partials_TensionerPulley__WaterPump.unit.x,
@@ -718,7 +718,7 @@ class Drive {
         rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
         kDirectionX_WaterPump__Alternator,
         kDirectionY_WaterPump__Alternator,
-        centrifugal);
+        centrifugal_);
     out[kOutput_Alternator_hub_load] = rt::hubLoad(
         rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
         kDirectionX_WaterPump__Alternator,
@@ -726,7 +726,7 @@ class Drive {
         rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
         kDirectionX_Alternator__Idler,
         kDirectionY_Alternator__Idler,
-        centrifugal);
+        centrifugal_);
     out[kOutput_Idler_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
         kDirectionX_Alternator__Idler,
@@ -734,7 +734,7 @@ class Drive {
         rt::spanForce(mode_Idler__SteeringPump, k.tension_Idler__SteeringPump),
         kDirectionX_Idler__SteeringPump,
         kDirectionY_Idler__SteeringPump,
-        centrifugal);
+        centrifugal_);
     out[kOutput_SteeringPump_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Idler__SteeringPump, k.tension_Idler__SteeringPump),
         kDirectionX_Idler__SteeringPump,
@@ -742,7 +742,7 @@ class Drive {
         rt::spanForce(mode_SteeringPump__AC, k.tension_SteeringPump__AC),
         kDirectionX_SteeringPump__AC,
         kDirectionY_SteeringPump__AC,
-        centrifugal);
+        centrifugal_);
     out[kOutput_AC_hub_load] = rt::hubLoad(
         rt::spanForce(mode_SteeringPump__AC, k.tension_SteeringPump__AC),
         kDirectionX_SteeringPump__AC,
@@ -750,7 +750,7 @@ class Drive {
         rt::spanForce(mode_AC__Crank, k.tension_AC__Crank),
         kDirectionX_AC__Crank,
         kDirectionY_AC__Crank,
-        centrifugal);
+        centrifugal_);
     out[kOutput_Tensioner_angle] = k.angle_Tensioner;
     out[kOutput_Tensioner_displacement] = rt::armDisplacement(
         kArmLength_Tensioner, kIntoBelt_Tensioner, k.angle_Tensioner, kNominalAngle_Tensioner);
@@ -784,6 +784,13 @@ class Drive {
     e += rt::spanStrainEnergy(kParameters_Idler__SteeringPump, k.stretch_Idler__SteeringPump);
     e += rt::spanStrainEnergy(kParameters_SteeringPump__AC, k.stretch_SteeringPump__AC);
     e += rt::spanStrainEnergy(kParameters_AC__Crank, k.stretch_AC__Crank);
+    e += rt::centrifugalEnergy(centrifugal_, k.stretch_Crank__TensionerPulley);
+    e += rt::centrifugalEnergy(centrifugal_, k.stretch_TensionerPulley__WaterPump);
+    e += rt::centrifugalEnergy(centrifugal_, k.stretch_WaterPump__Alternator);
+    e += rt::centrifugalEnergy(centrifugal_, k.stretch_Alternator__Idler);
+    e += rt::centrifugalEnergy(centrifugal_, k.stretch_Idler__SteeringPump);
+    e += rt::centrifugalEnergy(centrifugal_, k.stretch_SteeringPump__AC);
+    e += rt::centrifugalEnergy(centrifugal_, k.stretch_AC__Crank);
     e += 0.5 * kInertia_Tensioner * k.rate_Tensioner * k.rate_Tensioner;
     e += rt::stopEnergy(kStops_Tensioner, stopMode_Tensioner, k.angle_Tensioner);
     e += rt::springEnergy(
@@ -1034,9 +1041,13 @@ class Drive {
     // Tensioner: torques on the arm
     k.belt_Tensioner = rt::armBeltTorque(
         k.position_Tensioner.perAngle,
-        rt::spanForce(mode_TensionerPulley__WaterPump, k.tension_TensionerPulley__WaterPump),
+        rt::hubShare(
+            rt::spanForce(mode_TensionerPulley__WaterPump, k.tension_TensionerPulley__WaterPump),
+            centrifugal_),
         k.partials_TensionerPulley__WaterPump.byLeavingCenter,
-        rt::spanForce(mode_Crank__TensionerPulley, k.tension_Crank__TensionerPulley),
+        rt::hubShare(
+            rt::spanForce(mode_Crank__TensionerPulley, k.tension_Crank__TensionerPulley),
+            centrifugal_),
         k.partials_Crank__TensionerPulley.byArrivingCenter);
     k.stop_Tensioner = static_
         ? 0.0
@@ -1101,6 +1112,8 @@ class Drive {
   double clutchOffset_OAP{};
   // belt speed
   double beltSpeed_{};
+  // m' v^2, the centrifugal tension the belt carries itself
+  double centrifugal_{};
   // nominal speed of Crank
   double nominalSpeed_Crank{};
   // nominal speed of TensionerPulley

@@ -187,6 +187,7 @@ class Drive {
   void setOperatingPoint(double crankSpeed) {
     crankSpeed_ = crankSpeed;
     beltSpeed_ = kRadius_Crank * crankSpeed_;
+    centrifugal_ = kMassPerLength * beltSpeed_ * beltSpeed_;
     nominalSpeed_Crank = beltSpeed_ / kRadius_Crank;
     nominalSpeed_Alternator = beltSpeed_ / kRadius_Alternator;
   }
@@ -263,7 +264,6 @@ class Drive {
         rt::spanForce(mode_Crank__Alternator, k.tension_Crank__Alternator);
     out[kOutput_Alternator__Crank_force] =
         rt::spanForce(mode_Alternator__Crank, k.tension_Alternator__Crank);
-    const double centrifugal = kMassPerLength * beltSpeed_ * beltSpeed_;
     out[kOutput_Crank_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Alternator__Crank, k.tension_Alternator__Crank),
         kDirectionX_Alternator__Crank,
@@ -271,7 +271,7 @@ class Drive {
         rt::spanForce(mode_Crank__Alternator, k.tension_Crank__Alternator),
         kDirectionX_Crank__Alternator,
         kDirectionY_Crank__Alternator,
-        centrifugal);
+        centrifugal_);
     out[kOutput_Alternator_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Crank__Alternator, k.tension_Crank__Alternator),
         kDirectionX_Crank__Alternator,
@@ -279,7 +279,7 @@ class Drive {
         rt::spanForce(mode_Alternator__Crank, k.tension_Alternator__Crank),
         kDirectionX_Alternator__Crank,
         kDirectionY_Alternator__Crank,
-        centrifugal);
+        centrifugal_);
   }
 
   // Energy of the deviation motion, and the power taken and not stored.
@@ -366,6 +366,8 @@ class Drive {
   rt::SpanMode mode_Alternator__Crank = rt::SpanMode::Taut;
   // belt speed
   double beltSpeed_{};
+  // m' v^2, the centrifugal tension the belt carries itself
+  double centrifugal_{};
   // nominal speed of Crank
   double nominalSpeed_Crank{};
   // nominal speed of Alternator

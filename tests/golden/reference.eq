@@ -33,6 +33,7 @@ slots (storage, type, unit, what)
   mode clutchMode_OAP: ClutchMode: engaged, free-wheeling or held by its drag
   mode clutchOffset_OAP: double, rad: the relative rotation at which it engaged: the wind-up is counted from it
   parameter beltSpeed_: double, m/s: belt speed
+  parameter centrifugal_: double, N: m' v^2, the centrifugal tension the belt carries itself
   parameter nominalSpeed_Crank: double, rad/s: nominal speed of Crank
   parameter nominalSpeed_TensionerPulley: double, rad/s: nominal speed of TensionerPulley
   parameter nominalSpeed_WaterPump: double, rad/s: nominal speed of WaterPump
@@ -116,6 +117,7 @@ constants
 
 operating point (from crankSpeed_)
   beltSpeed_ = kRadius_Crank * crankSpeed_
+  centrifugal_ = kMassPerLength * beltSpeed_ * beltSpeed_
   nominalSpeed_Crank = beltSpeed_ / kRadius_Crank
   nominalSpeed_TensionerPulley = beltSpeed_ / kRadius_TensionerPulley
   nominalSpeed_WaterPump = beltSpeed_ / kRadius_WaterPump
@@ -168,7 +170,7 @@ kinematics
   stretch_AC__Crank: double [m] = u_Crank - u_AC
   stretchRate_AC__Crank: double [m/s] = du_Crank - du_AC
   tension_AC__Crank: double [N] = SpanTension(kParameters_AC__Crank, stretch_AC__Crank, stretchRate_AC__Crank)
-  belt_Tensioner: double [N*m] = ArmBeltTorque(position_Tensioner.perAngle, SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump), partials_TensionerPulley__WaterPump.byLeavingCenter, SpanForce(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley), partials_Crank__TensionerPulley.byArrivingCenter)
+  belt_Tensioner: double [N*m] = ArmBeltTorque(position_Tensioner.perAngle, HubShare(SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump), centrifugal_), partials_TensionerPulley__WaterPump.byLeavingCenter, HubShare(SpanForce(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley), centrifugal_), partials_Crank__TensionerPulley.byArrivingCenter)
   stop_Tensioner: double [N*m] = static_ ? 0 : StopTorque(kStops_Tensioner, stopMode_Tensioner, angle_Tensioner, rate_Tensioner)
   spring_Tensioner: double [N*m] = SpringTorque(kSpringTorque_Tensioner, kSpringRate_Tensioner, kIntoBelt_Tensioner, angle_Tensioner, kNominalAngle_Tensioner)
   other_Tensioner: double [N*m] = ArmOtherTorque(belt_Tensioner, spring_Tensioner, stop_Tensioner)
@@ -288,14 +290,13 @@ outputs
   out 13 Idler->SteeringPump.force [N] = SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump)
   out 14 SteeringPump->AC.force [N] = SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC)
   out 15 AC->Crank.force [N] = SpanForce(mode_AC__Crank, tension_AC__Crank)
-  centrifugal: double [N] = kMassPerLength * beltSpeed_ * beltSpeed_
-  out 16 Crank.hub_load [N] = HubLoad(SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, SpanForce(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley), partials_Crank__TensionerPulley.unit.x, partials_Crank__TensionerPulley.unit.y, centrifugal)
-  out 17 TensionerPulley.hub_load [N] = HubLoad(SpanForce(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley), partials_Crank__TensionerPulley.unit.x, partials_Crank__TensionerPulley.unit.y, SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump), partials_TensionerPulley__WaterPump.unit.x, partials_TensionerPulley__WaterPump.unit.y, centrifugal)
-  out 18 WaterPump.hub_load [N] = HubLoad(SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump), partials_TensionerPulley__WaterPump.unit.x, partials_TensionerPulley__WaterPump.unit.y, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, centrifugal)
-  out 19 Alternator.hub_load [N] = HubLoad(SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, centrifugal)
-  out 20 Idler.hub_load [N] = HubLoad(SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump), kDirectionX_Idler__SteeringPump, kDirectionY_Idler__SteeringPump, centrifugal)
-  out 21 SteeringPump.hub_load [N] = HubLoad(SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump), kDirectionX_Idler__SteeringPump, kDirectionY_Idler__SteeringPump, SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC), kDirectionX_SteeringPump__AC, kDirectionY_SteeringPump__AC, centrifugal)
-  out 22 AC.hub_load [N] = HubLoad(SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC), kDirectionX_SteeringPump__AC, kDirectionY_SteeringPump__AC, SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, centrifugal)
+  out 16 Crank.hub_load [N] = HubLoad(SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, SpanForce(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley), partials_Crank__TensionerPulley.unit.x, partials_Crank__TensionerPulley.unit.y, centrifugal_)
+  out 17 TensionerPulley.hub_load [N] = HubLoad(SpanForce(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley), partials_Crank__TensionerPulley.unit.x, partials_Crank__TensionerPulley.unit.y, SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump), partials_TensionerPulley__WaterPump.unit.x, partials_TensionerPulley__WaterPump.unit.y, centrifugal_)
+  out 18 WaterPump.hub_load [N] = HubLoad(SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump), partials_TensionerPulley__WaterPump.unit.x, partials_TensionerPulley__WaterPump.unit.y, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, centrifugal_)
+  out 19 Alternator.hub_load [N] = HubLoad(SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, centrifugal_)
+  out 20 Idler.hub_load [N] = HubLoad(SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump), kDirectionX_Idler__SteeringPump, kDirectionY_Idler__SteeringPump, centrifugal_)
+  out 21 SteeringPump.hub_load [N] = HubLoad(SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump), kDirectionX_Idler__SteeringPump, kDirectionY_Idler__SteeringPump, SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC), kDirectionX_SteeringPump__AC, kDirectionY_SteeringPump__AC, centrifugal_)
+  out 22 AC.hub_load [N] = HubLoad(SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC), kDirectionX_SteeringPump__AC, kDirectionY_SteeringPump__AC, SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, centrifugal_)
   out 23 Tensioner.angle [deg] = angle_Tensioner
   out 24 Tensioner.displacement [mm] = ArmDisplacement(kArmLength_Tensioner, kIntoBelt_Tensioner, angle_Tensioner, kNominalAngle_Tensioner)
   out 25 Tensioner.belt_torque [N*m] = belt_Tensioner
@@ -321,6 +322,13 @@ energy (returns e)
   e += SpanStrainEnergy(kParameters_Idler__SteeringPump, stretch_Idler__SteeringPump)
   e += SpanStrainEnergy(kParameters_SteeringPump__AC, stretch_SteeringPump__AC)
   e += SpanStrainEnergy(kParameters_AC__Crank, stretch_AC__Crank)
+  e += CentrifugalEnergy(centrifugal_, stretch_Crank__TensionerPulley)
+  e += CentrifugalEnergy(centrifugal_, stretch_TensionerPulley__WaterPump)
+  e += CentrifugalEnergy(centrifugal_, stretch_WaterPump__Alternator)
+  e += CentrifugalEnergy(centrifugal_, stretch_Alternator__Idler)
+  e += CentrifugalEnergy(centrifugal_, stretch_Idler__SteeringPump)
+  e += CentrifugalEnergy(centrifugal_, stretch_SteeringPump__AC)
+  e += CentrifugalEnergy(centrifugal_, stretch_AC__Crank)
   e += 0.5 * kInertia_Tensioner * rate_Tensioner * rate_Tensioner
   e += StopEnergy(kStops_Tensioner, stopMode_Tensioner, angle_Tensioner)
   e += SpringEnergy(kSpringTorque_Tensioner, kSpringRate_Tensioner, kIntoBelt_Tensioner, angle_Tensioner, kNominalAngle_Tensioner)

@@ -146,6 +146,7 @@ class Drive {
   void setOperatingPoint(double crankSpeed) {
     crankSpeed_ = crankSpeed;
     beltSpeed_ = kRadius_Crank * crankSpeed_;
+    centrifugal_ = kMassPerLength * beltSpeed_ * beltSpeed_;
     nominalSpeed_Crank = beltSpeed_ / kRadius_Crank;
     nominalSpeed_Compressor = beltSpeed_ / kRadius_Compressor;
     nominalSpeed_Idler = beltSpeed_ / kRadius_Idler;
@@ -252,7 +253,6 @@ class Drive {
         rt::spanForce(mode_Idler__Compressor, k.tension_Idler__Compressor);
     out[kOutput_Compressor__Crank_force] =
         rt::spanForce(mode_Compressor__Crank, k.tension_Compressor__Crank);
-    const double centrifugal = kMassPerLength * beltSpeed_ * beltSpeed_;
     out[kOutput_Crank_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Compressor__Crank, k.tension_Compressor__Crank),
         kDirectionX_Compressor__Crank,
@@ -260,7 +260,7 @@ class Drive {
         rt::spanForce(mode_Crank__Idler, k.tension_Crank__Idler),
         kDirectionX_Crank__Idler,
         kDirectionY_Crank__Idler,
-        centrifugal);
+        centrifugal_);
     out[kOutput_Compressor_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Idler__Compressor, k.tension_Idler__Compressor),
         kDirectionX_Idler__Compressor,
@@ -268,7 +268,7 @@ class Drive {
         rt::spanForce(mode_Compressor__Crank, k.tension_Compressor__Crank),
         kDirectionX_Compressor__Crank,
         kDirectionY_Compressor__Crank,
-        centrifugal);
+        centrifugal_);
     out[kOutput_Idler_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Crank__Idler, k.tension_Crank__Idler),
         kDirectionX_Crank__Idler,
@@ -276,7 +276,7 @@ class Drive {
         rt::spanForce(mode_Idler__Compressor, k.tension_Idler__Compressor),
         kDirectionX_Idler__Compressor,
         kDirectionY_Idler__Compressor,
-        centrifugal);
+        centrifugal_);
   }
 
   // Energy of the deviation motion, and the power taken and not stored.
@@ -383,6 +383,8 @@ class Drive {
   rt::SpanMode mode_Compressor__Crank = rt::SpanMode::Taut;
   // belt speed
   double beltSpeed_{};
+  // m' v^2, the centrifugal tension the belt carries itself
+  double centrifugal_{};
   // nominal speed of Crank
   double nominalSpeed_Crank{};
   // nominal speed of Compressor

@@ -12,6 +12,7 @@ slots (storage, type, unit, what)
   mode mode_Idler__Compressor: SpanMode: taut or slack
   mode mode_Compressor__Crank: SpanMode: taut or slack
   parameter beltSpeed_: double, m/s: belt speed
+  parameter centrifugal_: double, N: m' v^2, the centrifugal tension the belt carries itself
   parameter nominalSpeed_Crank: double, rad/s: nominal speed of Crank
   parameter nominalSpeed_Compressor: double, rad/s: nominal speed of Compressor
   parameter nominalSpeed_Idler: double, rad/s: nominal speed of Idler
@@ -49,6 +50,7 @@ constants
 
 operating point (from crankSpeed_)
   beltSpeed_ = kRadius_Crank * crankSpeed_
+  centrifugal_ = kMassPerLength * beltSpeed_ * beltSpeed_
   nominalSpeed_Crank = beltSpeed_ / kRadius_Crank
   nominalSpeed_Compressor = beltSpeed_ / kRadius_Compressor
   nominalSpeed_Idler = beltSpeed_ / kRadius_Idler
@@ -107,10 +109,9 @@ outputs
   out 4 Crank->Idler.force [N] = SpanForce(mode_Crank__Idler, tension_Crank__Idler)
   out 5 Idler->Compressor.force [N] = SpanForce(mode_Idler__Compressor, tension_Idler__Compressor)
   out 6 Compressor->Crank.force [N] = SpanForce(mode_Compressor__Crank, tension_Compressor__Crank)
-  centrifugal: double [N] = kMassPerLength * beltSpeed_ * beltSpeed_
-  out 7 Crank.hub_load [N] = HubLoad(SpanForce(mode_Compressor__Crank, tension_Compressor__Crank), kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank, SpanForce(mode_Crank__Idler, tension_Crank__Idler), kDirectionX_Crank__Idler, kDirectionY_Crank__Idler, centrifugal)
-  out 8 Compressor.hub_load [N] = HubLoad(SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, SpanForce(mode_Compressor__Crank, tension_Compressor__Crank), kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank, centrifugal)
-  out 9 Idler.hub_load [N] = HubLoad(SpanForce(mode_Crank__Idler, tension_Crank__Idler), kDirectionX_Crank__Idler, kDirectionY_Crank__Idler, SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, centrifugal)
+  out 7 Crank.hub_load [N] = HubLoad(SpanForce(mode_Compressor__Crank, tension_Compressor__Crank), kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank, SpanForce(mode_Crank__Idler, tension_Crank__Idler), kDirectionX_Crank__Idler, kDirectionY_Crank__Idler, centrifugal_)
+  out 8 Compressor.hub_load [N] = HubLoad(SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, SpanForce(mode_Compressor__Crank, tension_Compressor__Crank), kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank, centrifugal_)
+  out 9 Idler.hub_load [N] = HubLoad(SpanForce(mode_Crank__Idler, tension_Crank__Idler), kDirectionX_Crank__Idler, kDirectionY_Crank__Idler, SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, centrifugal_)
 
 energy (returns e)
   compute the kinematics

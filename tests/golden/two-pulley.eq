@@ -9,6 +9,7 @@ slots (storage, type, unit, what)
   mode mode_Crank__Alternator: SpanMode: taut or slack
   mode mode_Alternator__Crank: SpanMode: taut or slack
   parameter beltSpeed_: double, m/s: belt speed
+  parameter centrifugal_: double, N: m' v^2, the centrifugal tension the belt carries itself
   parameter nominalSpeed_Crank: double, rad/s: nominal speed of Crank
   parameter nominalSpeed_Alternator: double, rad/s: nominal speed of Alternator
   parameter harmonics_: list of HarmonicCoefficients: the engine orders at this speed
@@ -33,6 +34,7 @@ constants
 
 operating point (from crankSpeed_)
   beltSpeed_ = kRadius_Crank * crankSpeed_
+  centrifugal_ = kMassPerLength * beltSpeed_ * beltSpeed_
   nominalSpeed_Crank = beltSpeed_ / kRadius_Crank
   nominalSpeed_Alternator = beltSpeed_ / kRadius_Alternator
   harmonics_ = [Harmonic(2, kOrder2Amplitude, kOrder2Phase)]
@@ -77,9 +79,8 @@ outputs
   out 2 Alternator.speed [rpm] = nominalSpeed_Alternator + kRate_Alternator
   out 3 Crank->Alternator.force [N] = SpanForce(mode_Crank__Alternator, tension_Crank__Alternator)
   out 4 Alternator->Crank.force [N] = SpanForce(mode_Alternator__Crank, tension_Alternator__Crank)
-  centrifugal: double [N] = kMassPerLength * beltSpeed_ * beltSpeed_
-  out 5 Crank.hub_load [N] = HubLoad(SpanForce(mode_Alternator__Crank, tension_Alternator__Crank), kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank, SpanForce(mode_Crank__Alternator, tension_Crank__Alternator), kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator, centrifugal)
-  out 6 Alternator.hub_load [N] = HubLoad(SpanForce(mode_Crank__Alternator, tension_Crank__Alternator), kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator, SpanForce(mode_Alternator__Crank, tension_Alternator__Crank), kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank, centrifugal)
+  out 5 Crank.hub_load [N] = HubLoad(SpanForce(mode_Alternator__Crank, tension_Alternator__Crank), kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank, SpanForce(mode_Crank__Alternator, tension_Crank__Alternator), kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator, centrifugal_)
+  out 6 Alternator.hub_load [N] = HubLoad(SpanForce(mode_Crank__Alternator, tension_Crank__Alternator), kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator, SpanForce(mode_Alternator__Crank, tension_Alternator__Crank), kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank, centrifugal_)
 
 energy (returns e)
   compute the kinematics

@@ -69,8 +69,10 @@ std::optional<ir::Model> steppedFrictionArm() {
 // balance. With no load torques every span carries the same force F, whose
 // stretches add up to the change of the belt path length L (from the
 // lowering's wrap angles and span lengths), so F = F0 + EA (L - L0) / sum l0;
-// the belt's moment on the arm is -F dL/d(angle) (by central differences
-// here), and the spring's is M0 - k (angle - angle0). Bisection finds where
+// the belt's moment on the arm is -(F - m' v^2) dL/d(angle) (by central
+// differences here; the wrapped belt carries its centrifugal tension m' v^2
+// itself, physics.md §2: 3.6 N at the belt's 6 m/s), and the spring's is
+// M0 - k (angle - angle0). Bisection finds where
 // they balance; the model (Newton's method on the equations of motion with
 // the exact partials of the geometry) must find the same angle.
 TEST(Tensioner, StaticEquilibriumMatchesTheMomentBalance) {
@@ -81,6 +83,7 @@ TEST(Tensioner, StaticEquilibriumMatchesTheMomentBalance) {
   double freeLength = 0;
   for (const ir::Span& s : reference->spans) freeLength += s.length;
   const double F0 = 300, EA = 120e3, M0 = 5, k = 10;
+  const double centrifugal = 0.1 * 6.0 * 6.0;  // m' v^2, v = 60 mm * 100 rad/s
   const int into = reference->tensioners[0].intoBelt;
   const auto beltLength = [&](double degrees) {
     return compileOrFail(drive(degrees, "0 N*m", "friction = 0 N*m"))->belt.length;
@@ -90,7 +93,7 @@ TEST(Tensioner, StaticEquilibriumMatchesTheMomentBalance) {
     const double slope = (beltLength(degrees + h) - beltLength(degrees - h)) / (2 * h * kDegree);
     const double force = F0 + EA * (beltLength(degrees) - L0) / freeLength;
     const double spring = into * M0 - k * (degrees - nominal) * kDegree;
-    return spring - force * slope;
+    return spring - (force - centrifugal) * slope;
   };
   // Where the idler still presses the belt: the spring wins at the low end,
   // the belt at the high end.

@@ -95,6 +95,22 @@ constexpr double coordinateAcceleration(double inertia, double generalizedForce,
   return (generalizedForce - load) / inertia;
 }
 
+// What a span's force F presses on the pulleys at its ends, (F - m' v^2)+:
+// the wrapped belt carries its own centrifugal tension m' v^2 (physics.md
+// §2). The hub load and the belt's force on a moving centre (an arm) are
+// made of it.
+constexpr double hubShare(double force, double centrifugalTension) {
+  return force > centrifugalTension ? force - centrifugalTension : 0.0;
+}
+
+// The energy of the centrifugal tension T_c = m' v^2 in a span of stretch
+// dl, -T_c dl: summed over the spans, the potential of its share in the
+// arms' equations (the rotations' share cancels around the loop), exact
+// while every span at an arm carries more than T_c.
+constexpr double centrifugalEnergy(double centrifugalTension, double stretch) {
+  return -centrifugalTension * stretch;
+}
+
 // Hub load of a pulley: the vector sum of the two span forces along their
 // directions (the arriving span pulls back along its direction of travel, the
 // leaving one forward along its own), each less the centrifugal part m' v^2
@@ -102,8 +118,8 @@ constexpr double coordinateAcceleration(double inertia, double generalizedForce,
 // unit vectors of belt travel. Returns the magnitude.
 inline double hubLoad(double forceArriving, double arrivingX, double arrivingY, double forceLeaving,
                       double leavingX, double leavingY, double centrifugalTension) {
-  const double a = forceArriving > centrifugalTension ? forceArriving - centrifugalTension : 0.0;
-  const double l = forceLeaving > centrifugalTension ? forceLeaving - centrifugalTension : 0.0;
+  const double a = hubShare(forceArriving, centrifugalTension);
+  const double l = hubShare(forceLeaving, centrifugalTension);
   const double x = l * leavingX - a * arrivingX;
   const double y = l * leavingY - a * arrivingY;
   return std::sqrt(x * x + y * y);
