@@ -267,7 +267,7 @@ class Checker {
     });
     if (driven.empty()) {
       diagnostics_.report(Code::PrescribedPulleyCount, route.location,
-                          "no pulley is driven; give the crank pulley `driven by <excitation>` "
+                          "no body is driven; give the crank pulley `driven by <excitation>` "
                           "(or `driven` for uniform rotation), or the crank's hub (a rotor) "
                           "that turns it");
     }
@@ -284,6 +284,16 @@ class Checker {
     model_.crank = driven[0].body.kind == ir::Body::Kind::Pulley
                        ? driven[0].body.index
                        : model_.rotors[static_cast<std::size_t>(driven[0].body.index)].pulley;
+    // A driven pulley on an arm is refused where it is declared (pulley.cpp).
+    if (model_.crank >= 0 && driven[0].body.kind == ir::Body::Kind::Rotor) {
+      const ir::Pulley& crank = model_.pulleys[static_cast<std::size_t>(model_.crank)];
+      if (crank.tensioner >= 0) {
+        diagnostics_.report(Code::ConflictingProperties, crank.location,
+                            "pulley `" + crank.name + "` is the crank pulley (the crank's hub `" +
+                                driven[0].name + "` turns it); it cannot turn on a tensioner");
+        diagnostics_.note(driven[0].location, "the crank's hub");
+      }
+    }
   }
 
   // A series over time belongs to one engine speed.

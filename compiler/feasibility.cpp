@@ -268,8 +268,10 @@ constexpr double kStiffSteps = 1e6;
 // 0) turns them against each other with |lambda| about the larger of
 // sqrt(k / J) and d / J, 1/J = 1/J_a + 1/J_b; a clutch's k is its engaged
 // stiffness where it passes the constant loads of the rotors that turn with
-// its pulley, d k psi^e / d psi = e c psi^(e-1) (at least 1 N*m: a clutch
-// without such loads still engages).
+// its pulley (a clutch that drives a belt pulley, a crank decoupler's: the
+// belt's torque there from the other pulleys' constant loads), d k psi^e /
+// d psi = e c psi^(e-1) (at least 1 N*m: a clutch without such loads still
+// engages).
 // An analysis that would need more than a million such steps per operating
 // point gets a warning, one that would need more than the run's step limit
 // an error.
@@ -305,13 +307,29 @@ void Feasibility::stiffness() {
     const double perInertia = inverseInertia(c.driving) + inverseInertia(c.driven);
     double stiffness = c.rate, damping = c.damping;
     if (c.kind == ir::Coupling::Kind::OneWayClutch) {
-      const int pulley = c.driving.kind == ir::Body::Kind::Pulley
-                             ? c.driving.index
-                             : m_.rotors[static_cast<std::size_t>(c.driving.index)].pulley;
+      const auto constant = [](const ir::LoadTorque& l) {
+        return l.kind == ir::LoadTorque::Kind::Constant ? std::abs(l.constant) : 0.0;
+      };
+      // The rotors' loads behind its pulley; to a belt pulley (a crank
+      // decoupler), the belt's torque there: the others' loads by the radii.
+      const auto behind = [&](int pulley) {
+        double torque = 0;
+        for (const ir::Rotor& r : m_.rotors)
+          if (r.pulley == pulley) torque += constant(r.load);
+        return torque;
+      };
       double torque = 0;
-      for (const ir::Rotor& r : m_.rotors)
-        if (r.pulley == pulley && r.load.kind == ir::LoadTorque::Kind::Constant)
-          torque += std::abs(r.load.constant);
+      if (c.driven.kind == ir::Body::Kind::Pulley) {
+        const double radius = m_.pulleys[static_cast<std::size_t>(c.driven.index)].radius;
+        for (std::size_t i = 0; i < m_.pulleys.size(); ++i)
+          if (static_cast<int>(i) != c.driven.index)
+            torque += radius / m_.pulleys[i].radius *
+                      (constant(m_.pulleys[i].load) + behind(static_cast<int>(i)));
+      } else {
+        torque = behind(c.driving.kind == ir::Body::Kind::Pulley
+                            ? c.driving.index
+                            : m_.rotors[static_cast<std::size_t>(c.driving.index)].pulley);
+      }
       const double windUp = std::pow(std::max(torque, 1.0) / c.stiffness, 1 / c.exponent);
       stiffness = c.exponent * c.stiffness * std::pow(windUp, c.exponent - 1);
       damping = c.dragViscous;

@@ -133,10 +133,12 @@ ir::LoadTorque loadTorque(PropertyReader& r, const ast::Property& p);
 // A body the excitation may drive (a pulley: the crank; a rotor: the
 // crank's hub): its `driven by` entry, and its reading, which binds the
 // excitation and refuses an inertia and a load on a driven body (nothing
-// would act on them) or asks for an inertia on a free one. True: driven.
+// would act on them) or asks for an inertia on a free one (`inertia` its
+// example value). True: driven.
 PropertySchema drivenProperty(const std::string& body);
 bool drivenBy(PropertyReader& r, CheckContext& c, const ast::Declaration& d,
-              const std::string& body, std::function<void(int)> setExcitation);
+              const std::string& body, const std::string& inertia,
+              std::function<void(int)> setExcitation);
 }  // namespace pulley
 namespace rotor {
 const ElementSchema& schema();

@@ -55,13 +55,14 @@ PropertySchema drivenProperty(const std::string& body) {
 }
 
 bool drivenBy(PropertyReader& r, CheckContext& c, const ast::Declaration& d,
-              const std::string& body, std::function<void(int)> setExcitation) {
+              const std::string& body, const std::string& inertia,
+              std::function<void(int)> setExcitation) {
   const ast::Property* driven = r.find("driven by");
   if (!driven) {
     if (!r.has("inertia")) {
       c.diagnostics.report(Code::MissingProperty, d.closeLocation,
                            d.kind + " `" + d.name + "` needs `inertia` (a free " + d.kind +
-                               ", e.g. `inertia = 2e-4 kg*m^2`) or `driven by` (" + body +
+                               ", e.g. `inertia = " + inertia + "`) or `driven by` (" + body +
                                ", whose rotation is prescribed)");
     }
     return false;
@@ -184,8 +185,8 @@ void check(const ast::Declaration& d, CheckContext& c) {
   }
   p.radius = r.required("radius").value_or(1);
   if (const auto side = r.keyword("side")) p.side = *side == 0 ? ir::Side::Inner : ir::Side::Back;
-  p.prescribed =
-      drivenBy(r, c, d, "the crank", [&c, index](int e) { c.model.pulleys[index].excitation = e; });
+  p.prescribed = drivenBy(r, c, d, "the crank", "2e-4 kg*m^2",
+                          [&c, index](int e) { c.model.pulleys[index].excitation = e; });
   if (!p.prescribed) {
     p.inertia = r.quantity("inertia").value_or(1);
     if (const ast::Property* load = r.find("load")) p.load = loadTorque(r, *load);

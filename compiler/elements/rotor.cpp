@@ -28,7 +28,7 @@ void check(const ast::Declaration& d, CheckContext& c) {
   rotor.name = d.name;
   rotor.location = d.nameLocation;
   const std::size_t index = c.model.rotors.size();
-  rotor.prescribed = pulley::drivenBy(r, c, d, "the crank's hub",
+  rotor.prescribed = pulley::drivenBy(r, c, d, "the crank's hub", "2.7e-3 kg*m^2",
                                       [&c, index](int e) { c.model.rotors[index].excitation = e; });
   if (!rotor.prescribed) {
     rotor.inertia = r.quantity("inertia").value_or(1);
@@ -122,10 +122,13 @@ void resolved(CheckContext& c) {
   }
   for (const ir::Rotor& rotor : m.rotors)
     if (rotor.pulley < 0)
-      c.diagnostics.report(Code::RotorNotReached, rotor.location,
-                           "rotor `" + rotor.name +
-                               "` is not coupled to the belt: join it by a `coupling` or a "
-                               "`clutch` to a pulley, or to a rotor that is");
+      c.diagnostics.report(
+          Code::RotorNotReached, rotor.location,
+          "rotor `" + rotor.name + "` is not coupled to the belt: " +
+              (rotor.prescribed
+                   ? "the crank's hub turns the belt's crank pulley through a `coupling` (a "
+                     "damper's rubber) or a `clutch` from it"
+                   : "join it by a `coupling` or a `clutch` to a pulley, or to a rotor that is"));
 }
 
 }  // namespace beltc::elements::rotor

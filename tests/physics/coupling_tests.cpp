@@ -631,7 +631,10 @@ TEST(Coupling, ACrankDampersBeltPulleyFollowsTheHubAsTheLinearClosedFormSays) {
   // The hub is the excitation, exactly.
   EXPECT_NEAR(std::abs(measuredHub - i * w * H), 0, 1e-12 * w * A);
   // rtol 1e-11 on the state, a residue of the transients below 1e-14: the
-  // fit agrees to 1e-8 of the amplitude, with margin (measured: ~1e-10).
+  // fit agrees to 1e-8 of the amplitude, with margin (measured: 9e-13). The
+  // mean speeds are the nominal ones, the engine speed.
+  EXPECT_NEAR(fit[0], 0, 1e-8 * std::abs(expected));
+  EXPECT_NEAR(hubFit[0], 0, 1e-12 * w * A);
   EXPECT_NEAR(std::abs(measured - expected) / std::abs(expected), 0, 1e-8);
   std::cout << "crank pulley speed amplitude " << std::abs(measured) << " rad/s, phase "
             << std::arg(measured) * 180 / kPi << " deg (closed form " << std::abs(expected) << ", "
