@@ -58,6 +58,7 @@ constexpr std::array kCatalogue = {
     CodeInfo{"W609", Warning, "arm moves a span through a pulley within the stops"},
     CodeInfo{"W610", Warning, "too stiff for an explicit integrator"},
     CodeInfo{"E611", Error, "more steps than a run may take"},
+    CodeInfo{"W612", Warning, "the route closes with the belt running either way"},
     CodeInfo{"E700", Error, "malformed CSV"},
     CodeInfo{"E701", Error, "CSV column missing"},
     CodeInfo{"E702", Error, "time series shorter than a cycle"},

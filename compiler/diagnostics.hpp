@@ -70,6 +70,7 @@ enum class Code {
   SpanThroughPulleyWithinStops,  // W609
   StiffForExplicitIntegrator,    // W610
   BeyondTheStepLimit,            // E611
+  BothSensesClose,               // W612
   // time series
   CsvMalformed,         // E700
   CsvColumnMissing,     // E701

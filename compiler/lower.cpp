@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "beltc/runtime/format.hpp"
 #include "beltc/runtime/geometry.hpp"
 #include "beltc/runtime/span.hpp"
 #include "beltc/runtime/tensioner.hpp"
@@ -43,22 +44,21 @@ class Lowering {
       }
       return false;
     }
-    // Clockwise first: for two-pulley drives both senses are valid mirror
-    // images, and clockwise is the convention of the reference drive. A
-    // sense whose belt only runs through a pulley is kept as the fallback, so
-    // that the error says which span and which pulley.
-    int loopSense = 0, fallback = 0;
+    // The senses the route closes in: a belt loop that does not cross itself
+    // nor run through a pulley (one that only runs through a pulley is the
+    // fallback, so that the error says which span and which pulley).
+    // Clockwise first: it is the reference drive's convention.
+    int fallback = 0;
+    std::vector<int> closing;
     for (const int candidate : {-1, +1}) {
       spanDirections(candidate, tangents);
       if (!isBeltLoop(candidate, tangents) || crosses(tangents, candidate)) continue;
-      if (!runsThroughAPulley(tangents, candidate)) {
-        loopSense = candidate;
-        break;
-      }
-      if (fallback == 0) fallback = candidate;
+      if (!runsThroughAPulley(tangents, candidate))
+        closing.push_back(candidate);
+      else if (fallback == 0)
+        fallback = candidate;
     }
-    if (loopSense == 0) loopSense = fallback;
-    if (loopSense == 0) {
+    if (closing.empty() && fallback == 0) {
       diagnostics_.report(Code::NotABeltLoop,
                           m_.pulleys[static_cast<std::size_t>(m_.route[0])].routeLocation,
                           "the route does not form a belt loop: with the pulleys in this order and "
@@ -67,6 +67,36 @@ class Lowering {
                           "press the belt into it); check the order of the route and each "
                           "pulley's `side`");
       return false;
+    }
+    const int given = m_.belt.direction;
+    const auto name = [](int sense) { return sense > 0 ? "counter-clockwise" : "clockwise"; };
+    int loopSense = closing.empty() ? fallback : closing.front();
+    // Given a sense it does not close in (where it only runs through a
+    // pulley that way, the check of the spans says so).
+    if (given != 0 && std::find(closing.begin(), closing.end(), given) == closing.end() &&
+        !(closing.empty() && fallback == given)) {
+      diagnostics_.report(
+          Code::NotABeltLoop, m_.belt.directionLocation,
+          std::string("the route does not close with the belt running ") + name(given) +
+              (closing.empty() ? std::string()
+                               : std::string("; it closes with the belt running ") + name(-given)));
+      diagnostics_.note(m_.pulleys[static_cast<std::size_t>(m_.route[0])].routeLocation,
+                        "the route");
+      return false;
+    }
+    if (given != 0) loopSense = given;
+    if (given == 0 && closing.size() == 2) {
+      // Mirror images (every two-pulley drive) have one layout: no warning.
+      const double clockwise = beltLength(-1, tangents), other = beltLength(+1, tangents);
+      if (std::abs(clockwise - other) > 1e-9 * clockwise) {
+        diagnostics_.report(
+            Code::BothSensesClose, m_.pulleys[static_cast<std::size_t>(m_.route[0])].routeLocation,
+            "the route closes with the belt running either way: clockwise (taken, belt " +
+                rt::formatShort(clockwise * 1e3, 5) + " mm) or counter-clockwise (belt " +
+                rt::formatShort(other * 1e3, 5) +
+                " mm); give the belt's `direction = clockwise` or `counterclockwise`");
+        diagnostics_.note(m_.belt.location, "the belt");
+      }
     }
     m_.loopSense = loopSense;
     spanDirections(loopSense, tangents);
@@ -331,6 +361,20 @@ class Lowering {
  private:
   const ir::Pulley& pulleyAt(std::size_t routePosition) const {
     return m_.pulleys[static_cast<std::size_t>(m_.route[routePosition % m_.route.size()])];
+  }
+
+  // The pitch length of the belt for a loop sense: spans and wraps.
+  double beltLength(int loopSense, std::vector<rt::Tangent<double>>& tangents) const {
+    spanDirections(loopSense, tangents);
+    const std::size_t n = m_.route.size();
+    double length = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const ir::Pulley& p = pulleyAt(k);
+      length += tangents[k].length + p.radius * rt::wrapAngle(sense(p, loopSense),
+                                                              tangents[(k + n - 1) % n].direction,
+                                                              tangents[k].direction);
+    }
+    return length;
   }
 
   // Directions of all spans for a loop sense; false if a tangent is missing.

@@ -40,6 +40,13 @@ const ElementSchema& schema() {
            .range = "an installation tension",
            .example = "tension = 300 N",
            .meaning = "installation tension in the nominal layout"},
+          {.key = "direction",
+           .shape = ValueShape::Keyword,
+           .fallback = "the sense the route closes in; clockwise where it closes both ways "
+                       "(W612)",
+           .meaning = "the belt's sense of travel along the route, seen from the side the "
+                      "coordinates are drawn on (x right, y up)",
+           .keywords = {"clockwise", "counterclockwise"}},
       }};
   return s;
 }
@@ -59,6 +66,10 @@ void check(const ast::Declaration& d, CheckContext& c) {
   belt.damping = r.required("DA").value_or(0);
   belt.massPerLength = r.required("mass").value_or(0);
   belt.tension = r.required("tension").value_or(0);
+  if (const auto direction = r.keyword("direction")) {
+    belt.direction = *direction == 0 ? -1 : +1;
+    belt.directionLocation = r.find("direction")->keyLocation;
+  }
   c.noBlocks(d);
   r.finish();
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <sstream>
 #include <vector>
@@ -56,6 +57,36 @@ TEST(Geometry, ReferenceDriveAsDocumented) {
   EXPECT_EQ(m.loopSense, -1);
   EXPECT_EQ(m.spans.front().name, "Crank->TensionerPulley");
   EXPECT_EQ(m.spans.back().name, "AC->Crank");
+}
+
+// A route that closes both ways (tests/errors/belt-direction.belt): the belt's
+// `direction` picks the layout, each a belt loop of its own length; the two
+// two-pulley mirror images, one layout, need no choice.
+TEST(Geometry, TheBeltsDirectionPicksTheLayoutWhereTheRouteClosesBothWays) {
+  const std::string file =
+      testing::readFile(testing::sourcePath("tests/errors/belt-direction.belt"));
+  const std::string belt = "tension = 300 N";
+  std::map<int, double> lengths;
+  for (const char* direction : {"", "clockwise", "counterclockwise"}) {
+    std::string text = file;
+    text.replace(text.find(belt), belt.size(),
+                 belt + "  " + (*direction ? "direction = " : "") + direction);
+    const auto c = compile(text);
+    ASSERT_TRUE(c->model) << c->messages();
+    const bool warned = c->messages().find("[W612]") != std::string::npos;
+    EXPECT_EQ(warned, !*direction) << direction;
+    const int sense = std::string(direction) == "counterclockwise" ? +1 : -1;
+    EXPECT_EQ(c->model->loopSense, sense) << direction;
+    lengths[sense] = c->model->belt.length;
+    // The wraps and spans close the loop: the pitch length is their sum.
+    double sum = 0;
+    for (const ir::Span& s : c->model->spans) sum += s.length;
+    for (const ir::Pulley& p : c->model->pulleys) sum += p.radius * p.wrapAngle;
+    EXPECT_NEAR(c->model->belt.length, sum, 1e-12);
+  }
+  EXPECT_GT(std::abs(lengths[+1] - lengths[-1]), 0.01);  // two layouts (936.4, 976.1 mm)
+  const auto two = compile(testing::twoPulley());
+  EXPECT_EQ(two->messages().find("[W612]"), std::string::npos) << two->messages();
 }
 
 TEST(Geometry, TangentPointsLieOnBothCirclesAndTheSpanIsTangent) {
@@ -172,7 +203,8 @@ TEST(Geometry, AngleNearZeroMatchesTheArcTangent) {
     const double u = i * 1e-4;  // y / x from -0.2 to 0.2, the series to 0.125
     for (const double x : {1.0, 0.37, 3e-3}) {
       const double y = u * x;
-      const long double exact = std::atan2(static_cast<long double>(y), static_cast<long double>(x));
+      const long double exact =
+          std::atan2(static_cast<long double>(y), static_cast<long double>(x));
       const double got = rt::angleNearZero(y, x);
       if (exact == 0) {
         EXPECT_EQ(got, 0.0);
