@@ -104,6 +104,7 @@ std::string print(const Model& m, bool positions) {
         << (p.side == Side::Inner ? "inner" : "back") << ", turns "
         << (p.rotationSense > 0 ? "counter-clockwise" : "clockwise") << ", wrap "
         << roundTrip(p.wrapAngle) << " rad";
+    if (!p.lockedArm.empty()) out << ", held by the locked arm of " << p.lockedArm;
     if (p.prescribed) {
       out << ", " << drivenBy(m, p.excitation);
     } else {

@@ -48,7 +48,8 @@ struct Pulley {
   int excitation = -1;      // index into Model::excitations, -1: uniform rotation
   double inertia = 0;       // kg*m^2 (free pulleys)
   LoadTorque load;
-  int tensioner = -1;  // the arm it turns on (index into Model::tensioners), -1: fixed centre
+  int tensioner = -1;     // the arm it turns on (index into Model::tensioners), -1: fixed centre
+  std::string lockedArm;  // the tensioner whose locked arm holds it at its nominal position
   // Lowering:
   int coordinate = -1;     // index of the rotation deviation in the state, -1 if prescribed
   int routePosition = -1;  // position in Model::route

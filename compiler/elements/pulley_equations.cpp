@@ -39,6 +39,7 @@ void PulleyEquations::pulleyConstants(const ir::Pulley& p) {
   if (p.prescribed) what += ", driven";
   if (p.tensioner >= 0)
     what += ", on the arm of " + m_.tensioners[static_cast<std::size_t>(p.tensioner)].name;
+  if (!p.lockedArm.empty()) what += ", held by the locked arm of " + p.lockedArm;
   s.radius = b_.constant("kRadius_" + p.name, p.radius, "m", what, p.location);
   // Where a span moves, eqs (1)-(3) need the signed radius and the fixed
   // centre; so do the clearance guards, at the pulley a guarded span leaves.

@@ -113,8 +113,16 @@ void check(const ast::Declaration& d, CheckContext& c) {
   rig.name = d.name;
   rig.location = d.nameLocation;
   if (const auto t = r.name("tensioner"))
-    c.refer("tensioner", *t,
-            [&c, index](int tensioner) { c.model.rigs[index].tensioner = tensioner; });
+    c.refer("tensioner", *t, [&c, index, location = t->location](int tensioner) {
+      const ir::Tensioner& under = c.model.tensioners[static_cast<std::size_t>(tensioner)];
+      if (under.locked) {
+        c.diagnostics.report(Code::ConflictingProperties, location,
+                             "tensioner `" + under.name + "` is locked; a rig moves its arm");
+        c.diagnostics.note(under.location, "the locked tensioner");
+        return;
+      }
+      c.model.rigs[index].tensioner = tensioner;
+    });
   else
     r.missing("tensioner");
   if (const auto direction = r.quantity("direction")) {

@@ -47,6 +47,12 @@ std::vector<PropertySchema> armProperties() {
        .fallback = "`0`",
        .meaning = "mass of the pulley on the arm (adds m L² to the inertia; the pulley's own "
                   "rotation has its `inertia`)"},
+      {.key = "locked",
+       .shape = ValueShape::Keyword,
+       .fallback = "`false`",
+       .meaning = "`true`: the arm is held at its nominal angle, its pulley turning on a fixed "
+                  "centre there (the drive with a fixed idler instead, without rewriting it)",
+       .keywords = {"false", "true"}},
       {.key = "stops",
        .shape = ValueShape::Limits,
        .unit = "deg",
@@ -137,6 +143,7 @@ void check(const ast::Declaration& d, CheckContext& c) {
   t.nominalAngle = r.required("angle").value_or(0);
   t.armInertia = r.required("inertia").value_or(1);
   t.pulleyMass = r.quantity("pulley_mass").value_or(0);
+  t.locked = r.keyword("locked").value_or(0) == 1;
   checkStops(r, t, c.diagnostics);
   // A key of another variant: said with the variant it belongs to.
   const std::vector<std::string> variants = schema().variants();
@@ -161,14 +168,38 @@ void check(const ast::Declaration& d, CheckContext& c) {
   c.model.tensioners.push_back(std::move(t));
 }
 
-// Every tensioner of a drive carries a pulley.
+// Every tensioner of a drive carries a pulley. A locked arm holds its
+// pulley at the nominal position (where its `on` placed it): the pulley
+// turns on a fixed centre there and the tensioner leaves the model, whose
+// indices of the others move up (a rig cannot test a locked arm: rig.cpp).
 void resolved(CheckContext& c) {
-  for (const ir::Tensioner& t : c.model.tensioners) {
+  ir::Model& m = c.model;
+  for (const ir::Tensioner& t : m.tensioners) {
     if (t.pulley >= 0) continue;
     c.diagnostics.report(
         Code::MissingProperty, t.location,
         "tensioner `" + t.name + "` carries no pulley; give one pulley `on = " + t.name + "`");
   }
+  std::vector<int> index(m.tensioners.size(), -1);
+  std::vector<ir::Tensioner> moving;
+  for (std::size_t i = 0; i < m.tensioners.size(); ++i) {
+    ir::Tensioner& t = m.tensioners[i];
+    if (!t.locked) {
+      index[i] = static_cast<int>(moving.size());
+      moving.push_back(std::move(t));
+      continue;
+    }
+    if (t.pulley >= 0) {
+      ir::Pulley& p = m.pulleys[static_cast<std::size_t>(t.pulley)];
+      p.tensioner = -1;
+      p.lockedArm = t.name;
+    }
+  }
+  m.tensioners = std::move(moving);
+  for (ir::Pulley& p : m.pulleys)
+    if (p.tensioner >= 0) p.tensioner = index[static_cast<std::size_t>(p.tensioner)];
+  for (ir::Rig& rig : m.rigs)
+    if (rig.tensioner >= 0) rig.tensioner = index[static_cast<std::size_t>(rig.tensioner)];
 }
 
 }  // namespace beltc::elements::tensioner

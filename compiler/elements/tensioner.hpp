@@ -56,6 +56,7 @@ struct Tensioner {
   double nominalAngle = 0;  // rad, direction pivot -> pulley in the nominal layout
   double armInertia = 0;    // kg*m^2 about the pivot, without the pulley
   double pulleyMass = 0;    // kg, at the arm's end (adds m L^2)
+  bool locked = false;      // held at the nominal angle (checking only: it leaves the model)
   std::optional<EndStops> stops;
   // What turns the arm into the belt: `type = mechanical` or `hydraulic`.
   std::variant<TorsionSpring, HydraulicStrut> type;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <optional>
 #include <sstream>
@@ -424,6 +425,49 @@ TEST(Tensioner, EnergyLostIsDamperStopAndBeltDissipation) {
                 strut_rate = 5 N/mm  oil_stiffness = 500 N/mm  oil_damping = 2 N*s/mm
                 stops = [-95, -80] deg  stop_stiffness = 2000 N*m/rad  stop_damping = 50 N*m*s/rad^2 })",
       -20);
+}
+
+// A locked arm (`locked = true`) is the drive with a fixed idler where the
+// arm's nominal angle puts its pulley: the reference drive at 800 rpm, locked,
+// against the same drive with the tensioner removed and its pulley on the
+// fixed centre (-50, 120) mm, pivot (-50, 200) mm + 80 mm at -90 deg. Every
+// figure the two share agrees (to 1e-9: the arm's centre comes from cos and
+// sin, 5e-18 m away from the literal one).
+TEST(Tensioner, ALockedArmIsTheDriveWithAFixedIdlerAtItsNominalPosition) {
+  const std::string reference = testing::readExample("reference.belt");
+  std::string locked = reference;
+  const std::string stops = "stops = [-120, -60] deg";
+  locked.replace(locked.find(stops), stops.size(), stops + "\n    locked = true");
+  std::string fixed = reference;
+  const std::size_t begin = fixed.find("  tensioner Tensioner {");
+  fixed.erase(begin, fixed.find("  }\n", begin) + 4 - begin);
+  fixed.replace(fixed.find("on = Tensioner"), 14, "center = (-50, 120) mm");
+  const auto run = [](const std::string& text) {
+    const auto ir = compileOrFail(text);
+    EXPECT_TRUE(ir);
+    EXPECT_TRUE(ir->tensioners.empty());
+    InterpretedModel model(*ir);
+    const rt::AnalysisSpec spec = runtimeAnalyses(*ir)[0];  // Idle, 800 rpm
+    rt::OperatingPointResult r = rt::runOperatingPoint(model, spec, spec.speeds[0], nullptr);
+    EXPECT_TRUE(r.ok) << r.message;
+    std::map<std::string, rt::ColumnStatistics> byName;
+    for (std::size_t i = 0; i < model.outputColumns().size(); ++i)
+      byName[model.outputColumns()[i].name] = r.statistics[i];
+    return byName;
+  };
+  const auto a = run(locked), b = run(fixed);
+  ASSERT_EQ(a.size(), b.size());
+  double worst = 0;
+  for (const auto& [name, s] : a) {
+    ASSERT_TRUE(b.count(name)) << name;
+    const rt::ColumnStatistics& t = b.at(name);
+    for (const auto& [x, y] : {std::pair{s.min, t.min}, {s.max, t.max}, {s.mean(), t.mean()}}) {
+      const double difference = std::abs(x - y) / std::max(1.0, std::abs(y));
+      worst = std::max(worst, difference);
+      EXPECT_LT(difference, 1e-9) << name;
+    }
+  }
+  std::cout << "locked arm against the fixed idler: largest relative difference " << worst << "\n";
 }
 
 }  // namespace
