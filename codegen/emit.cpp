@@ -232,6 +232,7 @@ std::vector<Field> analysisFields(const rt::AnalysisSpec& a) {
       field(Field::Kind::Name, "integrator", 0, std::string("rt::IntegratorKind::") + integrator),
       field(Field::Kind::Real, "relativeTolerance", a.relativeTolerance),
       field(Field::Kind::Real, "absoluteTolerance", a.absoluteTolerance),
+      field(Field::Kind::Flag, "uniformCrank", a.uniformCrank),
       field(Field::Kind::Integer, "source", a.source, {}, "in kSourcePositions")};
 }
 

@@ -369,6 +369,10 @@ void ProgramPrinter::driveClass(CppWriter& w, const std::function<void(CppWriter
   w.close();
   w.comment("Switches static_ on or off.");
   w.line("void setStaticMode(bool on) { static_ = on; }");
+  if (p_.uniformCrank >= 0) {
+    w.comment("Switches " + name(p_.uniformCrank) + " on or off (an analysis without excitation).");
+    w.line("void setUniformCrank(bool on) { " + name(p_.uniformCrank) + " = on; }");
+  }
   w.line();
 
   w.comment("Equations of motion.");
@@ -416,9 +420,9 @@ void ProgramPrinter::driveClass(CppWriter& w, const std::function<void(CppWriter
     // A switch that declares (a Compute, a Local) is a scope of its own.
     bool declares = false;
     for (const eq::Statement& st : g.onSwitch.statements)
-      declares = declares || st.kind == eq::Statement::Kind::Compute ||
-                 (st.kind == eq::Statement::Kind::Set &&
-                  p_.slot(st.target).storage == eq::Storage::Local);
+      declares =
+          declares || st.kind == eq::Statement::Kind::Compute ||
+          (st.kind == eq::Statement::Kind::Set && p_.slot(st.target).storage == eq::Storage::Local);
     const std::string label = "case " + g.name + ":" + (g.halts ? "  // the simulation ends" : "");
     if (declares) {
       w.open(label + " {");

@@ -306,6 +306,7 @@ class Checker {
         ex.series.abscissa != ir::TimeSeries::Abscissa::Time)
       return;
     for (std::size_t i = 0; i < model_.analyses.size(); ++i) {
+      if (model_.analyses[i].uniformCrank) continue;  // no excitation there
       for (const double speed : model_.analyses[i].speeds) {
         if (std::abs(speed / ex.series.measuredSpeed - 1) <= 0.01) continue;
         diagnostics_.report(
@@ -339,7 +340,8 @@ class Checker {
     const int e = model_.excitation;
     if (e < 0) return;
     const ir::Excitation& ex = model_.excitations[static_cast<std::size_t>(e)];
-    for (const ir::Analysis& a : model_.analyses)
+    for (const ir::Analysis& a : model_.analyses) {
+      if (a.uniformCrank) continue;  // no excitation there
       for (const ir::Harmonic& h : ex.harmonics)
         for (const auto* v : {&h.amplitude, &h.phase})
           if (v->isTable)
@@ -347,6 +349,7 @@ class Checker {
                 a, v->table,
                 "the table of order " + rt::roundTrip(h.order) + " of excitation `" + ex.name + "`",
                 h.location);
+    }
   }
 
   void speedsOutside(const ir::Analysis& a, const ir::Table& t, const std::string& what,
@@ -373,8 +376,9 @@ class Checker {
     const ir::Excitation* ex = e >= 0 ? &model_.excitations[static_cast<std::size_t>(e)] : nullptr;
     const double cycleAngle = ex && ex->strokes == 2 ? 2 * kPi : 4 * kPi;
     for (std::size_t i = 0; i < model_.analyses.size(); ++i) {
-      if (ex) checkCrankTurnsForwards(*ex, i, cycleAngle);
-      if (!checkRecordingHoldsSamples(model_.analyses[i], cycleAngle) && ex)
+      const bool excited = ex && !model_.analyses[i].uniformCrank;
+      if (excited) checkCrankTurnsForwards(*ex, i, cycleAngle);
+      if (!checkRecordingHoldsSamples(model_.analyses[i], cycleAngle) && excited)
         checkOutputResolvesOrders(*ex, model_.analyses[i]);
     }
   }

@@ -206,6 +206,10 @@ class DriveEquations : public DrivePart {
     if (pulleyPart_.loadsAtMean() || rotorPart_.loadsAtMean()) what += ", loads at their mean";
     for (const std::string& omitted : tensionerPart_.staticOmissions()) what += ", " + omitted;
     p_.staticMode = b_.slot("static_", Type::Flag, Storage::Parameter, "", what);
+    if (m_.excitation >= 0 && std::any_of(m_.analyses.begin(), m_.analyses.end(),
+                                          [](const ir::Analysis& a) { return a.uniformCrank; }))
+      p_.uniformCrank = b_.slot("uniform_", Type::Flag, Storage::Parameter, "",
+                                "an analysis without excitation: the crank turns uniformly");
     if (tensionerPart_.halts())
       p_.halt = b_.slot("halt_", Type::Text, Storage::Mode, "",
                         "set by a contact or clearance guard: the run ends there");

@@ -110,6 +110,9 @@ struct Program {
   // Special slots: time, the parameters, the halt reason, and where the drive
   // file declares each element (a SourceTable constant).
   SlotId time = -1, crankSpeed = -1, staticMode = -1, halt = -1, sources = -1;
+  // Set by setUniformCrank (an analysis with `excitation = none`): the crank
+  // turns uniformly; -1 where no analysis asks for it.
+  SlotId uniformCrank = -1;
   int stateSize = 0, coordinateCount = 0;
   std::vector<std::string> coordinateNames;  // what each coordinate's equation balances
   std::vector<int> coordinateSources;        // and its element's entry in `sources`

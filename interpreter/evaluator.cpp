@@ -495,6 +495,10 @@ void Evaluator::setOperatingPoint(double crankSpeed) {
   run(chosen(operatingPoint_));
 }
 
+void Evaluator::setUniformCrank(bool on) {
+  if (program_.uniformCrank >= 0) frame_.at<bool>(slotIndex(program_.uniformCrank)) = on;
+}
+
 void Evaluator::setStaticMode(bool on) {
   frame_.at<bool>(staticIndex_) = on;
   staticMode_ = on;

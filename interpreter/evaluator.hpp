@@ -110,6 +110,7 @@ class Evaluator {
   // The blocks, on the state `y` (size stateSize()) at time t.
   void setOperatingPoint(double crankSpeed);
   void setStaticMode(bool on);
+  void setUniformCrank(bool on);
   void rhs(double t, const double* y, double* dy);
   void guards(double t, const double* y, double* g);
   std::string guardName(int guard);

@@ -33,6 +33,7 @@ class InterpretedModel {
 
   void setOperatingPoint(double crankSpeed) { evaluator_->setOperatingPoint(crankSpeed); }
   void setStaticMode(bool on) { evaluator_->setStaticMode(on); }
+  void setUniformCrank(bool on) { evaluator_->setUniformCrank(on); }
   void rhs(double t, const State& y, State& dy) const { evaluator_->rhs(t, y.data(), dy.data()); }
 
   int guardCount() const { return guardCount_; }

@@ -55,6 +55,12 @@ const ElementSchema& schema() {
              .meaning = "`dopri5`: Dormand–Prince 5(4); `bulirsch_stoer`: Gragg–Bulirsch–Stoer; "
                         "`cvode`: SUNDIALS BDF",
              .keywords = {"dopri5", "bulirsch_stoer", "cvode"}},
+            {.key = "excitation",
+             .shape = ValueShape::Keyword,
+             .fallback = "the crank's",
+             .meaning = "`none`: the crank turns uniformly in this analysis, its excitation "
+                        "left out (the drive at rest in its nominal motion, in the same file)",
+             .keywords = {"none"}},
         }};
     for (PropertySchema& p : toleranceProperties(
              "`1e-6`", "`1e-8`", "of the integrator, on the state in SI units (rad, rad/s)"))
@@ -199,6 +205,7 @@ void check(const ast::Declaration& d, CheckContext& c) {
   a.record = duration(r, "record", {2, true});
   if (const auto dt = r.quantity("output every")) a.outputInterval = *dt;
   if (const auto k = r.keyword("integrator")) a.integrator = static_cast<ir::IntegratorKind>(*k);
+  a.uniformCrank = r.keyword("excitation").has_value();
   c.readTolerances(r, a.relativeTolerance, a.absoluteTolerance);
   checkLimits(d, a, c.diagnostics);
   c.noBlocks(d);

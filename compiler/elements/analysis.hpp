@@ -22,6 +22,7 @@ struct Analysis {
   IntegratorKind integrator = IntegratorKind::DormandPrince;
   double relativeTolerance = 1e-6;
   double absoluteTolerance = 1e-8;
+  bool uniformCrank = false;  // `excitation = none`: the crank turns uniformly
 };
 
 }  // namespace beltc::ir

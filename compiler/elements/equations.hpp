@@ -78,6 +78,7 @@ class ExcitationEquations : public DrivePart {
   void operatingPoint(Block& op);
   // The crank's deviation from uniform rotation (an rt::CrankMotion).
   NodeId crankMotion();
+  NodeId unlessUniform(NodeId uniform, NodeId excited);
   // Its acceleration (0 in the static equilibrium), an expression evaluated
   // only where it is used.
   NodeId crankAcceleration();

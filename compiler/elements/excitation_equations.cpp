@@ -66,27 +66,38 @@ void ExcitationEquations::operatingPoint(Block& op) {
   }
 }
 
+// An analysis without excitation (`excitation = none`) has the crank turn
+// uniformly, as a drive without one does.
+NodeId ExcitationEquations::unlessUniform(NodeId uniform, NodeId excited) {
+  if (p_.uniformCrank < 0) return excited;
+  return b_.select(ref(p_.uniformCrank), uniform, excited);
+}
+
 NodeId ExcitationEquations::crankMotion() {
   const ir::Excitation* e = excitation();
-  if (!e) return call(Kernel::FrozenCrank, {num(0.0)});  // uniform rotation
+  const NodeId uniform = call(Kernel::FrozenCrank, {num(0.0)});
+  if (!e) return uniform;
   const auto at = [&](NodeId time) {
     return e->kind == ir::Excitation::Kind::Orders
                ? call(Kernel::OrderExcitation, {ref(harmonics_), ref(p_.crankSpeed), time})
                : call(Kernel::SeriesExcitation, {ref(series_), ref(p_.crankSpeed), time});
   };
-  return b_.select(isStatic(),
-                   call(Kernel::FrozenCrank, {call(Kernel::CrankAngle, {at(num(0.0))})}),
-                   at(ref(p_.time)));
+  return unlessUniform(
+      uniform,
+      b_.select(isStatic(), call(Kernel::FrozenCrank, {call(Kernel::CrankAngle, {at(num(0.0))})}),
+                at(ref(p_.time))));
 }
 
 NodeId ExcitationEquations::crankAcceleration() {
   const ir::Excitation* e = excitation();
   if (!e) return num(0.0);
-  return b_.select(
-      isStatic(), num(0.0),
-      e->kind == ir::Excitation::Kind::Orders
-          ? call(Kernel::OrderAcceleration, {ref(harmonics_), ref(p_.crankSpeed), ref(p_.time)})
-          : call(Kernel::SeriesAcceleration, {ref(series_), ref(p_.crankSpeed), ref(p_.time)}));
+  return unlessUniform(num(0.0),
+                       b_.select(isStatic(), num(0.0),
+                                 e->kind == ir::Excitation::Kind::Orders
+                                     ? call(Kernel::OrderAcceleration,
+                                            {ref(harmonics_), ref(p_.crankSpeed), ref(p_.time)})
+                                     : call(Kernel::SeriesAcceleration,
+                                            {ref(series_), ref(p_.crankSpeed), ref(p_.time)})));
 }
 
 }  // namespace beltc::eq

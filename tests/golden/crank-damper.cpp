@@ -1147,6 +1147,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .integrator = rt::IntegratorKind::DormandPrince,
        .relativeTolerance = 1e-07,
        .absoluteTolerance = 1e-09,
+       .uniformCrank = false,
        .source = 14},  // in kSourcePositions
       // analysis Sweep
       {.name = "Sweep",
@@ -1160,6 +1161,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .integrator = rt::IntegratorKind::DormandPrince,
        .relativeTolerance = 1e-06,
        .absoluteTolerance = 1e-08,
+       .uniformCrank = false,
        .source = 15},  // in kSourcePositions
   };
   return list;

@@ -389,6 +389,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .integrator = rt::IntegratorKind::Cvode,
        .relativeTolerance = 1e-07,
        .absoluteTolerance = 1e-08,
+       .uniformCrank = false,
        .source = 4},  // in kSourcePositions
   };
   return list;

@@ -1148,6 +1148,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .integrator = rt::IntegratorKind::DormandPrince,
        .relativeTolerance = 1e-07,
        .absoluteTolerance = 1e-09,
+       .uniformCrank = false,
        .source = 14},  // in kSourcePositions
   };
   return list;

@@ -952,6 +952,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .integrator = rt::IntegratorKind::DormandPrince,
        .relativeTolerance = 1e-07,
        .absoluteTolerance = 1e-09,
+       .uniformCrank = false,
        .source = 10},  // in kSourcePositions
       // analysis Sweep
       {.name = "Sweep",
@@ -964,6 +965,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .integrator = rt::IntegratorKind::DormandPrince,
        .relativeTolerance = 1e-06,
        .absoluteTolerance = 1e-08,
+       .uniformCrank = false,
        .source = 11},  // in kSourcePositions
   };
   return list;

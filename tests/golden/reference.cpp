@@ -1103,6 +1103,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .integrator = rt::IntegratorKind::DormandPrince,
        .relativeTolerance = 1e-07,
        .absoluteTolerance = 1e-09,
+       .uniformCrank = false,
        .source = 12},  // in kSourcePositions
       // analysis Sweep
       {.name = "Sweep",
@@ -1116,6 +1117,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .integrator = rt::IntegratorKind::DormandPrince,
        .relativeTolerance = 1e-06,
        .absoluteTolerance = 1e-08,
+       .uniformCrank = false,
        .source = 13},  // in kSourcePositions
   };
   return list;

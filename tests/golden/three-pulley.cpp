@@ -410,6 +410,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .integrator = rt::IntegratorKind::BulirschStoer,
        .relativeTolerance = 1e-07,
        .absoluteTolerance = 1e-08,
+       .uniformCrank = false,
        .source = 5},  // in kSourcePositions
   };
   return list;

@@ -315,6 +315,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .integrator = rt::IntegratorKind::DormandPrince,
        .relativeTolerance = 1e-06,
        .absoluteTolerance = 1e-08,
+       .uniformCrank = false,
        .source = 4},  // in kSourcePositions
   };
   return list;

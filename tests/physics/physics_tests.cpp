@@ -352,6 +352,53 @@ TEST(Physics, EnergyIsConservedWithoutDampingCvode) {
 
 // (d) The three integrators agree on the reference drive (with its slack
 // events) to their tolerances.
+// An analysis without excitation (`excitation = none`) runs the drive at
+// rest in its nominal motion: from the static equilibrium nothing moves, its
+// arm, clutch and coupling included, while the same file's excited analysis
+// shows the crank's irregularity. At rtol 1e-6 the rest holds to about 1e-9
+// of the speeds (measured: 3e-9 at the arm's pulley); the bounds leave 30x.
+TEST(Physics, AnAnalysisWithoutExcitationLeavesTheDriveAtRest) {
+  const ir::Model ir = compiledModel(
+      testing::readFile(testing::sourcePath("tests/differential/drives/uniform-crank.belt")));
+  InterpretedModel model(ir);
+  const std::vector<rt::AnalysisSpec> specs = runtimeAnalyses(ir);
+  ASSERT_EQ(specs.size(), 2u);
+  ASSERT_TRUE(specs[0].uniformCrank);
+  const auto& columns = model.outputColumns();
+  for (const double speed : specs[0].speeds) {
+    const rt::OperatingPointResult r = rt::runOperatingPoint(model, specs[0], speed, nullptr);
+    ASSERT_TRUE(r.ok) << r.message;
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      const rt::ColumnStatistics& s = r.statistics[i];
+      switch (columns[i].statistic) {
+        case rt::Statistic::Irregularity:
+          EXPECT_LT((s.max - s.min) / s.mean(), 1e-7) << columns[i].name;
+          break;
+        case rt::Statistic::MinMeanMax:
+        case rt::Statistic::MinMax:
+          EXPECT_LT(s.max - s.min, 1e-6 * std::max(1.0, std::abs(s.mean()))) << columns[i].name;
+          break;
+        case rt::Statistic::MeanAmplitude:
+        case rt::Statistic::Amplitude:
+          EXPECT_LT(s.max - s.min, 1e-7) << columns[i].name;
+          break;
+        case rt::Statistic::Fraction:
+          EXPECT_TRUE(s.min == s.max) << columns[i].name;  // no mode changes
+          break;
+        case rt::Statistic::None:
+          break;
+      }
+    }
+    EXPECT_EQ(r.simulation.events, 0);
+  }
+  // The excited analysis of the same model, after the unexcited ones.
+  const rt::OperatingPointResult excited =
+      rt::runOperatingPoint(model, specs[1], specs[1].speeds[0], nullptr);
+  ASSERT_TRUE(excited.ok) << excited.message;
+  const rt::ColumnStatistics& crank = excited.statistics[testing::column(model, "Crank.speed")];
+  EXPECT_GT((crank.max - crank.min) / crank.mean(), 0.05);  // 1 deg of order 2: about 7 %
+}
+
 TEST(Physics, IntegratorsAgreeOnTheReferenceDrive) {
   const ir::Model ir = compiledModel(testing::readExample("reference.belt"));
   InterpretedModel model(ir);

@@ -126,6 +126,9 @@ OperatingPointResult runOperatingPoint(M& model, const AnalysisSpec& analysis, d
   const auto start = std::chrono::steady_clock::now();
   OperatingPointResult result;
   model.setOperatingPoint(crankSpeed);
+  // The model is reused for the next operating point: set either way.
+  if constexpr (requires { model.setUniformCrank(true); })
+    model.setUniformCrank(analysis.uniformCrank);
   typename M::State y(model.stateSize());
   if (!staticEquilibrium(model, y, result.message)) {
     result.ok = false;

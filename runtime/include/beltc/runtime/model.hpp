@@ -46,6 +46,7 @@ struct AnalysisSpec {
   IntegratorKind integrator = IntegratorKind::DormandPrince;
   double relativeTolerance = 1e-6;
   double absoluteTolerance = 1e-8;
+  bool uniformCrank = false;  // the crank turns uniformly (`excitation = none`)
   int source = -1;  // its entry in the model's sources() (sources.hpp), for messages
 };
 
