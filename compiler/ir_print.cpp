@@ -93,8 +93,10 @@ std::string print(const Model& m, bool positions) {
   if (!m.rigOnly) {
     out << "  belt " << m.belt.name << ": EA " << roundTrip(m.belt.stiffness) << " N, DA "
         << roundTrip(m.belt.damping) << " N*s, mass " << roundTrip(m.belt.massPerLength)
-        << " kg/m, tension " << roundTrip(m.belt.tension) << " N, length "
-        << roundTrip(m.belt.length) << " m\n";
+        << " kg/m, tension " << roundTrip(m.belt.tension) << " N";
+    if (m.belt.freeLength > 0)
+      out << " (from its unstretched length " << roundTrip(m.belt.freeLength) << " m)";
+    out << ", length " << roundTrip(m.belt.length) << " m\n";
     out << "  loop " << (m.loopSense > 0 ? "counter-clockwise" : "clockwise") << ", engine cycle "
         << roundTrip(m.cycleAngle) << " rad of crank rotation\n";
   }

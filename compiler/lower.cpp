@@ -144,6 +144,79 @@ class Lowering {
   // Which way each arm presses its pulley into the belt: the sense of
   // rotation that lengthens the belt path (E605 if neither does), and the
   // strut's nominal length.
+  // A belt given by its unstretched length L_free: the installation tension
+  // of the nominal layout (length L), F_0 = EA (L - L_free) / sum l_0, as the
+  // spans carry the strain and the wraps none (eq. 6); the arms' springs then
+  // find the tension in the static equilibrium. It must be installable:
+  // longer than the layout with the arms at their load stops (shorter, it
+  // cannot be put on) and shorter than with them at their take-up stops
+  // (longer, nothing tensions it); without arms, shorter than the layout;
+  // and, for now, shorter than the nominal layout (below).
+  bool tensionFromLength() {
+    ir::Belt& belt = m_.belt;
+    if (!(belt.freeLength > 0)) return true;
+    const auto mm = [](double m) { return rt::formatShort(m * 1e3, 6) + " mm"; };
+    const std::string what =
+        "a belt of " + mm(belt.freeLength) + " (pitch, unstretched) cannot be installed: ";
+    if (m_.tensioners.empty() && belt.freeLength >= belt.length) {
+      diagnostics_.report(
+          Code::OutOfRange, belt.lengthLocation,
+          what + "the layout is " + mm(belt.length) + " long and has no arm to take it up");
+      return false;
+    }
+    // With every arm at its load stop (side 0) or its take-up stop (side 1);
+    // an arm without stops bounds nothing.
+    const bool stopped = !m_.tensioners.empty() &&
+                         std::all_of(m_.tensioners.begin(), m_.tensioners.end(),
+                                     [](const ir::Tensioner& t) { return t.stops && t.intoBelt; });
+    double limits[2] = {0, 0};
+    for (int side = 0; stopped && side < 2; ++side) {
+      std::vector<std::pair<ir::Pulley*, ir::Vec2>> moved;
+      for (const ir::Tensioner& t : m_.tensioners) {
+        const double angle = (t.intoBelt > 0) == (side == 1) ? t.stops->max : t.stops->min;
+        ir::Pulley& p = m_.pulleys[static_cast<std::size_t>(t.pulley)];
+        moved.push_back({&p, p.center});
+        p.center = {t.pivot.x + t.armLength * std::cos(angle),
+                    t.pivot.y + t.armLength * std::sin(angle)};
+      }
+      // Where the stop takes a pulley off the belt, the layout bounds nothing.
+      std::vector<rt::Tangent<double>> tangents;
+      if (spanDirections(m_.loopSense, tangents) && isBeltLoop(m_.loopSense, tangents) &&
+          !crosses(tangents, m_.loopSense))
+        limits[side] = beltLength(m_.loopSense, tangents);
+      for (const auto& [p, center] : moved) p->center = center;
+    }
+    const bool tooShort = limits[0] > 0 && belt.freeLength <= limits[0];
+    const bool tooLong = limits[1] > 0 && belt.freeLength >= limits[1];
+    if (tooShort || tooLong) {
+      const std::string load = mm(limits[0]) + " long with the arms at their load stops";
+      const std::string takeUp = mm(limits[1]) + " long with the arms at their take-up stops";
+      diagnostics_.report(
+          Code::OutOfRange, belt.lengthLocation,
+          what + "the layout is " +
+              (limits[0] > 0 && limits[1] > 0 ? load + " and " + takeUp + "; it must lie between"
+               : tooShort                     ? load + "; it must be longer"
+                                              : takeUp + "; it must be shorter"));
+      return false;
+    }
+    // The static equilibrium starts from the nominal layout: a belt that
+    // hangs slack there leaves the pulleys nothing to balance (Newton's
+    // method would find the Jacobian singular).
+    if (belt.freeLength >= belt.length) {
+      diagnostics_.report(Code::OutOfRange, belt.lengthLocation,
+                          "a belt of " + mm(belt.freeLength) +
+                              " (pitch, unstretched) hangs slack in the nominal layout (" +
+                              mm(belt.length) +
+                              "): give the arms nominal angles at which it is taut, nearer their "
+                              "working position");
+      return false;
+    }
+    double spans = 0;
+    for (const ir::Span& s : m_.spans) spans += s.length;
+    belt.tension = belt.stiffness * (belt.length - belt.freeLength) / spans;
+    return true;
+  }
+
   void armSenses() {
     for (ir::Tensioner& t : m_.tensioners) {
       const ir::Pulley& p = m_.pulleys[static_cast<std::size_t>(t.pulley)];
@@ -470,6 +543,7 @@ bool lowerModel(ir::Model& model, Diagnostics& diagnostics) {
   check.spans();
   if (!clean()) return false;
   lower.armSenses();
+  if (!lower.tensionFromLength()) return false;
   for (const ir::Tensioner& t : model.tensioners)
     if (t.intoBelt != 0) check.spring(t);
   lower.findContacts();

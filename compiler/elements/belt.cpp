@@ -1,8 +1,24 @@
 // The belt: its stiffness, damping and mass per length, and the
 // installation tension (physics.md §2). Its spans come from the route.
+#include <algorithm>
+#include <numbers>
+
 #include "compiler/elements/element.hpp"
 
 namespace beltc::elements::belt {
+
+namespace {
+PropertySchema length(const char* key, const char* meaning) {
+  return {.key = key,
+          .unit = "mm",
+          .sign = Bound::Sign::Positive,
+          .least = 0.05,
+          .most = 20,
+          .range = "a belt's length",
+          .fallback = "—",
+          .meaning = meaning};
+}
+}  // namespace
 
 const ElementSchema& schema() {
   static const ElementSchema s{
@@ -38,8 +54,24 @@ const ElementSchema& schema() {
            .least = 1,
            .most = 1e5,
            .range = "an installation tension",
+           .fallback = "required, unless `length`",
            .example = "tension = 300 N",
            .meaning = "installation tension in the nominal layout"},
+          length("length",
+                 "the belt's pitch length unstretched, instead of `tension`: the installation "
+                 "tension follows from the layout, and the arms' equilibrium from their springs"),
+          length("effective_length",
+                 "the belt's effective length unstretched (as catalogues give it), instead of "
+                 "`length`: the pitch length is L_e + 2π `pitch_offset`"),
+          {.key = "pitch_offset",
+           .unit = "mm",
+           .sign = Bound::Sign::NonNegative,
+           .least = 0,
+           .most = 0.01,
+           .range = "a belt's pitch offset",
+           .fallback = "required with `effective_length`",
+           .meaning = "how far the pitch line (the cord) lies outside the effective line on an "
+                      "inner pulley (about 0.8 to 1 mm for PK belts)"},
           {.key = "direction",
            .shape = ValueShape::Keyword,
            .fallback = "the sense the route closes in; clockwise where it closes both ways "
@@ -50,6 +82,61 @@ const ElementSchema& schema() {
       }};
   return s;
 }
+
+namespace {
+
+// The installation: the tension in the nominal layout, or the belt's length
+// (pitch, or effective with the pitch offset), one of them; a second is an
+// error at the second, with a note at the first.
+void readInstallation(const ast::Declaration& d, PropertyReader& r, Diagnostics& diagnostics,
+                      ir::Belt& belt) {
+  std::vector<const ast::Property*> given;
+  for (const char* key : {"tension", "length", "effective_length"})
+    if (const ast::Property* p = r.find(key)) given.push_back(p);
+  std::sort(given.begin(), given.end(), [](const ast::Property* a, const ast::Property* b) {
+    return std::pair(a->keyLocation.line, a->keyLocation.column) <
+           std::pair(b->keyLocation.line, b->keyLocation.column);
+  });
+  for (std::size_t i = 1; i < given.size(); ++i) {
+    diagnostics.report(Code::ConflictingProperties, given[i]->keyLocation,
+                       "`" + given[i]->key + "` and `" + given[0]->key +
+                           "` both set how the belt is installed; give one");
+    diagnostics.note(given[0]->keyLocation, "given here");
+  }
+  const ast::Property* offset = r.find("pitch_offset");
+  if (given.empty()) {
+    diagnostics.report(Code::MissingProperty, d.closeLocation,
+                       "belt `" + d.name +
+                           "` needs `tension` (the installation tension, e.g. `tension = 300 N`) "
+                           "or its `length` (e.g. `length = 1889 mm`)");
+    return;
+  }
+  const std::string& key = given[0]->key;
+  if (offset && key != "effective_length") {
+    diagnostics.report(
+        Code::ConflictingProperties, offset->keyLocation,
+        "`pitch_offset` converts an `effective_length`; the belt is given by `" + key + "`");
+  }
+  if (key == "tension") {
+    belt.tension = r.quantity("tension").value_or(0);
+    return;
+  }
+  belt.lengthLocation = given[0]->keyLocation;
+  if (key == "length") {
+    belt.freeLength = r.quantity("length").value_or(0);
+    return;
+  }
+  if (!offset) {
+    diagnostics.report(Code::MissingProperty, given[0]->keyLocation,
+                       "an `effective_length` needs the belt's `pitch_offset` (e.g. "
+                       "`pitch_offset = 0.9 mm`) to give the pitch length");
+    return;
+  }
+  belt.freeLength = r.quantity("effective_length").value_or(0) +
+                    2 * std::numbers::pi * r.quantity("pitch_offset").value_or(0);
+}
+
+}  // namespace
 
 void check(const ast::Declaration& d, CheckContext& c) {
   ir::Belt& belt = c.model.belt;
@@ -65,7 +152,7 @@ void check(const ast::Declaration& d, CheckContext& c) {
   belt.stiffness = r.required("EA").value_or(0);
   belt.damping = r.required("DA").value_or(0);
   belt.massPerLength = r.required("mass").value_or(0);
-  belt.tension = r.required("tension").value_or(0);
+  readInstallation(d, r, c.diagnostics, belt);
   if (const auto direction = r.keyword("direction")) {
     belt.direction = *direction == 0 ? -1 : +1;
     belt.directionLocation = r.find("direction")->keyLocation;

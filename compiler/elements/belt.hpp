@@ -13,7 +13,11 @@ struct Belt {
   double stiffness = 0;      // EA, N (per unit strain)
   double damping = 0;        // DA, N*s (per unit strain rate)
   double massPerLength = 0;  // kg/m
-  double tension = 0;        // F_0, N
+  double tension = 0;        // F_0, N (given, or from `length` by the lowering)
+  // The unstretched pitch length when the belt is given by its length
+  // (`length`, or `effective_length` and `pitch_offset`), m; 0: by `tension`.
+  double freeLength = 0;
+  Location lengthLocation;
   // The belt's sense of travel as given (`direction`): +1 counter-clockwise,
   // -1 clockwise, 0 not given (the lowering takes the sense the route
   // closes in, clockwise where both do).

@@ -122,6 +122,57 @@ TEST(Tensioner, StaticEquilibriumMatchesTheMomentBalance) {
             << " deg), belt force " << F << " N\n";
 }
 
+// (a, by the belt's length) The belt given by its unstretched length L_free
+// instead of the installation tension: the spans then carry
+// F = EA (L(angle) - L_free) / sum l0 (F_0 = EA (L0 - L_free) / sum l0 in the
+// nominal layout), and the spring finds the arm's angle as in (a). L_free is
+// 2 mm short of the nominal layout (F_0 about 400 N).
+TEST(Tensioner, TheSpringSetsTheTensionOfABeltGivenByItsLength) {
+  const double nominal = -90;
+  const auto reference = compileOrFail(drive(nominal, "0 N*m", "friction = 0 N*m"));
+  ASSERT_TRUE(reference);
+  const double L0 = reference->belt.length;
+  double spans = 0;
+  for (const ir::Span& s : reference->spans) spans += s.length;
+  const double EA = 120e3, M0 = 5, k = 10, centrifugal = 0.1 * 6.0 * 6.0;
+  const double free = L0 - 2e-3;
+  const int into = reference->tensioners[0].intoBelt;
+  const auto byLength = [&](double degrees) {
+    std::string text = drive(degrees, "0 N*m", "friction = 0 N*m");
+    std::ostringstream length;
+    length.precision(17);
+    length << "length = " << free * 1e3 << " mm";
+    text.replace(text.find("tension = 300 N"), 15, length.str());
+    return text;
+  };
+  const auto beltLength = [&](double degrees) {
+    return compileOrFail(drive(degrees, "0 N*m", "friction = 0 N*m"))->belt.length;
+  };
+  const auto balance = [&](double degrees) {
+    const double h = 1e-4;
+    const double slope = (beltLength(degrees + h) - beltLength(degrees - h)) / (2 * h * kDegree);
+    const double force = EA * (beltLength(degrees) - free) / spans;
+    return into * M0 - k * (degrees - nominal) * kDegree - (force - centrifugal) * slope;
+  };
+  double low = nominal - 3, high = nominal + 15;
+  ASSERT_LT(balance(low) * balance(high), 0);
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (low + high);
+    (balance(mid) * balance(low) > 0 ? low : high) = mid;
+  }
+  const double handAngle = (0.5 * (low + high) - nominal) * kDegree;
+  const auto model = compileOrFail(byLength(nominal));
+  ASSERT_TRUE(model);
+  EXPECT_NEAR(model->belt.tension, EA * 2e-3 / spans, 1e-9);  // F_0 of the nominal layout
+  InterpretedModel m(*model);
+  InterpretedModel::State y(m.stateSize());
+  ASSERT_TRUE(atStaticEquilibrium(m, y));
+  EXPECT_NEAR(y[model->tensioners[0].coordinate], handAngle, 1e-8);
+  std::cout << "belt by its length: F_0 " << model->belt.tension << " N, arm at "
+            << y[model->tensioners[0].coordinate] / kDegree
+            << " deg from nominal (hand: " << handAngle / kDegree << " deg)\n";
+}
+
 // An arm without friction slides freely: no stick-slip modes, no events.
 // Driven uniformly with no loads, the drive stays in its static equilibrium
 // (the closed form: nothing moves), where a stuck mode with an empty band
