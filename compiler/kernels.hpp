@@ -288,6 +288,7 @@ enum class Form : std::uint8_t {
   X(BeltTorque, rt::beltTorque, Call, "rt::beltTorque")                                \
   X(CoordinateAcceleration, rt::coordinateAcceleration, Call, "rt::coordinateAcceleration") \
   X(HubLoad, rt::hubLoad, Call, "rt::hubLoad")                                         \
+  X(HubLoadDirection, rt::hubLoadDirection, Call, "rt::hubLoadDirection")              \
   X(HubShare, rt::hubShare, Call, "rt::hubShare")                                      \
   X(CentrifugalEnergy, rt::centrifugalEnergy, Call, "rt::centrifugalEnergy")           \
   X(Rotated, rt::rotated, Call, "rt::rotated")                                         \

@@ -4,6 +4,7 @@
 // displacement at it, its equation of motion under the spans' forces and
 // its load, its speed and hub load as outputs, and its kinetic energy.
 #include <algorithm>
+#include <cmath>
 
 #include "compiler/elements/equations.hpp"
 
@@ -120,6 +121,15 @@ void PulleyEquations::outputHubLoads(SlotId centrifugal) {
     output(p.name + ".hub_load", "N", 1.0, rt::Statistic::MinMax,
            call(Kernel::HubLoad, {force(in), inX, inY, force(out), outX, outY, ref(centrifugal)}),
            "the hub of " + p.name + " is unloaded throughout the recording");
+    // Counter-clockwise from +x, near its nominal direction, e_leave - e_arrive.
+    const double arriving = m_.spans[in].direction, leaving = m_.spans[out].direction;
+    const SlotId nominal = b_.constant(
+        "kHubDirection_" + p.name,
+        std::atan2(std::sin(leaving) - std::sin(arriving), std::cos(leaving) - std::cos(arriving)),
+        "rad", "the direction of " + p.name + "'s hub load in the nominal layout");
+    output(p.name + ".hub_load_direction", "deg", kDegrees, rt::Statistic::MinMeanMax,
+           call(Kernel::HubLoadDirection,
+                {force(in), inX, inY, force(out), outX, outY, ref(centrifugal), ref(nominal)}));
   }
 }
 

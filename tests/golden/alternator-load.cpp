@@ -125,6 +125,16 @@ constexpr std::array<double, 4> kOrder4AmplitudeSpeeds = {  // rad/s
 constexpr std::array<double, 4> kOrder4AmplitudeValues = {  // rad
     0.002234021442552742, 0.001832595714594046, 0.0009948376736367678, 0.0005759586531581288};
 constexpr double kOrder4Phase = 0.0;  // rad
+// the direction of Crank's hub load in the nominal layout
+constexpr double kHubDirection_Crank = 1.0832302291941578;  // rad
+// the direction of WaterPump's hub load in the nominal layout
+constexpr double kHubDirection_WaterPump = -0.11822729946995937;  // rad
+// the direction of Alternator's hub load in the nominal layout
+constexpr double kHubDirection_Alternator = -1.5703886256351984;  // rad
+// the direction of Idler's hub load in the nominal layout
+constexpr double kHubDirection_Idler = 0.7997170574249922;  // rad
+// the direction of AC's hub load in the nominal layout
+constexpr double kHubDirection_AC = 2.9951948026926227;  // rad
 
 class Drive {
  public:
@@ -179,10 +189,15 @@ class Drive {
     kOutput_Idler__AC_force,
     kOutput_AC__Crank_force,
     kOutput_Crank_hub_load,
+    kOutput_Crank_hub_load_direction,
     kOutput_WaterPump_hub_load,
+    kOutput_WaterPump_hub_load_direction,
     kOutput_Alternator_hub_load,
+    kOutput_Alternator_hub_load_direction,
     kOutput_Idler_hub_load,
+    kOutput_Idler_hub_load_direction,
     kOutput_AC_hub_load,
+    kOutput_AC_hub_load_direction,
     kOutput_OAP_speed_difference,
     kOutput_OAP_torque,
     kOutput_OAP_windup,
@@ -435,6 +450,15 @@ class Drive {
         kDirectionX_Crank__WaterPump,
         kDirectionY_Crank__WaterPump,
         centrifugal_);
+    out[kOutput_Crank_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_AC__Crank, k.tension_AC__Crank),
+        kDirectionX_AC__Crank,
+        kDirectionY_AC__Crank,
+        rt::spanForce(mode_Crank__WaterPump, k.tension_Crank__WaterPump),
+        kDirectionX_Crank__WaterPump,
+        kDirectionY_Crank__WaterPump,
+        centrifugal_,
+        kHubDirection_Crank);
     out[kOutput_WaterPump_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Crank__WaterPump, k.tension_Crank__WaterPump),
         kDirectionX_Crank__WaterPump,
@@ -443,6 +467,15 @@ class Drive {
         kDirectionX_WaterPump__Alternator,
         kDirectionY_WaterPump__Alternator,
         centrifugal_);
+    out[kOutput_WaterPump_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_Crank__WaterPump, k.tension_Crank__WaterPump),
+        kDirectionX_Crank__WaterPump,
+        kDirectionY_Crank__WaterPump,
+        rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
+        kDirectionX_WaterPump__Alternator,
+        kDirectionY_WaterPump__Alternator,
+        centrifugal_,
+        kHubDirection_WaterPump);
     out[kOutput_Alternator_hub_load] = rt::hubLoad(
         rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
         kDirectionX_WaterPump__Alternator,
@@ -451,6 +484,15 @@ class Drive {
         kDirectionX_Alternator__Idler,
         kDirectionY_Alternator__Idler,
         centrifugal_);
+    out[kOutput_Alternator_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
+        kDirectionX_WaterPump__Alternator,
+        kDirectionY_WaterPump__Alternator,
+        rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
+        kDirectionX_Alternator__Idler,
+        kDirectionY_Alternator__Idler,
+        centrifugal_,
+        kHubDirection_Alternator);
     out[kOutput_Idler_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
         kDirectionX_Alternator__Idler,
@@ -459,6 +501,15 @@ class Drive {
         kDirectionX_Idler__AC,
         kDirectionY_Idler__AC,
         centrifugal_);
+    out[kOutput_Idler_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
+        kDirectionX_Alternator__Idler,
+        kDirectionY_Alternator__Idler,
+        rt::spanForce(mode_Idler__AC, k.tension_Idler__AC),
+        kDirectionX_Idler__AC,
+        kDirectionY_Idler__AC,
+        centrifugal_,
+        kHubDirection_Idler);
     out[kOutput_AC_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Idler__AC, k.tension_Idler__AC),
         kDirectionX_Idler__AC,
@@ -467,6 +518,15 @@ class Drive {
         kDirectionX_AC__Crank,
         kDirectionY_AC__Crank,
         centrifugal_);
+    out[kOutput_AC_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_Idler__AC, k.tension_Idler__AC),
+        kDirectionX_Idler__AC,
+        kDirectionY_Idler__AC,
+        rt::spanForce(mode_AC__Crank, k.tension_AC__Crank),
+        kDirectionX_AC__Crank,
+        kDirectionY_AC__Crank,
+        centrifugal_,
+        kHubDirection_AC);
     out[kOutput_OAP_speed_difference] = k.relativeRate_OAP;
     out[kOutput_OAP_torque] = k.torque_OAP;
     out[kOutput_OAP_windup] = rt::engagedWindUp(clutchMode_OAP, k.windUp_OAP);
@@ -706,14 +766,19 @@ const std::vector<rt::OutputColumn>& Drive::outputColumns() const {
        "the span AC->Crank is slack throughout the recording"},
       {"Crank.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Crank is unloaded throughout the recording"},
+      {"Crank.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"WaterPump.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of WaterPump is unloaded throughout the recording"},
+      {"WaterPump.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"Alternator.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Alternator is unloaded throughout the recording"},
+      {"Alternator.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"Idler.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Idler is unloaded throughout the recording"},
+      {"Idler.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"AC.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of AC is unloaded throughout the recording"},
+      {"AC.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"OAP.speed_difference", "rpm", 9.549296585513721, rt::Statistic::MinMeanMax},
       {"OAP.torque", "N*m", 1.0, rt::Statistic::MinMax},
       {"OAP.windup", "deg", 57.29577951308232, rt::Statistic::MinMax},

@@ -1,4 +1,4 @@
-equations of drive AlternatorLoad (10 states, 5 coordinates, 7 guards, 21 outputs)
+equations of drive AlternatorLoad (10 states, 5 coordinates, 7 guards, 26 outputs)
 
 slots (storage, type, unit, what)
   time t: double, s: time
@@ -74,6 +74,11 @@ constants
   kOrder4AmplitudeSpeeds: list of double [rad/s] = [73.30382858376184, 83.7758040957278, 125.66370614359172, 178.0235837034216]
   kOrder4AmplitudeValues: list of double [rad] = [0.002234021442552742, 0.001832595714594046, 0.0009948376736367678, 0.0005759586531581288]
   kOrder4Phase: double [rad] = 0
+  kHubDirection_Crank: double [rad] = 1.0832302291941578
+  kHubDirection_WaterPump: double [rad] = -0.11822729946995937
+  kHubDirection_Alternator: double [rad] = -1.5703886256351984
+  kHubDirection_Idler: double [rad] = 0.7997170574249922
+  kHubDirection_AC: double [rad] = 2.9951948026926227
 
 operating point (from crankSpeed_)
   beltSpeed_ = kRadius_Crank * crankSpeed_
@@ -188,14 +193,19 @@ outputs
   out 10 Idler->AC.force [N] = SpanForce(mode_Idler__AC, tension_Idler__AC)
   out 11 AC->Crank.force [N] = SpanForce(mode_AC__Crank, tension_AC__Crank)
   out 12 Crank.hub_load [N] = HubLoad(SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, SpanForce(mode_Crank__WaterPump, tension_Crank__WaterPump), kDirectionX_Crank__WaterPump, kDirectionY_Crank__WaterPump, centrifugal_)
-  out 13 WaterPump.hub_load [N] = HubLoad(SpanForce(mode_Crank__WaterPump, tension_Crank__WaterPump), kDirectionX_Crank__WaterPump, kDirectionY_Crank__WaterPump, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, centrifugal_)
-  out 14 Alternator.hub_load [N] = HubLoad(SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, centrifugal_)
-  out 15 Idler.hub_load [N] = HubLoad(SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, centrifugal_)
-  out 16 AC.hub_load [N] = HubLoad(SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, centrifugal_)
-  out 17 OAP.speed_difference [rpm] = relativeRate_OAP
-  out 18 OAP.torque [N*m] = torque_OAP
-  out 19 OAP.windup [deg] = EngagedWindUp(clutchMode_OAP, windUp_OAP)
-  out 20 OAP.engaged [1] = EngagedFraction(clutchMode_OAP)
+  out 13 Crank.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, SpanForce(mode_Crank__WaterPump, tension_Crank__WaterPump), kDirectionX_Crank__WaterPump, kDirectionY_Crank__WaterPump, centrifugal_, kHubDirection_Crank)
+  out 14 WaterPump.hub_load [N] = HubLoad(SpanForce(mode_Crank__WaterPump, tension_Crank__WaterPump), kDirectionX_Crank__WaterPump, kDirectionY_Crank__WaterPump, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, centrifugal_)
+  out 15 WaterPump.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Crank__WaterPump, tension_Crank__WaterPump), kDirectionX_Crank__WaterPump, kDirectionY_Crank__WaterPump, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, centrifugal_, kHubDirection_WaterPump)
+  out 16 Alternator.hub_load [N] = HubLoad(SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, centrifugal_)
+  out 17 Alternator.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, centrifugal_, kHubDirection_Alternator)
+  out 18 Idler.hub_load [N] = HubLoad(SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, centrifugal_)
+  out 19 Idler.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, centrifugal_, kHubDirection_Idler)
+  out 20 AC.hub_load [N] = HubLoad(SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, centrifugal_)
+  out 21 AC.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, centrifugal_, kHubDirection_AC)
+  out 22 OAP.speed_difference [rpm] = relativeRate_OAP
+  out 23 OAP.torque [N*m] = torque_OAP
+  out 24 OAP.windup [deg] = EngagedWindUp(clutchMode_OAP, windUp_OAP)
+  out 25 OAP.engaged [1] = EngagedFraction(clutchMode_OAP)
 
 energy (returns e)
   compute the kinematics

@@ -1,4 +1,4 @@
-equations of drive CrankDamper (18 states, 9 coordinates, 14 guards, 35 outputs)
+equations of drive CrankDamper (18 states, 9 coordinates, 14 guards, 42 outputs)
 
 slots (storage, type, unit, what)
   time t: double, s: time
@@ -119,6 +119,13 @@ constants
   kOrder4AmplitudeSpeeds: list of double [rad/s] = [65.97344572538566, 73.30382858376184, 83.7758040957278, 104.71975511965977, 125.66370614359172, 146.60765716752368, 178.0235837034216]
   kOrder4AmplitudeValues: list of double [rad] = [0.002617993877991494, 0.002234021442552742, 0.001832595714594046, 0.001308996938995747, 0.0009948376736367678, 0.0007853981633974482, 0.0005759586531581288]
   kOrder4Phase: double [rad] = 0
+  kHubDirection_Crank: double [rad] = 0.5678345946961924
+  kHubDirection_TensionerPulley: double [rad] = -2.977509778409066
+  kHubDirection_WaterPump: double [rad] = 0.22133740011696695
+  kHubDirection_Alternator: double [rad] = -1.5703886256351984
+  kHubDirection_Idler: double [rad] = 1.3470871807673466
+  kHubDirection_SteeringPump: double [rad] = -1.9243071689626199
+  kHubDirection_AC: double [rad] = 2.6428598604785387
 
 operating point (from crankSpeed_)
   beltSpeed_ = kRadius_Crank * crankSpeed_
@@ -302,23 +309,30 @@ outputs
   out 15 SteeringPump->AC.force [N] = SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC)
   out 16 AC->Crank.force [N] = SpanForce(mode_AC__Crank, tension_AC__Crank)
   out 17 Crank.hub_load [N] = HubLoad(SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, SpanForce(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley), partials_Crank__TensionerPulley.unit.x, partials_Crank__TensionerPulley.unit.y, centrifugal_)
-  out 18 TensionerPulley.hub_load [N] = HubLoad(SpanForce(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley), partials_Crank__TensionerPulley.unit.x, partials_Crank__TensionerPulley.unit.y, SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump), partials_TensionerPulley__WaterPump.unit.x, partials_TensionerPulley__WaterPump.unit.y, centrifugal_)
-  out 19 WaterPump.hub_load [N] = HubLoad(SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump), partials_TensionerPulley__WaterPump.unit.x, partials_TensionerPulley__WaterPump.unit.y, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, centrifugal_)
-  out 20 Alternator.hub_load [N] = HubLoad(SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, centrifugal_)
-  out 21 Idler.hub_load [N] = HubLoad(SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump), kDirectionX_Idler__SteeringPump, kDirectionY_Idler__SteeringPump, centrifugal_)
-  out 22 SteeringPump.hub_load [N] = HubLoad(SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump), kDirectionX_Idler__SteeringPump, kDirectionY_Idler__SteeringPump, SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC), kDirectionX_SteeringPump__AC, kDirectionY_SteeringPump__AC, centrifugal_)
-  out 23 AC.hub_load [N] = HubLoad(SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC), kDirectionX_SteeringPump__AC, kDirectionY_SteeringPump__AC, SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, centrifugal_)
-  out 24 Tensioner.angle [deg] = angle_Tensioner
-  out 25 Tensioner.displacement [mm] = ArmDisplacement(kArmLength_Tensioner, kIntoBelt_Tensioner, angle_Tensioner, kNominalAngle_Tensioner)
-  out 26 Tensioner.belt_torque [N*m] = belt_Tensioner
-  out 27 Tensioner.locked [1] = LockedFraction(armMode_Tensioner)
-  out 28 CrankRubber.speed_difference [rpm] = relativeRate_CrankRubber
-  out 29 CrankRubber.torque [N*m] = torque_CrankRubber
-  out 30 CrankRubber.windup [deg] = relativeAngle_CrankRubber
-  out 31 OAP.speed_difference [rpm] = relativeRate_OAP
-  out 32 OAP.torque [N*m] = torque_OAP
-  out 33 OAP.windup [deg] = EngagedWindUp(clutchMode_OAP, windUp_OAP)
-  out 34 OAP.engaged [1] = EngagedFraction(clutchMode_OAP)
+  out 18 Crank.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, SpanForce(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley), partials_Crank__TensionerPulley.unit.x, partials_Crank__TensionerPulley.unit.y, centrifugal_, kHubDirection_Crank)
+  out 19 TensionerPulley.hub_load [N] = HubLoad(SpanForce(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley), partials_Crank__TensionerPulley.unit.x, partials_Crank__TensionerPulley.unit.y, SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump), partials_TensionerPulley__WaterPump.unit.x, partials_TensionerPulley__WaterPump.unit.y, centrifugal_)
+  out 20 TensionerPulley.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Crank__TensionerPulley, tension_Crank__TensionerPulley), partials_Crank__TensionerPulley.unit.x, partials_Crank__TensionerPulley.unit.y, SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump), partials_TensionerPulley__WaterPump.unit.x, partials_TensionerPulley__WaterPump.unit.y, centrifugal_, kHubDirection_TensionerPulley)
+  out 21 WaterPump.hub_load [N] = HubLoad(SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump), partials_TensionerPulley__WaterPump.unit.x, partials_TensionerPulley__WaterPump.unit.y, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, centrifugal_)
+  out 22 WaterPump.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_TensionerPulley__WaterPump, tension_TensionerPulley__WaterPump), partials_TensionerPulley__WaterPump.unit.x, partials_TensionerPulley__WaterPump.unit.y, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, centrifugal_, kHubDirection_WaterPump)
+  out 23 Alternator.hub_load [N] = HubLoad(SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, centrifugal_)
+  out 24 Alternator.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, centrifugal_, kHubDirection_Alternator)
+  out 25 Idler.hub_load [N] = HubLoad(SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump), kDirectionX_Idler__SteeringPump, kDirectionY_Idler__SteeringPump, centrifugal_)
+  out 26 Idler.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump), kDirectionX_Idler__SteeringPump, kDirectionY_Idler__SteeringPump, centrifugal_, kHubDirection_Idler)
+  out 27 SteeringPump.hub_load [N] = HubLoad(SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump), kDirectionX_Idler__SteeringPump, kDirectionY_Idler__SteeringPump, SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC), kDirectionX_SteeringPump__AC, kDirectionY_SteeringPump__AC, centrifugal_)
+  out 28 SteeringPump.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Idler__SteeringPump, tension_Idler__SteeringPump), kDirectionX_Idler__SteeringPump, kDirectionY_Idler__SteeringPump, SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC), kDirectionX_SteeringPump__AC, kDirectionY_SteeringPump__AC, centrifugal_, kHubDirection_SteeringPump)
+  out 29 AC.hub_load [N] = HubLoad(SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC), kDirectionX_SteeringPump__AC, kDirectionY_SteeringPump__AC, SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, centrifugal_)
+  out 30 AC.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_SteeringPump__AC, tension_SteeringPump__AC), kDirectionX_SteeringPump__AC, kDirectionY_SteeringPump__AC, SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, centrifugal_, kHubDirection_AC)
+  out 31 Tensioner.angle [deg] = angle_Tensioner
+  out 32 Tensioner.displacement [mm] = ArmDisplacement(kArmLength_Tensioner, kIntoBelt_Tensioner, angle_Tensioner, kNominalAngle_Tensioner)
+  out 33 Tensioner.belt_torque [N*m] = belt_Tensioner
+  out 34 Tensioner.locked [1] = LockedFraction(armMode_Tensioner)
+  out 35 CrankRubber.speed_difference [rpm] = relativeRate_CrankRubber
+  out 36 CrankRubber.torque [N*m] = torque_CrankRubber
+  out 37 CrankRubber.windup [deg] = relativeAngle_CrankRubber
+  out 38 OAP.speed_difference [rpm] = relativeRate_OAP
+  out 39 OAP.torque [N*m] = torque_OAP
+  out 40 OAP.windup [deg] = EngagedWindUp(clutchMode_OAP, windUp_OAP)
+  out 41 OAP.engaged [1] = EngagedFraction(clutchMode_OAP)
 
 energy (returns e)
   compute the kinematics

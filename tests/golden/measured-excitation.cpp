@@ -133,6 +133,10 @@ constexpr std::array<double, 144> kSeriesDeviation = {  // rad
     -0.012067695140479354, -0.013463557116346858, -0.01466284265856224, -0.015597536286175285,
     -0.016167438646828992, -0.01625428623040823, -0.01574389959724753, -0.014552293503740921,
     -0.012649465740046623, -0.010075087640062467, -0.006942221632732645, -0.0034274077718963844};
+// the direction of Crank's hub load in the nominal layout
+constexpr double kHubDirection_Crank = 1.5707963267948966;  // rad
+// the direction of Alternator's hub load in the nominal layout
+constexpr double kHubDirection_Alternator = -1.5707963267948966;  // rad
 
 class Drive {
  public:
@@ -167,7 +171,9 @@ class Drive {
     kOutput_Crank__Alternator_force,
     kOutput_Alternator__Crank_force,
     kOutput_Crank_hub_load,
+    kOutput_Crank_hub_load_direction,
     kOutput_Alternator_hub_load,
+    kOutput_Alternator_hub_load_direction,
   };
 
   Drive() {
@@ -272,6 +278,15 @@ class Drive {
         kDirectionX_Crank__Alternator,
         kDirectionY_Crank__Alternator,
         centrifugal_);
+    out[kOutput_Crank_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_Alternator__Crank, k.tension_Alternator__Crank),
+        kDirectionX_Alternator__Crank,
+        kDirectionY_Alternator__Crank,
+        rt::spanForce(mode_Crank__Alternator, k.tension_Crank__Alternator),
+        kDirectionX_Crank__Alternator,
+        kDirectionY_Crank__Alternator,
+        centrifugal_,
+        kHubDirection_Crank);
     out[kOutput_Alternator_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Crank__Alternator, k.tension_Crank__Alternator),
         kDirectionX_Crank__Alternator,
@@ -280,6 +295,15 @@ class Drive {
         kDirectionX_Alternator__Crank,
         kDirectionY_Alternator__Crank,
         centrifugal_);
+    out[kOutput_Alternator_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_Crank__Alternator, k.tension_Crank__Alternator),
+        kDirectionX_Crank__Alternator,
+        kDirectionY_Crank__Alternator,
+        rt::spanForce(mode_Alternator__Crank, k.tension_Alternator__Crank),
+        kDirectionX_Alternator__Crank,
+        kDirectionY_Alternator__Crank,
+        centrifugal_,
+        kHubDirection_Alternator);
   }
 
   // Energy of the deviation motion, and the power taken and not stored.
@@ -411,8 +435,10 @@ const std::vector<rt::OutputColumn>& Drive::outputColumns() const {
        "the span Alternator->Crank is slack throughout the recording"},
       {"Crank.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Crank is unloaded throughout the recording"},
+      {"Crank.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"Alternator.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Alternator is unloaded throughout the recording"},
+      {"Alternator.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
   };
   return columns;
 }

@@ -181,6 +181,20 @@ constexpr std::array<double, 7> kOrder4AmplitudeValues = {  // rad
     0.002617993877991494, 0.002234021442552742, 0.001832595714594046, 0.001308996938995747,
     0.0009948376736367678, 0.0007853981633974482, 0.0005759586531581288};
 constexpr double kOrder4Phase = 0.0;  // rad
+// the direction of Crank's hub load in the nominal layout
+constexpr double kHubDirection_Crank = 0.5678345946961924;  // rad
+// the direction of TensionerPulley's hub load in the nominal layout
+constexpr double kHubDirection_TensionerPulley = -2.977509778409066;  // rad
+// the direction of WaterPump's hub load in the nominal layout
+constexpr double kHubDirection_WaterPump = 0.22133740011696695;  // rad
+// the direction of Alternator's hub load in the nominal layout
+constexpr double kHubDirection_Alternator = -1.5703886256351984;  // rad
+// the direction of Idler's hub load in the nominal layout
+constexpr double kHubDirection_Idler = 1.3470871807673466;  // rad
+// the direction of SteeringPump's hub load in the nominal layout
+constexpr double kHubDirection_SteeringPump = -1.9243071689626199;  // rad
+// the direction of AC's hub load in the nominal layout
+constexpr double kHubDirection_AC = 2.6428598604785387;  // rad
 
 class Drive {
  public:
@@ -247,12 +261,19 @@ class Drive {
     kOutput_SteeringPump__AC_force,
     kOutput_AC__Crank_force,
     kOutput_Crank_hub_load,
+    kOutput_Crank_hub_load_direction,
     kOutput_TensionerPulley_hub_load,
+    kOutput_TensionerPulley_hub_load_direction,
     kOutput_WaterPump_hub_load,
+    kOutput_WaterPump_hub_load_direction,
     kOutput_Alternator_hub_load,
+    kOutput_Alternator_hub_load_direction,
     kOutput_Idler_hub_load,
+    kOutput_Idler_hub_load_direction,
     kOutput_SteeringPump_hub_load,
+    kOutput_SteeringPump_hub_load_direction,
     kOutput_AC_hub_load,
+    kOutput_AC_hub_load_direction,
     kOutput_Tensioner_angle,
     kOutput_Tensioner_displacement,
     kOutput_Tensioner_belt_torque,
@@ -558,6 +579,15 @@ class Drive {
         k.partials_Crank__TensionerPulley.unit.x,
         k.partials_Crank__TensionerPulley.unit.y,
         centrifugal_);
+    out[kOutput_Crank_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_AC__Crank, k.tension_AC__Crank),
+        kDirectionX_AC__Crank,
+        kDirectionY_AC__Crank,
+        rt::spanForce(mode_Crank__TensionerPulley, k.tension_Crank__TensionerPulley),
+        k.partials_Crank__TensionerPulley.unit.x,
+        k.partials_Crank__TensionerPulley.unit.y,
+        centrifugal_,
+        kHubDirection_Crank);
     out[kOutput_TensionerPulley_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Crank__TensionerPulley, k.tension_Crank__TensionerPulley),
         k.partials_Crank__TensionerPulley.unit.x,
@@ -566,6 +596,15 @@ class Drive {
         k.partials_TensionerPulley__WaterPump.unit.x,
         k.partials_TensionerPulley__WaterPump.unit.y,
         centrifugal_);
+    out[kOutput_TensionerPulley_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_Crank__TensionerPulley, k.tension_Crank__TensionerPulley),
+        k.partials_Crank__TensionerPulley.unit.x,
+        k.partials_Crank__TensionerPulley.unit.y,
+        rt::spanForce(mode_TensionerPulley__WaterPump, k.tension_TensionerPulley__WaterPump),
+        k.partials_TensionerPulley__WaterPump.unit.x,
+        k.partials_TensionerPulley__WaterPump.unit.y,
+        centrifugal_,
+        kHubDirection_TensionerPulley);
     out[kOutput_WaterPump_hub_load] = rt::hubLoad(
         rt::spanForce(mode_TensionerPulley__WaterPump, k.tension_TensionerPulley__WaterPump),
         k.partials_TensionerPulley__WaterPump.unit.x,
@@ -574,6 +613,15 @@ class Drive {
         kDirectionX_WaterPump__Alternator,
         kDirectionY_WaterPump__Alternator,
         centrifugal_);
+    out[kOutput_WaterPump_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_TensionerPulley__WaterPump, k.tension_TensionerPulley__WaterPump),
+        k.partials_TensionerPulley__WaterPump.unit.x,
+        k.partials_TensionerPulley__WaterPump.unit.y,
+        rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
+        kDirectionX_WaterPump__Alternator,
+        kDirectionY_WaterPump__Alternator,
+        centrifugal_,
+        kHubDirection_WaterPump);
     out[kOutput_Alternator_hub_load] = rt::hubLoad(
         rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
         kDirectionX_WaterPump__Alternator,
@@ -582,6 +630,15 @@ class Drive {
         kDirectionX_Alternator__Idler,
         kDirectionY_Alternator__Idler,
         centrifugal_);
+    out[kOutput_Alternator_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
+        kDirectionX_WaterPump__Alternator,
+        kDirectionY_WaterPump__Alternator,
+        rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
+        kDirectionX_Alternator__Idler,
+        kDirectionY_Alternator__Idler,
+        centrifugal_,
+        kHubDirection_Alternator);
     out[kOutput_Idler_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
         kDirectionX_Alternator__Idler,
@@ -590,6 +647,15 @@ class Drive {
         kDirectionX_Idler__SteeringPump,
         kDirectionY_Idler__SteeringPump,
         centrifugal_);
+    out[kOutput_Idler_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
+        kDirectionX_Alternator__Idler,
+        kDirectionY_Alternator__Idler,
+        rt::spanForce(mode_Idler__SteeringPump, k.tension_Idler__SteeringPump),
+        kDirectionX_Idler__SteeringPump,
+        kDirectionY_Idler__SteeringPump,
+        centrifugal_,
+        kHubDirection_Idler);
     out[kOutput_SteeringPump_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Idler__SteeringPump, k.tension_Idler__SteeringPump),
         kDirectionX_Idler__SteeringPump,
@@ -598,6 +664,15 @@ class Drive {
         kDirectionX_SteeringPump__AC,
         kDirectionY_SteeringPump__AC,
         centrifugal_);
+    out[kOutput_SteeringPump_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_Idler__SteeringPump, k.tension_Idler__SteeringPump),
+        kDirectionX_Idler__SteeringPump,
+        kDirectionY_Idler__SteeringPump,
+        rt::spanForce(mode_SteeringPump__AC, k.tension_SteeringPump__AC),
+        kDirectionX_SteeringPump__AC,
+        kDirectionY_SteeringPump__AC,
+        centrifugal_,
+        kHubDirection_SteeringPump);
     out[kOutput_AC_hub_load] = rt::hubLoad(
         rt::spanForce(mode_SteeringPump__AC, k.tension_SteeringPump__AC),
         kDirectionX_SteeringPump__AC,
@@ -606,6 +681,15 @@ class Drive {
         kDirectionX_AC__Crank,
         kDirectionY_AC__Crank,
         centrifugal_);
+    out[kOutput_AC_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_SteeringPump__AC, k.tension_SteeringPump__AC),
+        kDirectionX_SteeringPump__AC,
+        kDirectionY_SteeringPump__AC,
+        rt::spanForce(mode_AC__Crank, k.tension_AC__Crank),
+        kDirectionX_AC__Crank,
+        kDirectionY_AC__Crank,
+        centrifugal_,
+        kHubDirection_AC);
     out[kOutput_Tensioner_angle] = k.angle_Tensioner;
     out[kOutput_Tensioner_displacement] = rt::armDisplacement(
         kArmLength_Tensioner, kIntoBelt_Tensioner, k.angle_Tensioner, kNominalAngle_Tensioner);
@@ -1002,18 +1086,25 @@ const std::vector<rt::OutputColumn>& Drive::outputColumns() const {
        "the span AC->Crank is slack throughout the recording"},
       {"Crank.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Crank is unloaded throughout the recording"},
+      {"Crank.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"TensionerPulley.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of TensionerPulley is unloaded throughout the recording"},
+      {"TensionerPulley.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"WaterPump.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of WaterPump is unloaded throughout the recording"},
+      {"WaterPump.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"Alternator.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Alternator is unloaded throughout the recording"},
+      {"Alternator.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"Idler.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Idler is unloaded throughout the recording"},
+      {"Idler.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"SteeringPump.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of SteeringPump is unloaded throughout the recording"},
+      {"SteeringPump.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"AC.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of AC is unloaded throughout the recording"},
+      {"AC.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"Tensioner.angle", "deg", 57.29577951308232, rt::Statistic::MeanAmplitude},
       {"Tensioner.displacement", "mm", 1000.0, rt::Statistic::Amplitude},
       {"Tensioner.belt_torque", "N*m", 1.0, rt::Statistic::MinMax},

@@ -87,6 +87,12 @@ constexpr std::array<double, 4> kOrder4AmplitudeSpeeds = {  // rad/s
 constexpr std::array<double, 4> kOrder4AmplitudeValues = {  // rad
     0.002617993877991494, 0.001832595714594046, 0.0009948376736367678, 0.0005759586531581288};
 constexpr double kOrder4Phase = 0.0;  // rad
+// the direction of Crank's hub load in the nominal layout
+constexpr double kHubDirection_Crank = 0.14243350218318382;  // rad
+// the direction of Compressor's hub load in the nominal layout
+constexpr double kHubDirection_Compressor = -2.87850355009843;  // rad
+// the direction of Idler's hub load in the nominal layout
+constexpr double kHubDirection_Idler = 1.720568610967791;  // rad
 
 class Drive {
  public:
@@ -126,8 +132,11 @@ class Drive {
     kOutput_Idler__Compressor_force,
     kOutput_Compressor__Crank_force,
     kOutput_Crank_hub_load,
+    kOutput_Crank_hub_load_direction,
     kOutput_Compressor_hub_load,
+    kOutput_Compressor_hub_load_direction,
     kOutput_Idler_hub_load,
+    kOutput_Idler_hub_load_direction,
   };
 
   Drive() {}
@@ -261,6 +270,15 @@ class Drive {
         kDirectionX_Crank__Idler,
         kDirectionY_Crank__Idler,
         centrifugal_);
+    out[kOutput_Crank_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_Compressor__Crank, k.tension_Compressor__Crank),
+        kDirectionX_Compressor__Crank,
+        kDirectionY_Compressor__Crank,
+        rt::spanForce(mode_Crank__Idler, k.tension_Crank__Idler),
+        kDirectionX_Crank__Idler,
+        kDirectionY_Crank__Idler,
+        centrifugal_,
+        kHubDirection_Crank);
     out[kOutput_Compressor_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Idler__Compressor, k.tension_Idler__Compressor),
         kDirectionX_Idler__Compressor,
@@ -269,6 +287,15 @@ class Drive {
         kDirectionX_Compressor__Crank,
         kDirectionY_Compressor__Crank,
         centrifugal_);
+    out[kOutput_Compressor_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_Idler__Compressor, k.tension_Idler__Compressor),
+        kDirectionX_Idler__Compressor,
+        kDirectionY_Idler__Compressor,
+        rt::spanForce(mode_Compressor__Crank, k.tension_Compressor__Crank),
+        kDirectionX_Compressor__Crank,
+        kDirectionY_Compressor__Crank,
+        centrifugal_,
+        kHubDirection_Compressor);
     out[kOutput_Idler_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Crank__Idler, k.tension_Crank__Idler),
         kDirectionX_Crank__Idler,
@@ -277,6 +304,15 @@ class Drive {
         kDirectionX_Idler__Compressor,
         kDirectionY_Idler__Compressor,
         centrifugal_);
+    out[kOutput_Idler_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_Crank__Idler, k.tension_Crank__Idler),
+        kDirectionX_Crank__Idler,
+        kDirectionY_Crank__Idler,
+        rt::spanForce(mode_Idler__Compressor, k.tension_Idler__Compressor),
+        kDirectionX_Idler__Compressor,
+        kDirectionY_Idler__Compressor,
+        centrifugal_,
+        kHubDirection_Idler);
   }
 
   // Energy of the deviation motion, and the power taken and not stored.
@@ -435,10 +471,13 @@ const std::vector<rt::OutputColumn>& Drive::outputColumns() const {
        "the span Compressor->Crank is slack throughout the recording"},
       {"Crank.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Crank is unloaded throughout the recording"},
+      {"Crank.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"Compressor.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Compressor is unloaded throughout the recording"},
+      {"Compressor.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"Idler.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Idler is unloaded throughout the recording"},
+      {"Idler.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
   };
   return columns;
 }

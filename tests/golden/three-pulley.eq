@@ -1,4 +1,4 @@
-equations of drive ThreePulley (4 states, 2 coordinates, 3 guards, 10 outputs)
+equations of drive ThreePulley (4 states, 2 coordinates, 3 guards, 13 outputs)
 
 slots (storage, type, unit, what)
   time t: double, s: time
@@ -47,6 +47,9 @@ constants
   kOrder4AmplitudeSpeeds: list of double [rad/s] = [65.97344572538566, 83.7758040957278, 125.66370614359172, 178.0235837034216]
   kOrder4AmplitudeValues: list of double [rad] = [0.002617993877991494, 0.001832595714594046, 0.0009948376736367678, 0.0005759586531581288]
   kOrder4Phase: double [rad] = 0
+  kHubDirection_Crank: double [rad] = 0.14243350218318382
+  kHubDirection_Compressor: double [rad] = -2.87850355009843
+  kHubDirection_Idler: double [rad] = 1.720568610967791
 
 operating point (from crankSpeed_)
   beltSpeed_ = kRadius_Crank * crankSpeed_
@@ -110,8 +113,11 @@ outputs
   out 5 Idler->Compressor.force [N] = SpanForce(mode_Idler__Compressor, tension_Idler__Compressor)
   out 6 Compressor->Crank.force [N] = SpanForce(mode_Compressor__Crank, tension_Compressor__Crank)
   out 7 Crank.hub_load [N] = HubLoad(SpanForce(mode_Compressor__Crank, tension_Compressor__Crank), kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank, SpanForce(mode_Crank__Idler, tension_Crank__Idler), kDirectionX_Crank__Idler, kDirectionY_Crank__Idler, centrifugal_)
-  out 8 Compressor.hub_load [N] = HubLoad(SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, SpanForce(mode_Compressor__Crank, tension_Compressor__Crank), kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank, centrifugal_)
-  out 9 Idler.hub_load [N] = HubLoad(SpanForce(mode_Crank__Idler, tension_Crank__Idler), kDirectionX_Crank__Idler, kDirectionY_Crank__Idler, SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, centrifugal_)
+  out 8 Crank.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Compressor__Crank, tension_Compressor__Crank), kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank, SpanForce(mode_Crank__Idler, tension_Crank__Idler), kDirectionX_Crank__Idler, kDirectionY_Crank__Idler, centrifugal_, kHubDirection_Crank)
+  out 9 Compressor.hub_load [N] = HubLoad(SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, SpanForce(mode_Compressor__Crank, tension_Compressor__Crank), kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank, centrifugal_)
+  out 10 Compressor.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, SpanForce(mode_Compressor__Crank, tension_Compressor__Crank), kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank, centrifugal_, kHubDirection_Compressor)
+  out 11 Idler.hub_load [N] = HubLoad(SpanForce(mode_Crank__Idler, tension_Crank__Idler), kDirectionX_Crank__Idler, kDirectionY_Crank__Idler, SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, centrifugal_)
+  out 12 Idler.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Crank__Idler, tension_Crank__Idler), kDirectionX_Crank__Idler, kDirectionY_Crank__Idler, SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, centrifugal_, kHubDirection_Idler)
 
 energy (returns e)
   compute the kinematics

@@ -58,6 +58,10 @@ constexpr double kInertia_Alternator = 0.0028;  // kg*m^2
 constexpr rt::LoadTorque kLoad_Alternator = rt::LoadTorque{rt::LoadKind::Constant, 3.0, {}, {}};
 constexpr double kOrder2Amplitude = 0.016057029118347832;  // rad
 constexpr double kOrder2Phase = 0.0;  // rad
+// the direction of Crank's hub load in the nominal layout
+constexpr double kHubDirection_Crank = 1.5707963267948966;  // rad
+// the direction of Alternator's hub load in the nominal layout
+constexpr double kHubDirection_Alternator = -1.5707963267948966;  // rad
 
 class Drive {
  public:
@@ -92,7 +96,9 @@ class Drive {
     kOutput_Crank__Alternator_force,
     kOutput_Alternator__Crank_force,
     kOutput_Crank_hub_load,
+    kOutput_Crank_hub_load_direction,
     kOutput_Alternator_hub_load,
+    kOutput_Alternator_hub_load_direction,
   };
 
   Drive() {}
@@ -197,6 +203,15 @@ class Drive {
         kDirectionX_Crank__Alternator,
         kDirectionY_Crank__Alternator,
         centrifugal_);
+    out[kOutput_Crank_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_Alternator__Crank, k.tension_Alternator__Crank),
+        kDirectionX_Alternator__Crank,
+        kDirectionY_Alternator__Crank,
+        rt::spanForce(mode_Crank__Alternator, k.tension_Crank__Alternator),
+        kDirectionX_Crank__Alternator,
+        kDirectionY_Crank__Alternator,
+        centrifugal_,
+        kHubDirection_Crank);
     out[kOutput_Alternator_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Crank__Alternator, k.tension_Crank__Alternator),
         kDirectionX_Crank__Alternator,
@@ -205,6 +220,15 @@ class Drive {
         kDirectionX_Alternator__Crank,
         kDirectionY_Alternator__Crank,
         centrifugal_);
+    out[kOutput_Alternator_hub_load_direction] = rt::hubLoadDirection(
+        rt::spanForce(mode_Crank__Alternator, k.tension_Crank__Alternator),
+        kDirectionX_Crank__Alternator,
+        kDirectionY_Crank__Alternator,
+        rt::spanForce(mode_Alternator__Crank, k.tension_Alternator__Crank),
+        kDirectionX_Alternator__Crank,
+        kDirectionY_Alternator__Crank,
+        centrifugal_,
+        kHubDirection_Alternator);
   }
 
   // Energy of the deviation motion, and the power taken and not stored.
@@ -337,8 +361,10 @@ const std::vector<rt::OutputColumn>& Drive::outputColumns() const {
        "the span Alternator->Crank is slack throughout the recording"},
       {"Crank.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Crank is unloaded throughout the recording"},
+      {"Crank.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"Alternator.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Alternator is unloaded throughout the recording"},
+      {"Alternator.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
   };
   return columns;
 }

@@ -1,4 +1,4 @@
-equations of drive TwoPulley (2 states, 1 coordinates, 2 guards, 7 outputs)
+equations of drive TwoPulley (2 states, 1 coordinates, 2 guards, 9 outputs)
 
 slots (storage, type, unit, what)
   time t: double, s: time
@@ -31,6 +31,8 @@ constants
   kLoad_Alternator: LoadTorque [N*m] = MakeLoadTorque(Constant, 3, [], [])
   kOrder2Amplitude: double [rad] = 0.016057029118347832
   kOrder2Phase: double [rad] = 0
+  kHubDirection_Crank: double [rad] = 1.5707963267948966
+  kHubDirection_Alternator: double [rad] = -1.5707963267948966
 
 operating point (from crankSpeed_)
   beltSpeed_ = kRadius_Crank * crankSpeed_
@@ -80,7 +82,9 @@ outputs
   out 3 Crank->Alternator.force [N] = SpanForce(mode_Crank__Alternator, tension_Crank__Alternator)
   out 4 Alternator->Crank.force [N] = SpanForce(mode_Alternator__Crank, tension_Alternator__Crank)
   out 5 Crank.hub_load [N] = HubLoad(SpanForce(mode_Alternator__Crank, tension_Alternator__Crank), kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank, SpanForce(mode_Crank__Alternator, tension_Crank__Alternator), kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator, centrifugal_)
-  out 6 Alternator.hub_load [N] = HubLoad(SpanForce(mode_Crank__Alternator, tension_Crank__Alternator), kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator, SpanForce(mode_Alternator__Crank, tension_Alternator__Crank), kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank, centrifugal_)
+  out 6 Crank.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Alternator__Crank, tension_Alternator__Crank), kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank, SpanForce(mode_Crank__Alternator, tension_Crank__Alternator), kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator, centrifugal_, kHubDirection_Crank)
+  out 7 Alternator.hub_load [N] = HubLoad(SpanForce(mode_Crank__Alternator, tension_Crank__Alternator), kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator, SpanForce(mode_Alternator__Crank, tension_Alternator__Crank), kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank, centrifugal_)
+  out 8 Alternator.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Crank__Alternator, tension_Crank__Alternator), kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator, SpanForce(mode_Alternator__Crank, tension_Alternator__Crank), kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank, centrifugal_, kHubDirection_Alternator)
 
 energy (returns e)
   compute the kinematics

@@ -48,6 +48,40 @@ std::string twoPulleys(double radiusA, double radiusB, const std::string& load, 
 // the recorded speeds, not M at the mean speed. The table has a kink at the
 // nominal speed (1000 rpm), so that the two differ by more than the test's
 // tolerance: 2 N*m below it, 2 N*m plus 0.1 N*m per rpm above.
+// The hub load's direction is that of the force the two spans press on the
+// pulley, (F_leave - m'v^2) e_leave - (F_arrive - m'v^2) e_arrive, e the
+// spans' directions of travel (fixed centres: the nominal ones): at the static
+// equilibrium of three-pulley.belt (loads on its pulleys, unequal span
+// forces), from the span forces the model writes and the lowering's
+// directions, to rounding.
+TEST(Physics, AHubLoadsDirectionIsThatOfItsSpansForces) {
+  const ir::Model ir = compiledModel(testing::readExample("three-pulley.belt"));
+  InterpretedModel model(ir);
+  model.setOperatingPoint(100);
+  InterpretedModel::State y(model.stateSize());
+  std::string message;
+  ASSERT_TRUE(rt::staticEquilibrium(model, y, message)) << message;
+  std::vector<double> out(model.outputColumns().size());
+  model.outputs(0, y, out.data());
+  const double v = 100 * ir.pulleys[static_cast<std::size_t>(ir.crank)].radius;
+  const double centrifugal = ir.belt.massPerLength * v * v;
+  const std::size_t n = ir.route.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const ir::Span& arriving = ir.spans[(k + n - 1) % n];
+    const ir::Span& leaving = ir.spans[k];
+    const ir::Pulley& p = ir.pulleys[static_cast<std::size_t>(ir.route[k])];
+    const double a = out[testing::column(model, arriving.name + ".force")] - centrifugal;
+    const double l = out[testing::column(model, leaving.name + ".force")] - centrifugal;
+    const double x = l * std::cos(leaving.direction) - a * std::cos(arriving.direction);
+    const double yy = l * std::sin(leaving.direction) - a * std::sin(arriving.direction);
+    const double direction = out[testing::column(model, p.name + ".hub_load_direction")];
+    EXPECT_NEAR(std::remainder(direction - std::atan2(yy, x), 2 * kPi), 0, 1e-12) << p.name;
+    EXPECT_NEAR(out[testing::column(model, p.name + ".hub_load")], std::hypot(x, yy),
+                1e-9 * std::hypot(x, yy))
+        << p.name;
+  }
+}
+
 TEST(Physics, ALoadOverSpeedActsAtThePulleysSpeed) {
   const double r = 0.05;
   const ir::Model ir = compiledModel(

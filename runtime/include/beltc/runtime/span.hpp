@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <string_view>
 
@@ -123,6 +124,18 @@ inline double hubLoad(double forceArriving, double arrivingX, double arrivingY, 
   const double x = l * leavingX - a * arrivingX;
   const double y = l * leavingY - a * arrivingY;
   return std::sqrt(x * x + y * y);
+}
+
+// Its direction, rad counter-clockwise from +x, taken within half a turn of
+// `reference` (the direction in the nominal layout), so that a hub load
+// whose direction swings about +-180 deg keeps a continuous angle.
+inline double hubLoadDirection(double forceArriving, double arrivingX, double arrivingY,
+                               double forceLeaving, double leavingX, double leavingY,
+                               double centrifugalTension, double reference) {
+  const double a = hubShare(forceArriving, centrifugalTension);
+  const double l = hubShare(forceLeaving, centrifugalTension);
+  const double angle = std::atan2(l * leavingY - a * arrivingY, l * leavingX - a * arrivingX);
+  return reference + std::remainder(angle - reference, 2 * std::numbers::pi);
 }
 
 }  // namespace beltc::rt
