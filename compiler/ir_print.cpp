@@ -224,7 +224,10 @@ std::string print(const Model& m, bool positions) {
     out << " rad/s, settle " << duration(a.settle) << ", record " << duration(a.record)
         << ", output every " << roundTrip(a.outputInterval) << " s, "
         << integratorName(a.integrator) << ", rtol " << roundTrip(a.relativeTolerance) << ", atol "
-        << roundTrip(a.absoluteTolerance) << "\n";
+        << roundTrip(a.absoluteTolerance);
+    // In the identity too: a run resumes only results of the same mode.
+    if (a.uniformCrank) out << ", excitation none";
+    out << "\n";
   }
   out << "  state (" << m.stateLayout.size() << ")\n";
   for (const StateEntry& s : m.stateLayout)

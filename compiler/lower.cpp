@@ -141,9 +141,6 @@ class Lowering {
     m_.belt.length = beltLength;
   }
 
-  // Which way each arm presses its pulley into the belt: the sense of
-  // rotation that lengthens the belt path (E605 if neither does), and the
-  // strut's nominal length.
   // A belt given by its unstretched length L_free: the installation tension
   // of the nominal layout (length L), F_0 = EA (L - L_free) / sum l_0, as the
   // spans carry the strain and the wraps none (eq. 6); the arms' springs then
@@ -165,7 +162,7 @@ class Lowering {
       return false;
     }
     // With every arm at its load stop (side 0) or its take-up stop (side 1);
-    // an arm without stops bounds nothing.
+    // where one arm has no stops, the layout has no such bound at all.
     const bool stopped = !m_.tensioners.empty() &&
                          std::all_of(m_.tensioners.begin(), m_.tensioners.end(),
                                      [](const ir::Tensioner& t) { return t.stops && t.intoBelt; });
@@ -214,9 +211,21 @@ class Lowering {
     double spans = 0;
     for (const ir::Span& s : m_.spans) spans += s.length;
     belt.tension = belt.stiffness * (belt.length - belt.freeLength) / spans;
+    // The range a given `tension` has (belt.cpp).
+    if (belt.tension < 1 || belt.tension > 1e5) {
+      diagnostics_.report(Code::OutOfRange, belt.lengthLocation,
+                          "a belt of " + mm(belt.freeLength) +
+                              " (pitch, unstretched) on a layout of " + mm(belt.length) +
+                              " would be installed at " + rt::formatShort(belt.tension, 4) +
+                              " N, outside 1 to 100000 N (an installation tension)");
+      return false;
+    }
     return true;
   }
 
+  // Which way each arm presses its pulley into the belt: the sense of
+  // rotation that lengthens the belt path (E605 if neither does), and the
+  // strut's nominal length.
   void armSenses() {
     for (ir::Tensioner& t : m_.tensioners) {
       const ir::Pulley& p = m_.pulleys[static_cast<std::size_t>(t.pulley)];

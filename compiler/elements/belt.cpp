@@ -54,7 +54,7 @@ const ElementSchema& schema() {
            .least = 1,
            .most = 1e5,
            .range = "an installation tension",
-           .fallback = "required, unless `length`",
+           .fallback = "required, unless `length` or `effective_length`",
            .example = "tension = 300 N",
            .meaning = "installation tension in the nominal layout"},
           length("length",

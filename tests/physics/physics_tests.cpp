@@ -384,8 +384,6 @@ TEST(Physics, EnergyIsConservedWithoutDampingCvode) {
   checkEnergyConservation<rt::Cvode<InterpretedModel>>(1e-10, 1e-5);
 }
 
-// (d) The three integrators agree on the reference drive (with its slack
-// events) to their tolerances.
 // An analysis without excitation (`excitation = none`) runs the drive at
 // rest in its nominal motion: from the static equilibrium nothing moves, its
 // arm, clutch and coupling included, while the same file's excited analysis
@@ -433,6 +431,8 @@ TEST(Physics, AnAnalysisWithoutExcitationLeavesTheDriveAtRest) {
   EXPECT_GT((crank.max - crank.min) / crank.mean(), 0.05);  // 1 deg of order 2: about 7 %
 }
 
+// (d) The three integrators agree on the reference drive (with its slack
+// events) to their tolerances.
 TEST(Physics, IntegratorsAgreeOnTheReferenceDrive) {
   const ir::Model ir = compiledModel(testing::readExample("reference.belt"));
   InterpretedModel model(ir);

@@ -18,6 +18,22 @@ using testing::compile;
 using testing::twoPulley;
 constexpr double kPi = std::numbers::pi;
 
+// What the results depend on (the run's identity is made of this text):
+// an analysis without excitation is a different run from the same analysis
+// with it, so that a resumed run does not keep the other's results.
+TEST(Checker, AnAnalysisWithoutExcitationIsPartOfWhatTheResultsDependOn) {
+  const std::string file =
+      testing::readFile(testing::sourcePath("tests/differential/drives/uniform-crank.belt"));
+  std::string excited = file;
+  const std::string none = "    excitation = none\n";
+  excited.erase(excited.find(none), none.size());
+  const auto a = compile(file), b = compile(excited);
+  ASSERT_TRUE(a->model && b->model) << a->messages() << b->messages();
+  EXPECT_TRUE(a->model->analyses[0].uniformCrank);
+  EXPECT_FALSE(b->model->analyses[0].uniformCrank);
+  EXPECT_NE(ir::print(*a->model, false), ir::print(*b->model, false));
+}
+
 TEST(Checker, ConvertsToSIAndResolvesReferences) {
   const auto c = compile(twoPulley());
   ASSERT_TRUE(c->model) << c->messages();
@@ -170,7 +186,8 @@ TEST(Checker, ByteOrderMarkInACsvFileIsIgnored) {
   fs::create_directories(dir);
   const std::string drives = testing::sourcePath("tests/differential/drives");
   const std::string drive = testing::readFile(drives + "/speed-series.belt");
-  std::ofstream(dir / "speed-series.csv") << "\xEF\xBB\xBF" << testing::readFile(drives + "/speed-series.csv");
+  std::ofstream(dir / "speed-series.csv")
+      << "\xEF\xBB\xBF" << testing::readFile(drives + "/speed-series.csv");
   SourceManager sources, plainSources;
   Diagnostics diagnostics(sources), plainDiagnostics(plainSources);
   const auto withMark = compileDriveText("series.belt", drive, sources, diagnostics, dir.string());
@@ -201,8 +218,8 @@ TEST(Checker, SpeedSeriesIsIntegratedToTheAngleDeviation) {
     const double p = s.crankAngle[i];
     // The file gives the times to 1e-6 ms of a 40 ms cycle: 1e-7 rad.
     EXPECT_NEAR(p, 2 * kPi * static_cast<double>(i) / 48, 1e-7);
-    worstAngle = std::max(worstAngle,
-                          std::abs(s.deviation[i] - (0.03 * std::sin(p) - 0.005 * std::cos(2 * p))));
+    worstAngle = std::max(
+        worstAngle, std::abs(s.deviation[i] - (0.03 * std::sin(p) - 0.005 * std::cos(2 * p))));
     // The crank speed the model takes from the angle's spline, against the
     // measured one, relative to the mean.
     worstSpeed = std::max(worstSpeed, std::abs(angle.evaluate(p).slope -
@@ -298,9 +315,9 @@ TEST_F(SeriesLimits, AFileThatIsNoCsvIsNotQuoted) {
   const auto w = compileWith("wide-header.csv");
   EXPECT_FALSE(w->model);
   const std::string messages = w->messages();
-  EXPECT_NE(messages.find("\"root:$6$secretsalt$secrethash:19...\", \"" +
-                          std::string(32, 'a') + "...\""),
-            std::string::npos)
+  EXPECT_NE(
+      messages.find("\"root:$6$secretsalt$secrethash:19...\", \"" + std::string(32, 'a') + "...\""),
+      std::string::npos)
       << messages;
   EXPECT_NE(messages.find(" and 3 more"), std::string::npos) << messages;
   EXPECT_EQ(messages.find("99999"), std::string::npos) << messages;
@@ -342,7 +359,8 @@ TEST(Checker, OnlyWellFormedUtf8IsText) {
     ASSERT_EQ(c->diagnostics.all().size(), 1u) << c->messages();
     EXPECT_EQ(c->diagnostics.all()[0].code, Code::StrayCharacter) << c->messages();
   }
-  for (const char* good : {"\xE2\x82\xAC", "\xF0\x9F\x98\x80", "\xED\x9F\xBF", "\xF4\x8F\xBF\xBF"}) {
+  for (const char* good :
+       {"\xE2\x82\xAC", "\xF0\x9F\x98\x80", "\xED\x9F\xBF", "\xF4\x8F\xBF\xBF"}) {
     const auto c = testing::compile(testing::twoPulley("  // " + std::string(good) + "\n"));
     EXPECT_TRUE(c->model) << c->messages();
   }
