@@ -284,14 +284,17 @@ class Checker {
     model_.crank = driven[0].body.kind == ir::Body::Kind::Pulley
                        ? driven[0].body.index
                        : model_.rotors[static_cast<std::size_t>(driven[0].body.index)].pulley;
-    // A driven pulley on an arm is refused where it is declared (pulley.cpp).
-    if (model_.crank >= 0 && driven[0].body.kind == ir::Body::Kind::Rotor) {
+    // The crank pulley, driven or turned by the crank's hub, on a fixed centre.
+    const bool byHub = driven[0].body.kind == ir::Body::Kind::Rotor;
+    if (model_.crank >= 0) {
       const ir::Pulley& crank = model_.pulleys[static_cast<std::size_t>(model_.crank)];
       if (crank.tensioner >= 0) {
         diagnostics_.report(Code::ConflictingProperties, crank.location,
-                            "pulley `" + crank.name + "` is the crank pulley (the crank's hub `" +
-                                driven[0].name + "` turns it); it cannot turn on a tensioner");
-        diagnostics_.note(driven[0].location, "the crank's hub");
+                            "pulley `" + crank.name + "` is the crank pulley (" +
+                                (byHub ? "the crank's hub `" + driven[0].name + "` turns it"
+                                       : std::string("driven")) +
+                                "); it cannot turn on a tensioner");
+        if (byHub) diagnostics_.note(driven[0].location, "the crank's hub");
       }
     }
   }

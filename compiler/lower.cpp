@@ -87,7 +87,11 @@ class Lowering {
     if (given != 0) loopSense = given;
     if (given == 0 && closing.size() == 2) {
       // Mirror images (every two-pulley drive) have one layout: no warning.
-      const double clockwise = beltLength(-1, tangents), other = beltLength(+1, tangents);
+      const auto lengthOf = [&](int sense) {
+        spanDirections(sense, tangents);
+        return beltLength(sense, tangents);
+      };
+      const double clockwise = lengthOf(-1), other = lengthOf(+1);
       if (std::abs(clockwise - other) > 1e-9 * clockwise) {
         diagnostics_.report(
             Code::BothSensesClose, m_.pulleys[static_cast<std::size_t>(m_.route[0])].routeLocation,
@@ -107,7 +111,6 @@ class Lowering {
   void buildSpans(const std::vector<rt::Tangent<double>>& tangents) {
     const std::size_t n = m_.route.size();
     m_.spans.clear();
-    double beltLength = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const ir::Pulley& a = pulleyAt(k);
       const ir::Pulley& b = pulleyAt(k + 1);
@@ -128,7 +131,6 @@ class Lowering {
       s.leavePoint = {leave.x, leave.y};
       s.arrivePoint = {arrive.x, arrive.y};
       s.location = a.routeLocation;
-      beltLength += s.length;
       m_.spans.push_back(std::move(s));
     }
     for (std::size_t k = 0; k < n; ++k) {
@@ -136,9 +138,8 @@ class Lowering {
       p.rotationSense = sense(p, m_.loopSense);
       p.wrapAngle = rt::wrapAngle(p.rotationSense, m_.spans[(k + n - 1) % n].direction,
                                   m_.spans[k].direction);
-      beltLength += p.radius * p.wrapAngle;
     }
-    m_.belt.length = beltLength;
+    m_.belt.length = beltLength(m_.loopSense, tangents);
   }
 
   // A belt given by its unstretched length L_free: the installation tension
@@ -173,8 +174,8 @@ class Lowering {
         const double angle = (t.intoBelt > 0) == (side == 1) ? t.stops->max : t.stops->min;
         ir::Pulley& p = m_.pulleys[static_cast<std::size_t>(t.pulley)];
         moved.push_back({&p, p.center});
-        p.center = {t.pivot.x + t.armLength * std::cos(angle),
-                    t.pivot.y + t.armLength * std::sin(angle)};
+        const rt::Point at = rt::armPosition(point(t.pivot), t.armLength, angle).center;
+        p.center = {at.x, at.y};
       }
       // Where the stop takes a pulley off the belt, the layout bounds nothing.
       std::vector<rt::Tangent<double>> tangents;
@@ -445,16 +446,16 @@ class Lowering {
     return m_.pulleys[static_cast<std::size_t>(m_.route[routePosition % m_.route.size()])];
   }
 
-  // The pitch length of the belt for a loop sense: spans and wraps.
-  double beltLength(int loopSense, std::vector<rt::Tangent<double>>& tangents) const {
-    spanDirections(loopSense, tangents);
+  // The pitch length of the belt for a loop sense and its spans' tangents:
+  // the spans, then the wraps.
+  double beltLength(int loopSense, const std::vector<rt::Tangent<double>>& tangents) const {
     const std::size_t n = m_.route.size();
     double length = 0;
+    for (std::size_t k = 0; k < n; ++k) length += tangents[k].length;
     for (std::size_t k = 0; k < n; ++k) {
       const ir::Pulley& p = pulleyAt(k);
-      length += tangents[k].length + p.radius * rt::wrapAngle(sense(p, loopSense),
-                                                              tangents[(k + n - 1) % n].direction,
-                                                              tangents[k].direction);
+      length += p.radius * rt::wrapAngle(sense(p, loopSense), tangents[(k + n - 1) % n].direction,
+                                         tangents[k].direction);
     }
     return length;
   }

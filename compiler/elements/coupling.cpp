@@ -53,7 +53,7 @@ void readBodies(const ast::Declaration& d, PropertyReader& r, CheckContext& c, s
        drivingName = driving->name](int kind, int i) {
         ir::Coupling& k = c.model.couplings[index];
         const ir::Body b = body(kind, i);
-        const char* what = clutch ? "clutch" : "coupling";
+        const char* what = k.keyword();
         if (b == k.driving) {
           c.diagnostics.report(Code::CouplesOneBody, location,
                                std::string(what) + " `" + name + "` joins `" + drivingName +

@@ -156,12 +156,6 @@ void check(const ast::Declaration& d, CheckContext& c) {
     c.refer("tensioner", *arm, [&c, index, location = arm->location](int t) {
       ir::Pulley& pulley = c.model.pulleys[index];
       ir::Tensioner& tensioner = c.model.tensioners[static_cast<std::size_t>(t)];
-      if (pulley.prescribed) {
-        c.diagnostics.report(
-            Code::ConflictingProperties, location,
-            "pulley `" + pulley.name + "` is driven; the crank cannot turn on a tensioner");
-        return;
-      }
       if (tensioner.pulley >= 0) {
         c.diagnostics.report(Code::SecondDeclaration, location,
                              "tensioner `" + tensioner.name + "` already carries pulley `" +

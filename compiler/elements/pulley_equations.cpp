@@ -121,12 +121,14 @@ void PulleyEquations::outputHubLoads(SlotId centrifugal) {
     output(p.name + ".hub_load", "N", 1.0, rt::Statistic::MinMax,
            call(Kernel::HubLoad, {force(in), inX, inY, force(out), outX, outY, ref(centrifugal)}),
            "the hub of " + p.name + " is unloaded throughout the recording");
-    // Counter-clockwise from +x, near its nominal direction, e_leave - e_arrive.
+    // Counter-clockwise from +x, near its nominal direction: that of equal
+    // span forces, e_leave - e_arrive.
     const double arriving = m_.spans[in].direction, leaving = m_.spans[out].direction;
-    const SlotId nominal = b_.constant(
-        "kHubDirection_" + p.name,
-        std::atan2(std::sin(leaving) - std::sin(arriving), std::cos(leaving) - std::cos(arriving)),
-        "rad", "the direction of " + p.name + "'s hub load in the nominal layout");
+    const SlotId nominal =
+        b_.constant("kHubDirection_" + p.name,
+                    rt::hubLoadDirection(1, std::cos(arriving), std::sin(arriving), 1,
+                                         std::cos(leaving), std::sin(leaving), 0, 0),
+                    "rad", "the direction of " + p.name + "'s hub load in the nominal layout");
     output(p.name + ".hub_load_direction", "deg", kDegrees, rt::Statistic::MinMeanMax,
            call(Kernel::HubLoadDirection,
                 {force(in), inX, inY, force(out), outX, outY, ref(centrifugal), ref(nominal)}));

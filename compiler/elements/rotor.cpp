@@ -47,7 +47,7 @@ void check(const ast::Declaration& d, CheckContext& c) {
 void resolved(CheckContext& c) {
   ir::Model& m = c.model;
   const std::size_t n = m.rotors.size();
-  // Breadth first from each pulley, over the couplings in declaration order.
+  // Depth first from each pulley, over the couplings in declaration order.
   std::vector<int> reachedBy(n, -1);  // the coupling that first reached the rotor
   std::vector<bool> seen(m.couplings.size(), false);
   for (std::size_t p = 0; p < m.pulleys.size(); ++p) {

@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include "beltc/runtime/geometry.hpp"
+
 namespace beltc::rt {
 
 struct SpanParameters {
@@ -117,13 +119,18 @@ constexpr double centrifugalEnergy(double centrifugalTension, double stretch) {
 // leaving one forward along its own), each less the centrifugal part m' v^2
 // that the wrapped belt carries itself (physics.md §2). The directions are
 // unit vectors of belt travel. Returns the magnitude.
-inline double hubLoad(double forceArriving, double arrivingX, double arrivingY, double forceLeaving,
+inline Point hubForce(double forceArriving, double arrivingX, double arrivingY, double forceLeaving,
                       double leavingX, double leavingY, double centrifugalTension) {
   const double a = hubShare(forceArriving, centrifugalTension);
   const double l = hubShare(forceLeaving, centrifugalTension);
-  const double x = l * leavingX - a * arrivingX;
-  const double y = l * leavingY - a * arrivingY;
-  return std::sqrt(x * x + y * y);
+  return {l * leavingX - a * arrivingX, l * leavingY - a * arrivingY};
+}
+
+inline double hubLoad(double forceArriving, double arrivingX, double arrivingY, double forceLeaving,
+                      double leavingX, double leavingY, double centrifugalTension) {
+  const Point f = hubForce(forceArriving, arrivingX, arrivingY, forceLeaving, leavingX, leavingY,
+                           centrifugalTension);
+  return std::sqrt(f.x * f.x + f.y * f.y);
 }
 
 // Its direction, rad counter-clockwise from +x, taken within half a turn of
@@ -132,9 +139,9 @@ inline double hubLoad(double forceArriving, double arrivingX, double arrivingY, 
 inline double hubLoadDirection(double forceArriving, double arrivingX, double arrivingY,
                                double forceLeaving, double leavingX, double leavingY,
                                double centrifugalTension, double reference) {
-  const double a = hubShare(forceArriving, centrifugalTension);
-  const double l = hubShare(forceLeaving, centrifugalTension);
-  const double angle = std::atan2(l * leavingY - a * arrivingY, l * leavingX - a * arrivingX);
+  const Point f = hubForce(forceArriving, arrivingX, arrivingY, forceLeaving, leavingX, leavingY,
+                           centrifugalTension);
+  const double angle = std::atan2(f.y, f.x);
   return reference + std::remainder(angle - reference, 2 * std::numbers::pi);
 }
 
