@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "beltc/runtime/coupling.hpp"
 #include "beltc/runtime/format.hpp"
 #include "beltc/runtime/integrators/common.hpp"
 #include "beltc/runtime/span.hpp"
@@ -298,10 +299,7 @@ void Feasibility::stiffness() {
       where = p.location;
   }
   const auto inverseInertia = [&](const ir::Body& b) {
-    if (ir::prescribed(m_, b)) return 0.0;
-    return 1 / (b.kind == ir::Body::Kind::Rotor
-                    ? m_.rotors[static_cast<std::size_t>(b.index)].inertia
-                    : m_.pulleys[static_cast<std::size_t>(b.index)].inertia);
+    return ir::prescribed(m_, b) ? 0.0 : 1 / ir::inertiaOf(m_, b);
   };
   for (const ir::Coupling& c : m_.couplings) {
     const double perInertia = inverseInertia(c.driving) + inverseInertia(c.driven);
@@ -330,8 +328,8 @@ void Feasibility::stiffness() {
                             ? c.driving.index
                             : m_.rotors[static_cast<std::size_t>(c.driving.index)].pulley);
       }
-      const double windUp = std::pow(std::max(torque, 1.0) / c.stiffness, 1 / c.exponent);
-      stiffness = c.exponent * c.stiffness * std::pow(windUp, c.exponent - 1);
+      stiffness = rt::clutchStiffnessAt({c.stiffness, c.exponent, c.dragViscous, c.dragCoulomb},
+                                        std::max(torque, 1.0));
       damping = c.dragViscous;
     }
     const double rate = std::max(std::sqrt(stiffness * perInertia), damping * perInertia);

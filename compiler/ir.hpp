@@ -70,6 +70,16 @@ inline bool prescribed(const Model& m, const Body& b) {
                                       : m.rotors[static_cast<std::size_t>(b.index)].prescribed;
 }
 
+// A body's inertia and load (a free one's).
+inline double inertiaOf(const Model& m, const Body& b) {
+  return b.kind == Body::Kind::Pulley ? m.pulleys[static_cast<std::size_t>(b.index)].inertia
+                                      : m.rotors[static_cast<std::size_t>(b.index)].inertia;
+}
+inline const LoadTorque& loadOf(const Model& m, const Body& b) {
+  return b.kind == Body::Kind::Pulley ? m.pulleys[static_cast<std::size_t>(b.index)].load
+                                      : m.rotors[static_cast<std::size_t>(b.index)].load;
+}
+
 // The name of a body a coupling joins.
 inline const std::string& nameOf(const Model& m, const Body& b) {
   return b.kind == Body::Kind::Pulley ? m.pulleys[static_cast<std::size_t>(b.index)].name

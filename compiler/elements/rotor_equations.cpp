@@ -122,10 +122,7 @@ NodeId RotorEquations::otherTorque(const ir::Body& b, std::size_t except) {
   const NodeId q =
       withCouplings(b.kind == ir::Body::Kind::Pulley ? beltTorque(pulley(b.index)) : num(0.0), s,
                     static_cast<int>(except));
-  const ir::LoadTorque& load = b.kind == ir::Body::Kind::Pulley
-                                   ? pulley(b.index).load
-                                   : m_.rotors[static_cast<std::size_t>(b.index)].load;
-  return call(Kernel::Subtract, {q, loadNow(load, s)});
+  return call(Kernel::Subtract, {q, loadNow(ir::loadOf(m_, b), s)});
 }
 
 // The torque that keeps a clutch's bodies together (its Held mode).

@@ -152,6 +152,13 @@ inline double clutchSpringTorque(const ClutchParameters& c, double windUp) {
   return windUp < 0 ? -m : m;
 }
 
+// The engaged stiffness's slope where it passes `torque` (> 0):
+// d(c psi^e)/d psi = e c psi^(e-1) at psi = (torque / c)^(1/e).
+inline double clutchStiffnessAt(const ClutchParameters& c, double torque) {
+  const double windUp = std::pow(torque / c.stiffness, 1 / c.exponent);
+  return c.exponent * c.stiffness * std::pow(windUp, c.exponent - 1);
+}
+
 // The torque on the driven side, engaged or free: the engaged stiffness, a
 // viscous drag that always acts, and while the races slide (free: domega <
 // 0) the Coulomb drag against the sliding. Engaged, the races move together
