@@ -370,7 +370,8 @@ void ProgramPrinter::driveClass(CppWriter& w, const std::function<void(CppWriter
   w.comment("Switches static_ on or off.");
   w.line("void setStaticMode(bool on) { static_ = on; }");
   if (p_.uniformCrank >= 0) {
-    w.comment("Switches " + name(p_.uniformCrank) + " on or off (an analysis without excitation).");
+    w.comment("Switches " + name(p_.uniformCrank) +
+              " on or off (an analysis with the crank turning uniformly).");
     w.line("void setUniformCrank(bool on) { " + name(p_.uniformCrank) + " = on; }");
   }
   w.line();
