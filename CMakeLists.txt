@@ -47,6 +47,7 @@ add_subdirectory(grammar)
 add_subdirectory(compiler)
 add_subdirectory(codegen)
 add_subdirectory(interpreter)
+add_subdirectory(design)
 add_subdirectory(tools)
 
 option(BELTC_BUILD_TESTS "Build the test suite" ON)

@@ -39,6 +39,7 @@ constexpr std::array kCatalogue = {
     CodeInfo{"W406", Warning, "output too coarse for the excitation"},
     CodeInfo{"E407", Error, "crank would turn backwards"},
     CodeInfo{"W408", Warning, "speed beyond any engine"},
+    CodeInfo{"W409", Warning, "friction coefficient beyond any belt's"},
     CodeInfo{"E500", Error, "no route"},
     CodeInfo{"E501", Error, "route too short"},
     CodeInfo{"E502", Error, "pulley twice in the route"},

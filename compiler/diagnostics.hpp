@@ -49,6 +49,7 @@ enum class Code {
   OutputTooCoarse,         // W406
   CrankTurnsBack,          // E407
   SpeedBeyondAnyEngine,    // W408
+  ImplausibleFriction,     // W409
   // route
   RouteMissing,           // E500
   RouteTooShort,          // E501

@@ -96,7 +96,10 @@ std::string print(const Model& m, bool positions) {
         << " kg/m, tension " << roundTrip(m.belt.tension) << " N";
     if (m.belt.freeLength > 0)
       out << " (from its unstretched length " << roundTrip(m.belt.freeLength) << " m)";
-    out << ", length " << roundTrip(m.belt.length) << " m\n";
+    out << ", length " << roundTrip(m.belt.length) << " m";
+    if (m.belt.pitchOffset > 0) out << ", pitch offset " << roundTrip(m.belt.pitchOffset) << " m";
+    if (m.belt.friction > 0) out << ", friction " << roundTrip(m.belt.friction);
+    out << "\n";
     out << "  loop " << (m.loopSense > 0 ? "counter-clockwise" : "clockwise") << ", engine cycle "
         << roundTrip(m.cycleAngle) << " rad of crank rotation\n";
   }

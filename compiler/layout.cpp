@@ -62,6 +62,71 @@ bool spanSegment(const ir::Model& m, const ir::Span& s, int moved, rt::Point cen
   return true;
 }
 
+std::vector<rt::Point> nominalCentres(const ir::Model& m) {
+  std::vector<rt::Point> centres;
+  for (const ir::Pulley& p : m.pulleys) centres.push_back(point(p.center));
+  return centres;
+}
+
+namespace {
+const ir::Pulley& pulleyAt(const ir::Model& m, std::size_t routePosition) {
+  return m.pulleys[static_cast<std::size_t>(m.route[routePosition % m.route.size()])];
+}
+}  // namespace
+
+bool spanTangents(const ir::Model& m, int loopSense, const std::vector<rt::Point>& centres,
+                  std::vector<rt::Tangent<double>>& tangents) {
+  tangents.clear();
+  bool ok = true;
+  for (std::size_t k = 0; k < m.route.size(); ++k) {
+    const std::size_t from = static_cast<std::size_t>(m.route[k]);
+    const std::size_t to = static_cast<std::size_t>(m.route[(k + 1) % m.route.size()]);
+    const ir::Pulley& a = m.pulleys[from];
+    const ir::Pulley& b = m.pulleys[to];
+    tangents.push_back(
+        rt::commonTangent(centres[to].x - centres[from].x, centres[to].y - centres[from].y,
+                          sense(a, loopSense) * a.radius, sense(b, loopSense) * b.radius));
+    ok = ok && tangents.back().exists;
+  }
+  return ok;
+}
+
+double wrapAt(const ir::Model& m, int loopSense, const std::vector<rt::Tangent<double>>& tangents,
+              std::size_t k) {
+  const std::size_t n = m.route.size();
+  return rt::wrapAngle(sense(pulleyAt(m, k), loopSense), tangents[(k + n - 1) % n].direction,
+                       tangents[k].direction);
+}
+
+double beltLength(const ir::Model& m, int loopSense,
+                  const std::vector<rt::Tangent<double>>& tangents) {
+  const std::size_t n = m.route.size();
+  double length = 0;
+  for (std::size_t k = 0; k < n; ++k) length += tangents[k].length;
+  for (std::size_t k = 0; k < n; ++k)
+    length += pulleyAt(m, k).radius * wrapAt(m, loopSense, tangents, k);
+  return length;
+}
+
+double takeUp(const ir::Model& m, const ir::Tensioner& t, double angle,
+              const std::vector<rt::Point>& centres) {
+  const rt::ArmPosition arm = rt::armPosition(point(t.pivot), t.armLength, angle);
+  double lengthening = 0;
+  for (const ir::Span& s : m.spans) {
+    if (s.from != t.pulley && s.to != t.pulley) continue;
+    const ir::Pulley& a = m.pulleys[static_cast<std::size_t>(s.from)];
+    const ir::Pulley& b = m.pulleys[static_cast<std::size_t>(s.to)];
+    const rt::SpanStretchPartials partials = rt::spanStretchPartials(
+        centres[static_cast<std::size_t>(s.from)], centres[static_cast<std::size_t>(s.to)],
+        sense(a, m.loopSense) * a.radius, sense(b, m.loopSense) * b.radius,
+        {s.length, s.direction, point(s.unit)}, 0, 0);
+    const rt::Point byCenter =
+        s.from == t.pulley ? partials.byLeavingCenter : partials.byArrivingCenter;
+    lengthening += byCenter.x * arm.perAngle.x + byCenter.y * arm.perAngle.y;
+  }
+  return lengthening;
+}
+
 std::vector<double> anglesWithinStops(const ir::Tensioner& t) {
   const double range = std::min(t.stops->max - t.stops->min, 2 * kPi);
   const int steps = std::max(1, static_cast<int>(std::ceil(range / (0.1 * kPi / 180))));

@@ -49,6 +49,32 @@ int pulleyOnSpan(const ir::Model& m, const std::pair<rt::Point, rt::Point>& segm
 bool spanSegment(const ir::Model& m, const ir::Span& s, int moved, rt::Point center,
                  std::pair<rt::Point, rt::Point>& segment);
 
+// The pulleys' centres in the nominal layout, by pulley index (an arm's
+// pulley at the arm's nominal angle).
+std::vector<rt::Point> nominalCentres(const ir::Model& m);
+
+// The common tangents of the route's spans (the k-th leaves route[k]) for a
+// loop sense with the pulleys at `centres`; false if one has none.
+bool spanTangents(const ir::Model& m, int loopSense, const std::vector<rt::Point>& centres,
+                  std::vector<rt::Tangent<double>>& tangents);
+
+// The wrap angle of the pulley at route position k, between its spans' tangents.
+double wrapAt(const ir::Model& m, int loopSense, const std::vector<rt::Tangent<double>>& tangents,
+              std::size_t k);
+
+// The pitch length of the belt for a loop sense and its spans' tangents: the
+// spans, then the wraps.
+double beltLength(const ir::Model& m, int loopSense,
+                  const std::vector<rt::Tangent<double>>& tangents);
+
+// The take-up of arm t: d(belt length) / d(arm angle), m/rad, with its pulley
+// at centres[t.pulley] for the arm at `angle` and the others at theirs. Each
+// span at the pulley lengthens by its unit vector of travel dotted with the
+// centre's motion (arriving) or shortens by it (leaving): geometry.hpp,
+// spanStretchPartials.
+double takeUp(const ir::Model& m, const ir::Tensioner& t, double angle,
+              const std::vector<rt::Point>& centres);
+
 // The arm angles between a tensioner's stops, in steps of at most 0.1 deg,
 // both stops included (one turn at most: the position repeats).
 std::vector<double> anglesWithinStops(const ir::Tensioner& t);

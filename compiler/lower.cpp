@@ -230,19 +230,7 @@ class Lowering {
   void armSenses() {
     for (ir::Tensioner& t : m_.tensioners) {
       const ir::Pulley& p = m_.pulleys[static_cast<std::size_t>(t.pulley)];
-      const rt::ArmPosition arm = rt::armPosition(point(t.pivot), t.armLength, t.nominalAngle);
-      double lengthening = 0;  // d(belt path length) / d(arm angle)
-      for (const ir::Span& s : m_.spans) {
-        if (s.from != t.pulley && s.to != t.pulley) continue;
-        const ir::Pulley& a = m_.pulleys[static_cast<std::size_t>(s.from)];
-        const ir::Pulley& b = m_.pulleys[static_cast<std::size_t>(s.to)];
-        const rt::SpanStretchPartials partials = rt::spanStretchPartials(
-            point(a.center), point(b.center), sense(a, m_.loopSense) * a.radius,
-            sense(b, m_.loopSense) * b.radius, runtimeSpanReference(s), 0, 0);
-        const rt::Point byCenter =
-            s.from == t.pulley ? partials.byLeavingCenter : partials.byArrivingCenter;
-        lengthening += byCenter.x * arm.perAngle.x + byCenter.y * arm.perAngle.y;
-      }
+      const double lengthening = layout::takeUp(m_, t, t.nominalAngle, layout::nominalCentres(m_));
       if (std::abs(lengthening) < 1e-3 * t.armLength) {
         diagnostics_.report(Code::InfeasibleArm, t.location,
                             "the arm of tensioner `" + t.name + "` moves pulley `" + p.name +
@@ -446,34 +434,14 @@ class Lowering {
     return m_.pulleys[static_cast<std::size_t>(m_.route[routePosition % m_.route.size()])];
   }
 
-  // The pitch length of the belt for a loop sense and its spans' tangents:
-  // the spans, then the wraps.
   double beltLength(int loopSense, const std::vector<rt::Tangent<double>>& tangents) const {
-    const std::size_t n = m_.route.size();
-    double length = 0;
-    for (std::size_t k = 0; k < n; ++k) length += tangents[k].length;
-    for (std::size_t k = 0; k < n; ++k) {
-      const ir::Pulley& p = pulleyAt(k);
-      length += p.radius * rt::wrapAngle(sense(p, loopSense), tangents[(k + n - 1) % n].direction,
-                                         tangents[k].direction);
-    }
-    return length;
+    return layout::beltLength(m_, loopSense, tangents);
   }
 
-  // Directions of all spans for a loop sense; false if a tangent is missing.
+  // Directions of all spans for a loop sense, the pulleys at their centres
+  // (an arm's where the step has put it); false if a tangent is missing.
   bool spanDirections(int loopSense, std::vector<rt::Tangent<double>>& tangents) const {
-    tangents.clear();
-    bool ok = true;
-    for (std::size_t k = 0; k < m_.route.size(); ++k) {
-      const ir::Pulley& a = pulleyAt(k);
-      const ir::Pulley& b = pulleyAt(k + 1);
-      const double rhoA = sense(a, loopSense) * a.radius;
-      const double rhoB = sense(b, loopSense) * b.radius;
-      tangents.push_back(
-          rt::commonTangent(b.center.x - a.center.x, b.center.y - a.center.y, rhoA, rhoB));
-      ok = ok && tangents.back().exists;
-    }
-    return ok;
+    return layout::spanTangents(m_, loopSense, layout::nominalCentres(m_), tangents);
   }
 
   // The loop closes with one full turn of the belt direction:
@@ -483,8 +451,7 @@ class Lowering {
     double turning = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const ir::Pulley& p = pulleyAt(k);
-      const double wrap = rt::wrapAngle(sense(p, loopSense), tangents[(k + n - 1) % n].direction,
-                                        tangents[k].direction);
+      const double wrap = layout::wrapAt(m_, loopSense, tangents, k);
       turning += p.side == ir::Side::Inner ? wrap : -wrap;
     }
     return std::abs(turning - 2 * kPi) < 1e-6;

@@ -41,7 +41,7 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/beltc/config.hpp
 
 add_library(beltc_tools STATIC build_program.cpp commands.cpp files.cpp process.cpp program_cache.cpp)
 target_include_directories(beltc_tools PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(beltc_tools PUBLIC beltc_codegen beltc_interpreter)
+target_link_libraries(beltc_tools PUBLIC beltc_codegen beltc_interpreter beltc_design)
 target_compile_options(beltc_tools PRIVATE ${BELTC_WARNINGS})
 # Generated programs link the runtime library: build it before beltc can be used.
 add_dependencies(beltc_tools beltc_runtime beltc_runtime_pch)

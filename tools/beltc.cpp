@@ -64,6 +64,12 @@ int main(int argc, char** argv) {
   auto* build = app.add_subcommand("build", "emit the C++ and compile it to an executable");
   auto* run = app.add_subcommand("run", "build (cached by content hash) and run the analyses");
   auto* sim = app.add_subcommand("sim", "run the analyses with the interpreter (no C++ compile)");
+  auto* design = app.add_subcommand("design",
+                                    "the static design of each operating point: lengths, spans, "
+                                    "wraps, hub loads, slip margins, arms; exit status 2 if one "
+                                    "does not close");
+  std::string designOut;
+  design->add_option("--out", designOut, "also write DIR/design.csv and DIR/design.json");
   auto* cache = app.add_subcommand("cache", "show the program cache: where it is, its programs");
   auto* clean = cache->add_subcommand("clean", "remove the cached programs");
   double olderThanDays = 0;
@@ -71,7 +77,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.set_version_flag("--version", beltc::versionText());
   int maxErrors = beltc::Diagnostics::kDefaultLimit;
-  for (CLI::App* command : {check, ir, emit, build, run, sim}) {
+  for (CLI::App* command : {check, ir, emit, build, run, sim, design}) {
     command->add_option("file", file, "drive file (*.belt)")->required();
     command
         ->add_option("--max-errors", maxErrors,
@@ -135,6 +141,7 @@ int main(int argc, char** argv) {
     if (*build) return beltc::buildCommand(file, output);
     if (*run) return beltc::runCommand(file, options);
     if (*sim) return beltc::simCommand(file, options);
+    if (*design) return beltc::designCommand(file, designOut);
     if (*clean) return beltc::cacheCleanCommand(olderThanDays);
     if (*cache) return beltc::cacheCommand();
   } catch (const std::bad_alloc&) {

@@ -17,6 +17,8 @@
 #include "compiler/equation_builder.hpp"
 #include "compiler/frontend.hpp"
 #include "compiler/hash.hpp"
+#include "compiler/version.hpp"
+#include "design/design.hpp"
 #include "interpreter/simulate.hpp"
 #include "tools/files.hpp"
 #include "tools/process.hpp"
@@ -206,6 +208,37 @@ int cacheCleanCommand(double olderThanDays) {
   std::cout << "removed " << count << (count == 1 ? " program" : " programs") << " ("
             << megabytes(bytes) << ") from " << cache->directory().string() << "\n";
   return 0;
+}
+
+int designCommand(const std::string& file, const std::string& outputDirectory) {
+  const auto model = frontEnd(file);
+  if (!model) return 1;
+  if (model->rigOnly) {
+    std::cerr << "error: " << file << " holds test rigs only: it has no drive to lay out\n";
+    return 1;
+  }
+  if (model->analyses.empty()) {
+    std::cerr << "error: " << file
+              << " has no analysis: the design is laid out at the speeds of its analyses (add "
+                 "one, e.g. `analysis Idle { speed = 800 rpm }`)\n";
+    return 1;
+  }
+  const design::DriveDesign d = design::designOf(*model);
+  std::cout << design::table(d);
+  if (!outputDirectory.empty()) {
+    std::error_code ec;
+    fs::create_directories(outputDirectory, ec);
+    std::string error;
+    for (const auto& [name, text] :
+         {std::pair<std::string, std::string>{"design.csv", design::csv(d)},
+          {"design.json", design::json(d, kBeltcVersion)}}) {
+      if (!writeFileAtomically((fs::path(outputDirectory) / name).string(), text, error)) {
+        std::cerr << "error: " << error << "\n";
+        return 1;
+      }
+    }
+  }
+  return d.closes() ? 0 : 2;
 }
 
 int simCommand(const std::string& file, const rt::RunOptions& options) {

@@ -16,6 +16,10 @@ int emitCommand(const std::string& file, const std::string& output);
 int buildCommand(const std::string& file, const std::string& executable);
 int runCommand(const std::string& file, const rt::RunOptions& options);
 int simCommand(const std::string& file, const rt::RunOptions& options);
+// `beltc design FILE [--out DIR]`: the static design of each operating
+// point on stdout, and as DIR/design.csv and DIR/design.json; 2 if one
+// does not close.
+int designCommand(const std::string& file, const std::string& outputDirectory);
 // `beltc cache`: where the program cache is, its size and entries.
 int cacheCommand();
 // `beltc cache clean [--older-than DAYS]`: removes the entries unused for

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numbers>
 
+#include "beltc/runtime/format.hpp"
 #include "compiler/elements/element.hpp"
 
 namespace beltc::elements::belt {
@@ -69,9 +70,19 @@ const ElementSchema& schema() {
            .least = 0,
            .most = 0.01,
            .range = "a belt's pitch offset",
-           .fallback = "required with `effective_length`",
+           .fallback = "required with `effective_length`; else none",
            .meaning = "how far the pitch line (the cord) lies outside the effective line on an "
                       "inner pulley (about 0.8 to 1 mm for PK belts)"},
+          {.key = "friction",
+           .sign = Bound::Sign::Positive,
+           .least = 0.05,
+           .most = 5,
+           .range = "a belt's friction coefficient",
+           .fallback = "none (no slip margins)",
+           .example = "friction = 0.8",
+           .meaning = "effective friction coefficient μ between belt and pulley, the wedge of "
+                      "a ribbed belt included: the capstan limit e^{μβ} of the slip margins "
+                      "(`beltc design`)"},
           {.key = "direction",
            .shape = ValueShape::Keyword,
            .fallback = "the sense the route closes in; clockwise where it closes both ways "
@@ -104,6 +115,7 @@ void readInstallation(const ast::Declaration& d, PropertyReader& r, Diagnostics&
     diagnostics.note(given[0]->keyLocation, "given here");
   }
   const ast::Property* offset = r.find("pitch_offset");
+  if (offset) belt.pitchOffset = r.quantity("pitch_offset").value_or(0);
   if (given.empty()) {
     diagnostics.report(Code::MissingProperty, d.closeLocation,
                        "belt `" + d.name +
@@ -112,11 +124,6 @@ void readInstallation(const ast::Declaration& d, PropertyReader& r, Diagnostics&
     return;
   }
   const std::string& key = given[0]->key;
-  if (offset && key != "effective_length") {
-    diagnostics.report(
-        Code::ConflictingProperties, offset->keyLocation,
-        "`pitch_offset` converts an `effective_length`; the belt is given by `" + key + "`");
-  }
   if (key == "tension") {
     belt.tension = r.quantity("tension").value_or(0);
     return;
@@ -132,8 +139,8 @@ void readInstallation(const ast::Declaration& d, PropertyReader& r, Diagnostics&
                        "`pitch_offset = 0.9 mm`) to give the pitch length");
     return;
   }
-  belt.freeLength = r.quantity("effective_length").value_or(0) +
-                    2 * std::numbers::pi * r.quantity("pitch_offset").value_or(0);
+  belt.freeLength =
+      r.quantity("effective_length").value_or(0) + 2 * std::numbers::pi * belt.pitchOffset;
 }
 
 }  // namespace
@@ -153,6 +160,16 @@ void check(const ast::Declaration& d, CheckContext& c) {
   belt.damping = r.required("DA").value_or(0);
   belt.massPerLength = r.required("mass").value_or(0);
   readInstallation(d, r, c.diagnostics, belt);
+  if (r.has("friction")) {
+    belt.friction = r.quantity("friction").value_or(0);
+    // Above 2 a coefficient is no belt's (ribbed belts reach about 1 with
+    // the wedge); a slip margin from it would flatter the drive.
+    if (belt.friction > 2)
+      c.diagnostics.report(Code::ImplausibleFriction, r.find("friction")->value->location,
+                           "a friction coefficient of " + rt::formatShort(belt.friction, 3) +
+                               " is beyond any belt's (a ribbed belt's effective μ, wedge "
+                               "included, is about 0.5 to 1)");
+  }
   if (const auto direction = r.keyword("direction")) {
     belt.direction = *direction == 0 ? -1 : +1;
     belt.directionLocation = r.find("direction")->keyLocation;

@@ -18,6 +18,13 @@ struct Belt {
   // (`length`, or `effective_length` and `pitch_offset`), m; 0: by `tension`.
   double freeLength = 0;
   Location lengthLocation;
+  // How far the pitch line lies outside the effective line on an inner
+  // pulley, m (`pitch_offset`); 0 when not given.
+  double pitchOffset = 0;
+  // The effective friction coefficient between belt and pulley (the wedge
+  // of a ribbed belt included), for the slip margins of the design
+  // (physics.md §6); 0 when not given.
+  double friction = 0;
   // The belt's sense of travel as given (`direction`): +1 counter-clockwise,
   // -1 clockwise, 0 not given (the lowering takes the sense the route
   // closes in, clockwise where both do).

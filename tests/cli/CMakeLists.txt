@@ -3,3 +3,7 @@
 beltc_add_gtest(cli_tests SOURCES cli_tests.cpp LIBS beltc_tools)
 add_dependencies(cli_tests beltc)
 target_compile_definitions(cli_tests PRIVATE BELTC_VERSION="${PROJECT_VERSION}")
+# `beltc design` and its files.
+find_package(nlohmann_json 3 REQUIRED)
+beltc_add_gtest(design_cli_tests SOURCES design_cli_tests.cpp LIBS beltc_tools nlohmann_json::nlohmann_json)
+add_dependencies(design_cli_tests beltc)

@@ -31,7 +31,7 @@ slots (storage, type, unit, what)
   parameter harmonics_: list of HarmonicCoefficients: the engine orders at this speed
 
 constants
-  kSourcePositions: list of SourcePosition = [MakeSourcePosition("belt PK6", 9, 8), MakeSourcePosition("pulley Crank", 7, 10), MakeSourcePosition("pulley WaterPump", 5, 10), MakeSourcePosition("pulley Alternator", 6, 10), MakeSourcePosition("pulley Idler", 5, 10), MakeSourcePosition("pulley AC", 7, 10), MakeSourcePosition("rotor AlternatorRotor", 6, 9), MakeSourcePosition("clutch OAP", 10, 10), MakeSourcePosition("excitation Engine", 11, 14), MakeSourcePosition("analysis Sweep", 19, 12)]
+  kSourcePositions: list of SourcePosition = [MakeSourcePosition("belt PK6", 9, 8), MakeSourcePosition("pulley Crank", 8, 10), MakeSourcePosition("pulley WaterPump", 5, 10), MakeSourcePosition("pulley Alternator", 6, 10), MakeSourcePosition("pulley Idler", 5, 10), MakeSourcePosition("pulley AC", 7, 10), MakeSourcePosition("rotor AlternatorRotor", 6, 9), MakeSourcePosition("clutch OAP", 10, 10), MakeSourcePosition("excitation Engine", 11, 14), MakeSourcePosition("analysis Sweep", 19, 12)]
   kSources: SourceTable = MakeSourceTable("alternator-load.belt", kSourcePositions)
   kMassPerLength: double [kg/m] = 0.1
   kCycleAngle: double [rad] = 12.566370614359172

@@ -14,7 +14,7 @@ slots (storage, type, unit, what)
   parameter nominalSpeed_Alternator: double, rad/s: nominal speed of Alternator
 
 constants
-  kSourcePositions: list of SourcePosition = [MakeSourcePosition("belt PK6", 5, 8), MakeSourcePosition("pulley Crank", 7, 10), MakeSourcePosition("pulley Alternator", 5, 10), MakeSourcePosition("excitation Measured", 9, 14), MakeSourcePosition("analysis Idle", 7, 12)]
+  kSourcePositions: list of SourcePosition = [MakeSourcePosition("belt PK6", 5, 8), MakeSourcePosition("pulley Crank", 8, 10), MakeSourcePosition("pulley Alternator", 5, 10), MakeSourcePosition("excitation Measured", 9, 14), MakeSourcePosition("analysis Idle", 7, 12)]
   kSources: SourceTable = MakeSourceTable("measured-excitation.belt", kSourcePositions)
   kMassPerLength: double [kg/m] = 0.1
   kCycleAngle: double [rad] = 12.566370614359172

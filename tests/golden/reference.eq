@@ -44,7 +44,7 @@ slots (storage, type, unit, what)
   parameter harmonics_: list of HarmonicCoefficients: the engine orders at this speed
 
 constants
-  kSourcePositions: list of SourcePosition = [MakeSourcePosition("belt PK6", 11, 8), MakeSourcePosition("pulley Crank", 7, 10), MakeSourcePosition("tensioner Tensioner", 8, 13), MakeSourcePosition("pulley TensionerPulley", 11, 10), MakeSourcePosition("pulley WaterPump", 7, 10), MakeSourcePosition("pulley Alternator", 6, 10), MakeSourcePosition("rotor AlternatorRotor", 5, 9), MakeSourcePosition("clutch OAP", 6, 10), MakeSourcePosition("pulley Idler", 8, 10), MakeSourcePosition("pulley SteeringPump", 7, 10), MakeSourcePosition("pulley AC", 6, 10), MakeSourcePosition("excitation CrankMotion", 11, 14), MakeSourcePosition("analysis Idle", 27, 12), MakeSourcePosition("analysis Sweep", 10, 12)]
+  kSourcePositions: list of SourcePosition = [MakeSourcePosition("belt PK6", 11, 8), MakeSourcePosition("pulley Crank", 8, 10), MakeSourcePosition("tensioner Tensioner", 8, 13), MakeSourcePosition("pulley TensionerPulley", 11, 10), MakeSourcePosition("pulley WaterPump", 7, 10), MakeSourcePosition("pulley Alternator", 6, 10), MakeSourcePosition("rotor AlternatorRotor", 5, 9), MakeSourcePosition("clutch OAP", 6, 10), MakeSourcePosition("pulley Idler", 8, 10), MakeSourcePosition("pulley SteeringPump", 7, 10), MakeSourcePosition("pulley AC", 6, 10), MakeSourcePosition("excitation CrankMotion", 11, 14), MakeSourcePosition("analysis Idle", 27, 12), MakeSourcePosition("analysis Sweep", 10, 12)]
   kSources: SourceTable = MakeSourceTable("reference.belt", kSourcePositions)
   kMassPerLength: double [kg/m] = 0.1
   kCycleAngle: double [rad] = 12.566370614359172

@@ -19,7 +19,7 @@ slots (storage, type, unit, what)
   parameter harmonics_: list of HarmonicCoefficients: the engine orders at this speed
 
 constants
-  kSourcePositions: list of SourcePosition = [MakeSourcePosition("belt PK6", 5, 8), MakeSourcePosition("pulley Crank", 7, 10), MakeSourcePosition("pulley Compressor", 5, 10), MakeSourcePosition("pulley Idler", 15, 10), MakeSourcePosition("excitation Engine", 10, 14), MakeSourcePosition("analysis Sweep", 19, 12)]
+  kSourcePositions: list of SourcePosition = [MakeSourcePosition("belt PK6", 5, 8), MakeSourcePosition("pulley Crank", 8, 10), MakeSourcePosition("pulley Compressor", 5, 10), MakeSourcePosition("pulley Idler", 15, 10), MakeSourcePosition("excitation Engine", 10, 14), MakeSourcePosition("analysis Sweep", 19, 12)]
   kSources: SourceTable = MakeSourceTable("three-pulley.belt", kSourcePositions)
   kMassPerLength: double [kg/m] = 0.1
   kCycleAngle: double [rad] = 12.566370614359172

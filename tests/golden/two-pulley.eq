@@ -15,7 +15,7 @@ slots (storage, type, unit, what)
   parameter harmonics_: list of HarmonicCoefficients: the engine orders at this speed
 
 constants
-  kSourcePositions: list of SourcePosition = [MakeSourcePosition("belt PK6", 3, 8), MakeSourcePosition("pulley Crank", 7, 10), MakeSourcePosition("pulley Alternator", 5, 10), MakeSourcePosition("excitation Engine", 9, 14), MakeSourcePosition("analysis Idle", 7, 12)]
+  kSourcePositions: list of SourcePosition = [MakeSourcePosition("belt PK6", 3, 8), MakeSourcePosition("pulley Crank", 8, 10), MakeSourcePosition("pulley Alternator", 5, 10), MakeSourcePosition("excitation Engine", 9, 14), MakeSourcePosition("analysis Idle", 7, 12)]
   kSources: SourceTable = MakeSourceTable("two-pulley.belt", kSourcePositions)
   kMassPerLength: double [kg/m] = 0.1
   kCycleAngle: double [rad] = 12.566370614359172

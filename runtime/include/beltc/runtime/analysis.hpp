@@ -50,8 +50,11 @@ std::string seriesFileName(const AnalysisSpec& analysis, double crankSpeed);
 // (linear.hpp, solveNewton). Slack spans are allowed; an equilibrium that the
 // geometry cannot reach (an arm beyond its stop: the tensioner would rest on
 // it instead of tensioning the belt; a pulley in another) is reported.
+// `solved`, if given, says whether Newton's method converged (false: y is
+// no equilibrium; true with a message: one the drive cannot take).
 template <DriveModel M>
-bool staticEquilibrium(M& model, typename M::State& y, std::string& message) {
+bool staticEquilibrium(M& model, typename M::State& y, std::string& message,
+                       bool* solved = nullptr) {
   const int n = model.coordinateCount();
   const int size = model.stateSize();
   using State = typename M::State;
@@ -71,6 +74,7 @@ bool staticEquilibrium(M& model, typename M::State& y, std::string& message) {
   const NewtonResult newton = solveNewton(q, residual);
   for (int i = 0; i < n; ++i) y[i] = q[static_cast<std::size_t>(i)];
   bool ok = newton.converged;
+  if (solved) *solved = newton.converged;
   if (!ok) {
     message =
         "Newton's method found no static equilibrium under the mean loads (" + newton.why + ")";

@@ -1,0 +1,124 @@
+// `beltc design` end to end: the table on the terminal, design.csv and
+// design.json with --out (the same numbers in both), the exit status of a
+// design that does not close, and the files it refuses.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "beltc/runtime/format.hpp"
+#include "test_paths.hpp"
+#include "tools/process.hpp"
+
+namespace beltc {
+namespace {
+namespace fs = std::filesystem;
+
+std::string beltc() {
+  return testing::buildPath("tools/beltc");
+}
+
+fs::path workDirectory() {
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("beltc-design-" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// design.csv's rows by analysis, speed, element and quantity.
+std::map<std::string, std::string> csvValues(const fs::path& file) {
+  std::map<std::string, std::string> values;
+  const auto rows = testing::readCsv(file.string());
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    if (rows[i].size() == 6)
+      values[rows[i][0] + "|" + rows[i][1] + "|" + rows[i][2] + "|" + rows[i][3]] = rows[i][5];
+  return values;
+}
+
+TEST(DesignCommand, WritesTheSameNumbersToTheTerminalTheCsvAndTheJson) {
+  const fs::path dir = workDirectory();
+  const ProcessResult r = runProcess(
+      {beltc(), "design", testing::sourcePath("examples/reference.belt"), "--out", dir.string()},
+      true);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("Idle at 800 rpm: closes"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Sweep at 1700 rpm: closes"), std::string::npos) << r.output;
+
+  std::ifstream in(dir / "design.json");
+  const nlohmann::json json = nlohmann::json::parse(in);
+  EXPECT_EQ(json["drive"], "Reference");
+  EXPECT_EQ(json["closes"], true);
+  EXPECT_EQ(json["belt"]["friction"], 0.8);
+  // Idle at 800 rpm, the sweep from 700 to 1700 rpm in steps of 250.
+  const auto& points = json["operating_points"];
+  ASSERT_EQ(points.size(), 6u);
+  const std::map<std::string, std::string> csv = csvValues(dir / "design.csv");
+  int compared = 0;
+  for (const auto& p : points) {
+    const std::string at =
+        p["analysis"].get<std::string>() + "|" + rt::roundTrip(p["speed_rpm"].get<double>());
+    ASSERT_EQ(csv.at(at + "||status"), "closes");
+    ASSERT_EQ(p["pulleys"].size(), 7u);
+    ASSERT_EQ(p["spans"].size(), 7u);
+    for (const auto& q : p["pulleys"]) {
+      const std::string e = at + "|pulley " + q["name"].get<std::string>() + "|";
+      EXPECT_EQ(std::stod(csv.at(e + "hub load")), q["hub_load_N"].get<double>());
+      EXPECT_EQ(std::stod(csv.at(e + "slip margin")), q["slip_margin"].get<double>());
+      EXPECT_GT(q["slip_margin"].get<double>(), 1);
+      ++compared;
+    }
+    const auto& arm = p["tensioners"][0];
+    EXPECT_EQ(std::stod(csv.at(at + "|tensioner Tensioner|take-up")),
+              arm["take_up_mm_per_deg"].get<double>());
+  }
+  EXPECT_EQ(compared, 42);
+}
+
+TEST(DesignCommand, ADesignThatDoesNotCloseSaysWhyAndExitsWithTwo) {
+  const fs::path dir = workDirectory();
+  std::string text = testing::readExample("two-pulley.belt");
+  // The alternator's load raised until its pulley slips (its wrap of 165 deg
+  // allows e^(0.8 beta) = 10.0, the crank's of 195 deg 15.2; at 13.8 N*m the
+  // spans carry about 551 and 49 N, a ratio of 12.3 less m'v^2).
+  const std::string load = "load = ";
+  const std::size_t at = text.find(load, text.find("pulley Alternator"));
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, text.find('\n', at) - at, "load = 13.8 N*m");
+  std::ofstream(dir / "slipping.belt") << text;
+  const ProcessResult r = runProcess(
+      {beltc(), "design", (dir / "slipping.belt").string(), "--out", (dir / "out").string()}, true);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find(": does not close\n  - pulley Alternator slips"), std::string::npos)
+      << r.output;
+  std::ifstream in(dir / "out" / "design.json");
+  const nlohmann::json json = nlohmann::json::parse(in);
+  EXPECT_EQ(json["closes"], false);
+  EXPECT_EQ(json["operating_points"][0]["closes"], false);
+  EXPECT_FALSE(json["operating_points"][0]["problems"].empty());
+}
+
+TEST(DesignCommand, RefusesAFileOfRigsAndOneWithoutAnalyses) {
+  const fs::path dir = workDirectory();
+  ProcessResult r =
+      runProcess({beltc(), "design", testing::sourcePath("examples/rig-mechanical.belt")}, true);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("holds test rigs only: it has no drive to lay out"), std::string::npos)
+      << r.output;
+  std::string text = testing::readExample("two-pulley.belt");
+  text.erase(text.find("  analysis"), text.rfind('}') - text.find("  analysis"));
+  std::ofstream(dir / "still.belt") << text;
+  r = runProcess({beltc(), "design", (dir / "still.belt").string()}, true);
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("has no analysis: the design is laid out at the speeds of its analyses"),
+            std::string::npos)
+      << r.output;
+}
+
+}  // namespace
+}  // namespace beltc

@@ -1,0 +1,264 @@
+// The static design (`beltc design`, issue 11) against closed forms: the
+// geometry of two equal and two unequal pulleys and of a back-side idler,
+// the take-up against a numerical derivative of the belt length, the spring's
+// moment against the tension it sets, the slip margin against
+// Euler–Eytelwein by hand, and the designs that do not close.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "compiler/layout.hpp"
+#include "design/design.hpp"
+#include "physics_support.hpp"
+
+namespace beltc {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDegree = kPi / 180;
+using testing::compiledModel;
+
+// Two pulleys on the x axis, the driven one `distance` to the right; the belt
+// `mass` kg/m, μ `friction`, the driven pulley's load `load` N*m; one
+// operating point at `rpm`.
+std::string twoPulleys(double crankRadius, double drivenRadius, double distance, double load,
+                       double mass = 0.1, double friction = 0.5, double rpm = 3000) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "drive Two {\n"
+    << "  belt B { EA = 120 kN  DA = 15 N*s  mass = " << mass << " kg/m  tension = 300 N"
+    << "  friction = " << friction << " }\n"
+    << "  pulley Crank { center = (0, 0) mm  radius = " << crankRadius << " mm  driven }\n"
+    << "  pulley Alt { center = (" << distance << ", 0) mm  radius = " << drivenRadius
+    << " mm  inertia = 1e-3 kg*m^2  load = " << load << " N*m }\n"
+    << "  route Crank -> Alt\n"
+    << "  analysis A { speed = " << rpm << " rpm }\n"
+    << "}\n";
+  return s.str();
+}
+
+design::OperatingPointDesign onlyPoint(const design::DriveDesign& d) {
+  EXPECT_EQ(d.points.size(), 1u);
+  return d.points.empty() ? design::OperatingPointDesign{} : d.points.front();
+}
+
+// Open belt on two pulleys of radii r1 >= r2 at centre distance C: the spans
+// are sqrt(C^2 - (r1 - r2)^2) long, the larger pulley wraps pi + 2 asin((r1 -
+// r2) / C) and the smaller pi - 2 asin(...), L = 2 l + r1 b1 + r2 b2.
+void expectOpenBelt(double r1, double r2, double C) {
+  const ir::Model m = compiledModel(twoPulleys(r1, r2, C, 0));
+  const design::OperatingPointDesign p = onlyPoint(design::designOf(m));
+  ASSERT_TRUE(p.closes());
+  const double R1 = r1 * 1e-3, R2 = r2 * 1e-3, D = C * 1e-3;
+  const double l = std::sqrt(D * D - (R1 - R2) * (R1 - R2));
+  const double alpha = std::asin((R1 - R2) / D);
+  const double b1 = kPi + 2 * alpha, b2 = kPi - 2 * alpha;
+  ASSERT_EQ(p.spans.size(), 2u);
+  for (const design::SpanDesign& s : p.spans) EXPECT_NEAR(s.length, l, 1e-14);
+  EXPECT_NEAR(p.pulleys[0].wrap, b1, 1e-13);
+  EXPECT_NEAR(p.pulleys[1].wrap, b2, 1e-13);
+  EXPECT_NEAR(p.beltLength, 2 * l + R1 * b1 + R2 * b2, 1e-13);
+  // The tangent points: on the common normal at angle alpha from the y
+  // axis, and a span's ends l apart.
+  for (const design::SpanDesign& s : p.spans) {
+    EXPECT_NEAR(std::hypot(s.leavePoint.x - s.arrivePoint.x, s.leavePoint.y - s.arrivePoint.y), l,
+                1e-14);
+    EXPECT_NEAR(
+        std::abs(std::abs(s.leavePoint.y) - (s.leavePoint.x < D / 2 ? R1 : R2) * std::cos(alpha)),
+        0, 1e-14);
+  }
+}
+
+TEST(Design, TwoEqualPulleysHaveTheCentreDistanceAsSpansAndHalfTurnsAsWraps) {
+  expectOpenBelt(50, 50, 300);
+}
+
+TEST(Design, TwoUnequalPulleysMatchTheOpenBeltClosedForm) {
+  expectOpenBelt(80, 40, 300);
+}
+
+// Two equal inner pulleys (radius r, at (-a, 0) and (a, 0)) and a back-side
+// idler (radius ri, at (0, h)) pressing the upper span down: its spans are
+// the crossed tangents of length sqrt(d^2 - (r + ri)^2), d = sqrt(a^2 + h^2);
+// they run at phi = asin((r + ri) / d) - atan(h / a) below the horizontal,
+// so the idler wraps 2 phi, each inner pulley pi + phi, and the lower span
+// is 2 a long.
+TEST(Design, ABackSideIdlerMatchesTheCrossedTangentClosedForm) {
+  const double r = 0.05, ri = 0.03, a = 0.15, h = 0.07;
+  const ir::Model m = compiledModel(
+      "drive Back {\n"
+      "  belt B { EA = 120 kN  DA = 15 N*s  mass = 0.1 kg/m  tension = 300 N  friction = 0.8 }\n"
+      "  pulley Left { center = (-150, 0) mm  radius = 50 mm  driven }\n"
+      "  pulley Idler { center = (0, 70) mm  radius = 30 mm  side = back  inertia = 2e-5 kg*m^2 }\n"
+      "  pulley Right { center = (150, 0) mm  radius = 50 mm  inertia = 1e-3 kg*m^2 }\n"
+      "  route Left -> Idler -> Right\n"
+      "  analysis A { speed = 1000 rpm }\n"
+      "}\n");
+  const design::OperatingPointDesign p = onlyPoint(design::designOf(m));
+  ASSERT_TRUE(p.closes());
+  const double d = std::hypot(a, h);
+  const double crossed = std::sqrt(d * d - (r + ri) * (r + ri));
+  const double phi = std::asin((r + ri) / d) - std::atan(h / a);
+  ASSERT_EQ(p.spans.size(), 3u);
+  EXPECT_NEAR(p.spans[0].length, crossed, 1e-14);
+  EXPECT_NEAR(p.spans[1].length, crossed, 1e-14);
+  EXPECT_NEAR(p.spans[2].length, 2 * a, 1e-14);
+  EXPECT_NEAR(p.pulleys[0].wrap, kPi + phi, 1e-13);
+  EXPECT_NEAR(p.pulleys[1].wrap, 2 * phi, 1e-13);
+  EXPECT_NEAR(p.pulleys[2].wrap, kPi + phi, 1e-13);
+  EXPECT_NEAR(p.beltLength, 2 * crossed + 2 * a + 2 * r * (kPi + phi) + ri * 2 * phi, 1e-13);
+}
+
+// A mechanical tensioner pressing a back-side idler into the span between
+// crank and alternator (the tensioner tests' drive); no loads, so that every
+// span carries the same force.
+std::string armDrive(const std::string& stops = "stops = [-120, -60] deg") {
+  return "drive Arm {\n"
+         "  belt B { EA = 120 kN  DA = 15 N*s  mass = 0.1 kg/m  tension = 300 N  friction = 0.8 }\n"
+         "  pulley Crank { center = (0, 0) mm  radius = 60 mm  driven }\n"
+         "  pulley Alt { center = (0, 300) mm  radius = 40 mm  inertia = 1e-3 kg*m^2 }\n"
+         "  tensioner T { pivot = (-70, 200) mm  arm = 50 mm  angle = -90 deg\n"
+         "                inertia = 1e-4 kg*m^2  pulley_mass = 0.1 kg\n"
+         "                spring_rate = 10 N*m/rad  spring_torque = 5 N*m  friction = 0 N*m\n"
+         "                " +
+         stops +
+         " }\n"
+         "  pulley Idler { on = T  radius = 25 mm  side = back  inertia = 2e-5 kg*m^2 }\n"
+         "  route Crank -> Idler -> Alt\n"
+         "  analysis A { speed = 2000 rpm }\n"
+         "}\n";
+}
+
+// The take-up dL/d(angle) against central differences of the belt length
+// with the arm turned by +-h (the same layout functions): the error is
+// about h^2 L''' / 6 ~ 1e-13 m/rad plus rounding 1e-16 L / h ~ 1e-10.
+TEST(Design, TheTakeUpIsTheDerivativeOfTheBeltLength) {
+  const ir::Model m = compiledModel(armDrive());
+  const design::OperatingPointDesign p = onlyPoint(design::designOf(m));
+  ASSERT_EQ(p.tensioners.size(), 1u);
+  const ir::Tensioner& t = m.tensioners[0];
+  const design::TensionerDesign& arm = p.tensioners[0];
+  const auto lengthAt = [&](double angle) {
+    std::vector<rt::Point> centres = layout::nominalCentres(m);
+    centres[static_cast<std::size_t>(t.pulley)] = layout::armCentre(t, angle);
+    std::vector<rt::Tangent<double>> tangents;
+    EXPECT_TRUE(layout::spanTangents(m, m.loopSense, centres, tangents));
+    return layout::beltLength(m, m.loopSense, tangents);
+  };
+  const double h = 1e-5;
+  const double numerical = (lengthAt(arm.angle + h) - lengthAt(arm.angle - h)) / (2 * h);
+  EXPECT_NEAR(arm.takeUp, t.intoBelt * numerical, 1e-9);
+  EXPECT_GT(arm.takeUp, 0);
+  // The layout at the equilibrium angle is the design's belt length.
+  EXPECT_NEAR(lengthAt(arm.angle), p.beltLength, 1e-15);
+  std::cout << "take-up " << arm.takeUp * 1e3 * kDegree << " mm/deg\n";
+}
+
+// The spring's moment balances the belt's: with one force F in every span
+// (no loads), the belt turns the arm out of the belt with (F - m'v^2) times
+// the take-up (virtual work, physics.md §2-3: the hub share); and F is the
+// installation tension plus EA times the belt's stretch over the free span
+// length, (L - L0) / sum l0 (eq. 6).
+TEST(Design, TheSpringTorqueIsTheMomentOfTheTensionItSets) {
+  const ir::Model m = compiledModel(armDrive());
+  const design::OperatingPointDesign p = onlyPoint(design::designOf(m));
+  ASSERT_TRUE(p.closes());
+  const double F = p.spans[0].tension;
+  for (const design::SpanDesign& s : p.spans) EXPECT_NEAR(s.tension, F, 1e-9);
+  const design::TensionerDesign& arm = p.tensioners[0];
+  EXPECT_NEAR(arm.springTorque, (F - p.centrifugal) * arm.takeUp, 1e-9 * arm.springTorque);
+  double spans = 0;
+  for (const ir::Span& s : m.spans) spans += s.length;
+  EXPECT_NEAR(F, 300 + 120e3 * (p.beltLength - m.belt.length) / spans, 1e-8);
+  // m'v^2 at 2000 rpm on the 60 mm crank.
+  const double v = 0.06 * 2000 * kPi / 30;
+  EXPECT_NEAR(p.centrifugal, 0.1 * v * v, 1e-12);
+  // The spring: 5 N*m at the nominal angle, 10 N*m/rad less per radian into the belt.
+  EXPECT_NEAR(arm.springTorque,
+              5 - 10 * m.tensioners[0].intoBelt * (arm.angle - m.tensioners[0].nominalAngle),
+              1e-12);
+  // Within the stops [-120, -60] deg: the free arm is the stop into the belt.
+  ASSERT_TRUE(arm.toFreeArm && arm.toLoadStop);
+  EXPECT_NEAR(*arm.toFreeArm + *arm.toLoadStop, 60 * kDegree, 1e-12);
+}
+
+// Euler–Eytelwein with the centrifugal term (physics.md §6, eq. 13) by hand:
+// on two equal pulleys with equal spans the load M moves M / (2 r) from the
+// slack to the tight span, F_t,s = F_0 +- M / (2 r), and the slip margin is
+// e^{mu pi} (F_s - m'v^2) / (F_t - m'v^2).
+TEST(Design, TheSlipMarginIsTheCapstanLimitOverTheRatioNeeded) {
+  const double r = 0.05, M = 5, mu = 0.5;
+  const ir::Model m = compiledModel(twoPulleys(50, 50, 300, M, 0.1, mu, 3000));
+  const design::OperatingPointDesign p = onlyPoint(design::designOf(m));
+  ASSERT_TRUE(p.closes());
+  const double v = r * 3000 * kPi / 30, centrifugal = 0.1 * v * v;
+  const double tight = 300 + M / (2 * r), slack = 300 - M / (2 * r);
+  const double margin = std::exp(mu * kPi) * (slack - centrifugal) / (tight - centrifugal);
+  for (const design::PulleyDesign& q : p.pulleys) {
+    EXPECT_NEAR(q.pull, M / r, 1e-9);
+    EXPECT_NEAR(q.requiredRatio, (tight - centrifugal) / (slack - centrifugal), 1e-12);
+    ASSERT_TRUE(q.capstanLimit && q.slipMargin);
+    EXPECT_NEAR(*q.capstanLimit, std::exp(mu * kPi), 1e-12);
+    EXPECT_NEAR(*q.slipMargin, margin, 1e-12);
+  }
+  // The hub loads: both spans along x, so F_t + F_s - 2 m'v^2.
+  for (const design::PulleyDesign& q : p.pulleys)
+    EXPECT_NEAR(q.hubLoad, tight + slack - 2 * centrifugal, 1e-9);
+}
+
+// Without the belt's friction coefficient: no capstan limit, no margin.
+TEST(Design, WithoutAFrictionCoefficientThereAreNoSlipMargins) {
+  std::string text = twoPulleys(50, 50, 300, 5);
+  const std::string friction = "  friction = 0.5";
+  text.replace(text.find(friction), friction.size(), "");
+  const design::OperatingPointDesign p = onlyPoint(design::designOf(compiledModel(text)));
+  ASSERT_TRUE(p.closes());
+  for (const design::PulleyDesign& q : p.pulleys) {
+    EXPECT_FALSE(q.capstanLimit);
+    EXPECT_FALSE(q.slipMargin);
+  }
+}
+
+// A load the capstan law cannot pass: F_s - m'v^2 = 300 - 250 - 24.7 N
+// against F_t - m'v^2 = 550 - 24.7 N, a ratio of 20.74 where e^{0.5 pi} = 4.81.
+TEST(Design, APulleyThatSlipsKeepsTheDesignFromClosing) {
+  const design::OperatingPointDesign p =
+      onlyPoint(design::designOf(compiledModel(twoPulleys(50, 50, 300, 25))));
+  ASSERT_FALSE(p.closes());
+  ASSERT_EQ(p.problems.size(), 2u);  // both pulleys
+  EXPECT_NE(p.problems[0].find("pulley Crank slips: it needs a tension ratio of 20.74"),
+            std::string::npos)
+      << p.problems[0];
+  EXPECT_NE(p.problems[0].find("the capstan law allows e^(μβ) = 4.81"), std::string::npos)
+      << p.problems[0];
+}
+
+// A load beyond the installation tension: the slack span would carry a
+// negative force; the design says so (or that there is no equilibrium).
+TEST(Design, ASlackSpanKeepsTheDesignFromClosing) {
+  const design::OperatingPointDesign p =
+      onlyPoint(design::designOf(compiledModel(twoPulleys(50, 50, 300, 40))));
+  ASSERT_FALSE(p.closes());
+  std::string all;
+  for (const std::string& s : p.problems) all += s + "\n";
+  EXPECT_TRUE(all.find("is slack") != std::string::npos ||
+              all.find("no static equilibrium") != std::string::npos)
+      << all;
+}
+
+// An arm whose equilibrium (-82 deg) lies beyond its free-arm stop at -85
+// deg: the message of the runs.
+TEST(Design, AnArmPastItsStopKeepsTheDesignFromClosing) {
+  const design::OperatingPointDesign p =
+      onlyPoint(design::designOf(compiledModel(armDrive("stops = [-120, -85] deg"))));
+  ASSERT_FALSE(p.closes());
+  ASSERT_FALSE(p.problems.empty());
+  EXPECT_NE(p.problems[0].find("would have to pass its"), std::string::npos) << p.problems[0];
+  EXPECT_TRUE(p.solved);
+}
+
+}  // namespace
+}  // namespace beltc
