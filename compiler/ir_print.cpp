@@ -97,7 +97,7 @@ std::string print(const Model& m, bool positions) {
     if (m.belt.freeLength > 0)
       out << " (from its unstretched length " << roundTrip(m.belt.freeLength) << " m)";
     out << ", length " << roundTrip(m.belt.length) << " m";
-    if (m.belt.pitchOffset > 0) out << ", pitch offset " << roundTrip(m.belt.pitchOffset) << " m";
+    if (m.belt.pitchOffset) out << ", pitch offset " << roundTrip(*m.belt.pitchOffset) << " m";
     if (m.belt.friction > 0) out << ", friction " << roundTrip(m.belt.friction);
     out << "\n";
     out << "  loop " << (m.loopSense > 0 ? "counter-clockwise" : "clockwise") << ", engine cycle "
@@ -105,8 +105,9 @@ std::string print(const Model& m, bool positions) {
   }
   for (const Pulley& p : m.pulleys) {
     out << "  pulley " << p.name << line(p.location) << ": center " << point(p.center)
-        << ", radius " << roundTrip(p.radius) << " m, "
-        << (p.side == Side::Inner ? "inner" : "back") << ", turns "
+        << ", radius " << roundTrip(p.radius) << " m"
+        << (p.effectiveRadius > 0 ? " (effective " + roundTrip(p.effectiveRadius) + " m)" : "")
+        << ", " << (p.side == Side::Inner ? "inner" : "back") << ", turns "
         << (p.rotationSense > 0 ? "counter-clockwise" : "clockwise") << ", wrap "
         << roundTrip(p.wrapAngle) << " rad";
     if (!p.lockedArm.empty()) out << ", held by the locked arm of " << p.lockedArm;
@@ -127,15 +128,19 @@ std::string print(const Model& m, bool positions) {
     if (t.pulley >= 0) out << ", carries " << m.pulleys[static_cast<std::size_t>(t.pulley)].name;
     out << ", into the belt " << (t.intoBelt > 0 ? "counter-clockwise" : "clockwise");
     if (t.coordinate >= 0) out << ", coordinate " << t.coordinate;
+    if (t.freeArm) out << ", free arm at " << roundTrip(*t.freeArm) << " rad";
     if (const HydraulicStrut* s = t.strut())
       out << ", strut from " << roundTrip(s->attachment) << " m along the arm to "
           << point(s->anchor) << " (" << roundTrip(s->length) << " m), preload "
           << roundTrip(s->preload) << " N, rate " << roundTrip(s->rate) << " N/m, c "
           << roundTrip(s->oilStiffness) << " N/m, d " << roundTrip(s->oilDamping) << " N*s/m";
     if (const TorsionSpring* s = t.spring())
-      out << ", spring " << roundTrip(s->torque) << " N*m at the nominal angle, rate "
-          << roundTrip(s->rate) << " N*m/rad, friction " << roundTrip(s->frictionLoading)
-          << " N*m loading / " << roundTrip(s->frictionUnloading) << " N*m unloading";
+      out << ", spring " << roundTrip(s->torque) << " N*m at the nominal angle"
+          << (s->torqueAtFreeArm ? " (" + roundTrip(*s->torqueAtFreeArm) + " N*m at the free arm)"
+                                 : std::string())
+          << ", rate " << roundTrip(s->rate) << " N*m/rad, friction "
+          << roundTrip(s->frictionLoading) << " N*m loading / " << roundTrip(s->frictionUnloading)
+          << " N*m unloading";
     if (hydraulic && t.internalState >= 0) out << ", state " << t.internalState;
     if (!t.contacts.empty()) {
       out << ", can touch";

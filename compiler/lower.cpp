@@ -239,8 +239,33 @@ class Lowering {
         continue;
       }
       t.intoBelt = lengthening > 0 ? 1 : -1;
+      catalogueForm(t);
       strutLength(t);
     }
+  }
+
+  // A tensioner in catalogue form: its free arm must lie into the belt from
+  // the nominal angle (E605), where the spring turns the arm without a
+  // belt; a spring given by its torque M_f there has, at the nominal angle,
+  // M_0 = M_f + k (the turn from the free arm out to the nominal angle)
+  // (physics.md §3: M(angle) = M_0 - k (angle - nominal), into the belt).
+  void catalogueForm(ir::Tensioner& t) {
+    if (!t.freeArm) return;
+    const double turn = t.intoBelt * (*t.freeArm - t.nominalAngle);
+    if (!(turn > 0)) {
+      diagnostics_.report(Code::InfeasibleArm, t.stops->location,
+                          "the free arm of tensioner `" + t.name + "` at " +
+                              layout::degreesText(*t.freeArm) +
+                              " lies out of the belt from its nominal angle (" +
+                              layout::degreesText(t.nominalAngle) +
+                              "): the arm presses its pulley into the belt turning " +
+                              (t.intoBelt > 0 ? "counter-clockwise" : "clockwise") +
+                              ", so the free arm is the stop on that side (are `free_arm` and "
+                              "`load_stop` swapped?)");
+      return;
+    }
+    if (ir::TorsionSpring* spring = std::get_if<ir::TorsionSpring>(&t.type))
+      if (spring->torqueAtFreeArm) spring->torque = *spring->torqueAtFreeArm + spring->rate * turn;
   }
 
   // A hydraulic tensioner's nominal strut length; E605 if it has none.
@@ -509,6 +534,7 @@ bool lowerModel(ir::Model& model, Diagnostics& diagnostics) {
     check.untested();
     for (ir::Tensioner& t : model.tensioners) {
       if (t.intoBelt == 0) continue;
+      lower.catalogueForm(t);
       lower.strutLength(t);
       check.spring(t);
     }

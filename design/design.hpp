@@ -76,7 +76,7 @@ struct DriveDesign {
   std::string name, sourceFile, sourceHash;
   std::string beltName;
   double friction = 0;       // mu, 0: not given
-  double pitchOffset = 0;    // m, 0: not given
+  std::optional<double> pitchOffset;  // m, when given
   double nominalLength = 0;  // m, the nominal layout's pitch length
   double freeLength = 0;     // m, the unstretched pitch length
   std::vector<OperatingPointDesign> points;

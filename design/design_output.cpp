@@ -34,9 +34,9 @@ std::string pointText(rt::Point p) {
 }
 
 std::string effectiveLengthText(const DriveDesign& d, double pitchLength) {
-  return d.pitchOffset > 0
+  return d.pitchOffset
              ? ", effective " +
-                   fixed((pitchLength - 2 * std::numbers::pi * d.pitchOffset) * 1e3, 2) + " mm"
+                   fixed((pitchLength - 2 * std::numbers::pi * *d.pitchOffset) * 1e3, 2) + " mm"
              : std::string();
 }
 
@@ -194,7 +194,7 @@ std::string csv(const DriveDesign& d) {
   const std::string belt = "belt " + d.beltName;
   rows.number(belt, "nominal pitch length", "mm", d.nominalLength * 1e3);
   rows.number(belt, "unstretched pitch length", "mm", d.freeLength * 1e3);
-  if (d.pitchOffset > 0) rows.number(belt, "pitch offset", "mm", d.pitchOffset * 1e3);
+  if (d.pitchOffset) rows.number(belt, "pitch offset", "mm", *d.pitchOffset * 1e3);
   if (d.friction > 0) rows.number(belt, "friction coefficient", "", d.friction);
   for (const OperatingPointDesign& p : d.points) {
     rows.at(&p);
@@ -298,19 +298,18 @@ std::string json(const DriveDesign& d, std::string_view version) {
     }
     points.push_back(std::move(o));
   }
-  const Json document = {
-      {"drive", d.name},
-      {"source", d.sourceFile},
-      {"source_hash", d.sourceHash},
-      {"beltc", std::string(version)},
-      {"belt",
-       {{"name", d.beltName},
-        {"nominal_pitch_length_mm", d.nominalLength * 1e3},
-        {"unstretched_pitch_length_mm", d.freeLength * 1e3},
-        {"pitch_offset_mm", d.pitchOffset > 0 ? Json(d.pitchOffset * 1e3) : Json(nullptr)},
-        {"friction", d.friction > 0 ? Json(d.friction) : Json(nullptr)}}},
-      {"closes", d.closes()},
-      {"operating_points", std::move(points)}};
+  const Json document = {{"drive", d.name},
+                         {"source", d.sourceFile},
+                         {"source_hash", d.sourceHash},
+                         {"beltc", std::string(version)},
+                         {"belt",
+                          {{"name", d.beltName},
+                           {"nominal_pitch_length_mm", d.nominalLength * 1e3},
+                           {"unstretched_pitch_length_mm", d.freeLength * 1e3},
+                           {"pitch_offset_mm", number(d.pitchOffset, 1e3)},
+                           {"friction", d.friction > 0 ? Json(d.friction) : Json(nullptr)}}},
+                         {"closes", d.closes()},
+                         {"operating_points", std::move(points)}};
   return document.dump(2) + "\n";
 }
 

@@ -115,7 +115,7 @@ void readInstallation(const ast::Declaration& d, PropertyReader& r, Diagnostics&
     diagnostics.note(given[0]->keyLocation, "given here");
   }
   const ast::Property* offset = r.find("pitch_offset");
-  if (offset) belt.pitchOffset = r.quantity("pitch_offset").value_or(0);
+  if (offset) belt.pitchOffset = r.quantity("pitch_offset");
   if (given.empty()) {
     diagnostics.report(Code::MissingProperty, d.closeLocation,
                        "belt `" + d.name +
@@ -140,7 +140,7 @@ void readInstallation(const ast::Declaration& d, PropertyReader& r, Diagnostics&
     return;
   }
   belt.freeLength =
-      r.quantity("effective_length").value_or(0) + 2 * std::numbers::pi * belt.pitchOffset;
+      r.quantity("effective_length").value_or(0) + 2 * std::numbers::pi * belt.pitchOffset.value_or(0);
 }
 
 }  // namespace

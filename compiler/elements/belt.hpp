@@ -1,6 +1,7 @@
 // The belt's record in the model IR (compiler/ir.hpp). Its checks: belt.cpp.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "compiler/source.hpp"
@@ -19,8 +20,8 @@ struct Belt {
   double freeLength = 0;
   Location lengthLocation;
   // How far the pitch line lies outside the effective line on an inner
-  // pulley, m (`pitch_offset`); 0 when not given.
-  double pitchOffset = 0;
+  // pulley, m (`pitch_offset`), when given.
+  std::optional<double> pitchOffset;
   // The effective friction coefficient between belt and pulley (the wedge
   // of a ribbed belt included), for the slip margins of the design
   // (physics.md §6); 0 when not given.

@@ -127,6 +127,9 @@ void check(const ast::Declaration& d, CheckContext& c);
 namespace pulley {
 const ElementSchema& schema();
 void check(const ast::Declaration& d, CheckContext& c);
+// The pitch radius of a pulley given by its effective diameter, with the
+// belt's pitch offset.
+void resolved(CheckContext& c);
 // A body's load (a pulley's, a rotor's): its schema entry and its reading.
 PropertySchema loadProperty(const std::string& body);
 ir::LoadTorque loadTorque(PropertyReader& r, const ast::Property& p);

@@ -9,7 +9,7 @@ namespace beltc::elements {
 const std::vector<DeclarationKind>& declarationKinds() {
   static const std::vector<DeclarationKind> kinds = {
       {"belt", belt::check, nullptr, {{"belt", &belt::schema(), ""}}},
-      {"pulley", pulley::check, nullptr, {{"pulley", &pulley::schema(), ""}}},
+      {"pulley", pulley::check, pulley::resolved, {{"pulley", &pulley::schema(), ""}}},
       {"rotor", rotor::check, rotor::resolved, {{"rotor", &rotor::schema(), ""}}},
       {"coupling", coupling::checkSpring, nullptr, {{"coupling", &coupling::springSchema(), ""}}},
       {"clutch", coupling::checkClutch, nullptr, {{"clutch", &coupling::clutchSchema(), ""}}},

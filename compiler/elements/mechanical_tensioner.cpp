@@ -20,7 +20,7 @@ const std::vector<PropertySchema>& mechanicalProperties() {
        .least = -1e4,
        .most = 1e4,
        .range = "a tensioner spring's torque",
-       .fallback = "required, or `preload_angle`",
+       .fallback = "required, or `preload_angle` or `free_arm_torque`",
        .example = "spring_torque = 36 N*m",
        .meaning = "spring torque at the nominal angle, into the belt",
        .variant = "mechanical"},
@@ -29,6 +29,17 @@ const std::vector<PropertySchema>& mechanicalProperties() {
        .fallback = "—",
        .meaning = "the spring's wind-up at the nominal angle, instead of `spring_torque` "
                   "(torque = rate × angle)",
+       .variant = "mechanical"},
+      {.key = "free_arm_torque",
+       .unit = "N*m",
+       .least = -1e4,
+       .most = 1e4,
+       .range = "a tensioner spring's torque",
+       .fallback = "—",
+       .example = "free_arm_torque = 20 N*m",
+       .meaning = "spring torque at the free arm (its preload, into the belt), instead of "
+                  "`spring_torque`: at the nominal angle it is this plus the rate times the "
+                  "turn from the free arm",
        .variant = "mechanical"},
       {.key = "friction",
        .unit = "N*m",
@@ -62,10 +73,18 @@ void checkMechanical(PropertyReader& r, ir::Tensioner& t) {
   spring.rate = r.required("spring_rate").value_or(0);
   const ast::Property* torque = r.find("spring_torque");
   const ast::Property* preload = r.find("preload_angle");
-  if (torque && preload) {
-    diagnostics.report(Code::ConflictingProperties, preload->keyLocation,
-                       "give the spring's `spring_torque` at the nominal angle or its "
-                       "`preload_angle`, not both");
+  const ast::Property* atFreeArm = r.find("free_arm_torque");
+  if ((torque != nullptr) + (preload != nullptr) + (atFreeArm != nullptr) > 1) {
+    diagnostics.report(Code::ConflictingProperties, (atFreeArm ? atFreeArm : preload)->keyLocation,
+                       "give the spring's `spring_torque` at the nominal angle, its "
+                       "`preload_angle` or its `free_arm_torque`, one of them");
+  } else if (atFreeArm) {
+    spring.torqueAtFreeArm = r.quantity("free_arm_torque");
+    t.springLocation = atFreeArm->keyLocation;
+    if (!r.has("free_arm"))
+      diagnostics.report(Code::MissingProperty, atFreeArm->keyLocation,
+                         "a `free_arm_torque` needs the arm's `free_arm` angle (and its "
+                         "`load_stop`), where the spring has it");
   } else if (torque) {
     spring.torque = r.quantity("spring_torque").value_or(0);
     t.springLocation = torque->keyLocation;

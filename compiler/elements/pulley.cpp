@@ -1,7 +1,9 @@
 // A pulley: fixed, on a tensioner's arm (`on`), or the crank (`driven by`);
 // a free one has an inertia and a load (physics.md §1).
+#include <algorithm>
 #include <cmath>
 
+#include "beltc/runtime/format.hpp"
 #include "compiler/elements/element.hpp"
 
 namespace beltc::elements::pulley {
@@ -27,8 +29,27 @@ const ElementSchema& schema() {
            .least = 1e-3,
            .most = 1,
            .range = "a pulley's radius",
+           .fallback = "required, unless `diameter` or `effective_diameter`",
            .example = "radius = 40 mm",
            .meaning = "pitch radius"},
+          {.key = "diameter",
+           .unit = "mm",
+           .sign = Bound::Sign::Positive,
+           .least = 2e-3,
+           .most = 2,
+           .range = "a pulley's diameter",
+           .fallback = "—",
+           .meaning = "pitch diameter, instead of `radius`"},
+          {.key = "effective_diameter",
+           .unit = "mm",
+           .sign = Bound::Sign::Positive,
+           .least = 2e-3,
+           .most = 2,
+           .range = "a pulley's diameter",
+           .fallback = "—",
+           .meaning = "effective diameter (as catalogues give it), instead of `radius`: the "
+                      "pitch diameter is d_e + 2h on an inner pulley and d_e − 2h on a back-side "
+                      "one, h the belt's `pitch_offset`"},
           {.key = "side",
            .shape = ValueShape::Keyword,
            .fallback = "`inner`",
@@ -143,6 +164,73 @@ ir::LoadTorque loadTorque(PropertyReader& r, const ast::Property& p) {
   return load;
 }
 
+namespace {
+// The pulley's size: its pitch `radius` or `diameter`, or its
+// `effective_diameter` (converted by `resolved`); one of them, a second is
+// an error at the second, with a note at the first.
+void readSize(const ast::Declaration& d, PropertyReader& r, Diagnostics& diagnostics,
+              ir::Pulley& p) {
+  std::vector<const ast::Property*> given;
+  for (const char* key : {"radius", "diameter", "effective_diameter"})
+    if (const ast::Property* q = r.find(key)) given.push_back(q);
+  std::sort(given.begin(), given.end(), [](const ast::Property* a, const ast::Property* b) {
+    return std::pair(a->keyLocation.line, a->keyLocation.column) <
+           std::pair(b->keyLocation.line, b->keyLocation.column);
+  });
+  for (std::size_t i = 1; i < given.size(); ++i) {
+    diagnostics.report(Code::ConflictingProperties, given[i]->keyLocation,
+                       "`" + given[i]->key + "` and `" + given[0]->key +
+                           "` both give the size of "
+                           "pulley `" +
+                           d.name + "`; give one");
+    diagnostics.note(given[0]->keyLocation, "given here");
+  }
+  p.radius = 1;
+  if (given.empty()) {
+    diagnostics.report(Code::MissingProperty, d.closeLocation,
+                       "pulley `" + d.name +
+                           "` needs its size: `radius` (pitch, e.g. `radius = 40 mm`), "
+                           "`diameter` or `effective_diameter`");
+    return;
+  }
+  const std::string& key = given[0]->key;
+  p.radiusLocation = given[0]->keyLocation;
+  const double size = r.quantity(key).value_or(key == "radius" ? 1 : 2);
+  if (key == "effective_diameter")
+    p.effectiveRadius = size / 2;
+  else
+    p.radius = key == "radius" ? size : size / 2;
+}
+}  // namespace
+
+void resolved(CheckContext& c) {
+  const ir::Belt& belt = c.model.belt;
+  for (ir::Pulley& p : c.model.pulleys) {
+    if (!(p.effectiveRadius > 0)) continue;
+    if (!belt.pitchOffset) {
+      if (belt.location.valid())
+        c.diagnostics.report(Code::MissingProperty, p.radiusLocation,
+                             "an `effective_diameter` needs the belt's `pitch_offset` (e.g. "
+                             "`pitch_offset = 0.9 mm`) to give the pitch diameter");
+      continue;
+    }
+    // The pitch line lies h outside the effective line on an inner pulley;
+    // on a back-side pulley the belt lies the other way round.
+    const double h = *belt.pitchOffset;
+    p.radius = p.side == ir::Side::Inner ? p.effectiveRadius + h : p.effectiveRadius - h;
+    if (!(p.radius >= 1e-3)) {
+      c.diagnostics.report(Code::OutOfRange, p.radiusLocation,
+                           "pulley `" + p.name + "` of effective diameter " +
+                               rt::formatShort(2e3 * p.effectiveRadius, 4) +
+                               " mm on the back side has a pitch radius of " +
+                               rt::formatShort(1e3 * p.radius, 4) +
+                               " mm with the belt's pitch offset of " +
+                               rt::formatShort(1e3 * h, 4) + " mm; it must be at least 1 mm");
+      p.radius = 1;
+    }
+  }
+}
+
 void check(const ast::Declaration& d, CheckContext& c) {
   if (!c.firstDefinition(d)) return;
   PropertyReader r = c.read(d, schema());
@@ -177,7 +265,7 @@ void check(const ast::Declaration& d, CheckContext& c) {
     if (!r.has("center")) r.missing("center");
     if (const auto center = r.vector("center")) p.center = *center;
   }
-  p.radius = r.required("radius").value_or(1);
+  readSize(d, r, c.diagnostics, p);
   if (const auto side = r.keyword("side")) p.side = *side == 0 ? ir::Side::Inner : ir::Side::Back;
   p.prescribed = drivenBy(r, c, d, "the crank", "2e-4 kg*m^2",
                           [&c, index](int e) { c.model.pulleys[index].excitation = e; });

@@ -43,6 +43,11 @@ struct Pulley {
   Location location;
   Vec2 center;    // m
   double radius;  // m (pitch radius)
+  // Given by its effective diameter (`effective_diameter`): half of it, m,
+  // converted to the pitch radius once the belt's pitch offset is known
+  // (pulley::resolved); 0 otherwise.
+  double effectiveRadius = 0;
+  Location radiusLocation;  // where the radius, diameter or effective diameter is given
   Side side = Side::Inner;
   bool prescribed = false;  // the crank: rotation prescribed by the excitation
   int excitation = -1;      // index into Model::excitations, -1: uniform rotation

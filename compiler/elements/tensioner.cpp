@@ -58,6 +58,16 @@ std::vector<PropertySchema> armProperties() {
        .unit = "deg",
        .fallback = "none",
        .meaning = "lower and upper arm angle; the nominal angle lies between"},
+      {.key = "free_arm",
+       .unit = "deg",
+       .fallback = "—",
+       .meaning = "the arm's angle without a belt, where its spring turns it to (a stop), with "
+                  "`load_stop` instead of `stops` (a catalogue's form); it lies into the belt "
+                  "from the nominal angle"},
+      {.key = "load_stop",
+       .unit = "deg",
+       .fallback = "—",
+       .meaning = "the stop out of the belt, with `free_arm`"},
       {.key = "stop_stiffness",
        .unit = "N*m/rad",
        .sign = Bound::Sign::Positive,
@@ -78,40 +88,93 @@ std::vector<PropertySchema> armProperties() {
   };
 }
 
+// The stops in catalogue form: the free arm and the load stop, both or
+// neither, and not beside `stops`.
+bool catalogueStops(PropertyReader& r, ir::Tensioner& t, Diagnostics& diagnostics, double& low,
+                    double& high, Location& location) {
+  const ast::Property* freeArm = r.find("free_arm");
+  const ast::Property* loadStop = r.find("load_stop");
+  if (const ast::Property* stops = r.find("stops")) {
+    const ast::Property* other = freeArm ? freeArm : loadStop;
+    diagnostics.report(Code::ConflictingProperties, other->keyLocation,
+                       "`" + other->key +
+                           "` and `stops` both give the arm's stops; give "
+                           "`stops` or `free_arm` and `load_stop`");
+    diagnostics.note(stops->keyLocation, "given here");
+    return false;
+  }
+  if (!freeArm || !loadStop) {
+    r.missing(freeArm ? "load_stop" : "free_arm");
+    return false;
+  }
+  const auto free = r.quantity("free_arm");
+  const auto load = r.quantity("load_stop");
+  if (!free || !load) return false;
+  if (*free == *load) {
+    diagnostics.report(Code::OutOfRange, loadStop->value->location,
+                       "the load stop is where the free arm is: the arm could not turn");
+    return false;
+  }
+  t.freeArm = *free;
+  low = std::min(*free, *load);
+  high = std::max(*free, *load);
+  location = freeArm->value->location;
+  return true;
+}
+
+// The stops as `stops = [min, max] deg`.
+bool listedStops(PropertyReader& r, const ast::Property& stops, Diagnostics& diagnostics,
+                 double& low, double& high, Location& location) {
+  const auto* list = stops.value ? std::get_if<ast::ListValue>(&stops.value->kind) : nullptr;
+  if (!list || list->items.size() != 2) {
+    r.wrongKind(stops, "the two limits of the arm angle, e.g. `[-120, -60] deg`");
+    return false;
+  }
+  const Dimension angle = r.schema("stops").dimension();
+  const auto first = toSI(list->items[0], angle, "`stops`", diagnostics, &list->unit);
+  const auto second = toSI(list->items[1], angle, "`stops`", diagnostics, &list->unit);
+  if (!first || !second) return false;
+  if (!(*first < *second)) {
+    diagnostics.report(Code::OutOfRange, stops.value->location,
+                       "the first stop is the lower arm angle: it must be below the second");
+    return false;
+  }
+  low = *first;
+  high = *second;
+  location = stops.value->location;
+  return true;
+}
+
 void checkStops(PropertyReader& r, ir::Tensioner& t, Diagnostics& diagnostics) {
-  const ast::Property* stops = r.find("stops");
-  if (!stops) {
+  double low = 0, high = 0;
+  Location location;
+  bool given = false;
+  if (r.has("free_arm") || r.has("load_stop")) {
+    given = catalogueStops(r, t, diagnostics, low, high, location);
+  } else if (const ast::Property* stops = r.find("stops")) {
+    given = listedStops(r, *stops, diagnostics, low, high, location);
+  } else {
     for (const char* key : {"stop_stiffness", "stop_damping"})
       if (const ast::Property* p = r.find(key))
         diagnostics.report(Code::ConflictingProperties, p->keyLocation,
-                           "`" + std::string(key) + "` without `stops = [min, max] deg`");
-    return;
+                           "`" + std::string(key) +
+                               "` without `stops = [min, max] deg` (or `free_arm` and "
+                               "`load_stop`)");
   }
-  const auto* list = stops->value ? std::get_if<ast::ListValue>(&stops->value->kind) : nullptr;
-  if (!list || list->items.size() != 2) {
-    r.wrongKind(*stops, "the two limits of the arm angle, e.g. `[-120, -60] deg`");
-    return;
-  }
-  const Dimension angle = r.schema("stops").dimension();
-  const auto low = toSI(list->items[0], angle, "`stops`", diagnostics, &list->unit);
-  const auto high = toSI(list->items[1], angle, "`stops`", diagnostics, &list->unit);
-  if (!low || !high) return;
-  if (!(*low < *high)) {
-    diagnostics.report(Code::OutOfRange, stops->value->location,
-                       "the first stop is the lower arm angle: it must be below the second");
-    return;
-  }
+  if (!given) return;
   ir::EndStops& s = t.stops.emplace();
-  s.location = stops->value->location;
-  s.min = *low;
-  s.max = *high;
+  s.location = location;
+  s.min = low;
+  s.max = high;
   s.stiffness = r.quantity("stop_stiffness").value_or(1e4);
   // Hunt-Crossley damping: torque per rad of penetration per rad/s. The
   // default damps an impact at 1 deg penetration like 5 N*m*s/rad would.
   s.damping = r.quantity("stop_damping").value_or(300);
   if (t.nominalAngle < s.min || t.nominalAngle > s.max) {
-    diagnostics.report(Code::OutOfRange, stops->value->location,
-                       "the nominal arm angle lies outside the stops");
+    diagnostics.report(Code::OutOfRange, location,
+                       t.freeArm ? "the nominal arm angle lies outside the free arm and the load "
+                                   "stop"
+                                 : "the nominal arm angle lies outside the stops");
     if (const ast::Property* a = r.find("angle"))
       diagnostics.note(a->keyLocation, "the nominal angle");
   }

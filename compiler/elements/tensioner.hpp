@@ -25,6 +25,10 @@ struct EndStops {
 // The mechanical tensioner's torsion spring and Coulomb friction (physics.md §3).
 struct TorsionSpring {
   double torque = 0;             // N*m at the nominal angle, positive into the belt
+  // Given in catalogue form, the torque at the free arm (`free_arm_torque`),
+  // N*m into the belt: `torque` follows once the lowering knows which way is
+  // into the belt.
+  std::optional<double> torqueAtFreeArm;
   double rate = 0;               // N*m/rad
   double frictionLoading = 0;    // N*m, while the arm moves out of the belt
   double frictionUnloading = 0;  // N*m, while it moves into the belt
@@ -58,6 +62,10 @@ struct Tensioner {
   double pulleyMass = 0;    // kg, at the arm's end (adds m L^2)
   bool locked = false;      // held at the nominal angle (checking only: it leaves the model)
   std::optional<EndStops> stops;
+  // In catalogue form (`free_arm` and `load_stop` instead of `stops`): the
+  // angle the arm rests at without a belt, one of the stops, which the
+  // lowering checks lies into the belt from the nominal angle.
+  std::optional<double> freeArm;
   // What turns the arm into the belt: `type = mechanical` or `hydraulic`.
   std::variant<TorsionSpring, HydraulicStrut> type;
   Location springLocation;  // the spring's or strut's preload, for diagnostics about it

@@ -260,5 +260,88 @@ TEST(Design, AnArmPastItsStopKeepsTheDesignFromClosing) {
   EXPECT_TRUE(p.solved);
 }
 
+// A drive as a catalogue states it: pulleys by pitch diameter and by
+// effective diameter, the belt by its effective length, all with the belt's
+// pitch offset h = 0.9 mm: pitch radii d / 2, d_e / 2 + h (inner) and
+// d_e / 2 - h (back side), the pitch length L_e + 2 pi h; the design the
+// same as the drive given by pitch radii and pitch length.
+TEST(Design, PulleysByDiameterAndEffectiveDiameterAreTheirPitchRadii) {
+  const std::string catalogue =
+      "drive Catalogue {\n"
+      "  belt B { EA = 120 kN  DA = 15 N*s  mass = 0.1 kg/m  effective_length = 908 mm\n"
+      "           pitch_offset = 0.9 mm  friction = 0.8 }\n"
+      "  pulley Crank { center = (0, 0) mm  diameter = 120 mm  driven }\n"
+      "  pulley Alt { center = (0, 300) mm  effective_diameter = 78.2 mm  inertia = 1e-3 kg*m^2 }\n"
+      "  tensioner T { pivot = (-70, 200) mm  arm = 50 mm  angle = -90 deg\n"
+      "                inertia = 1e-4 kg*m^2  pulley_mass = 0.1 kg\n"
+      "                spring_rate = 10 N*m/rad  spring_torque = 5 N*m  friction = 0 N*m }\n"
+      "  pulley Idler { on = T  effective_diameter = 51.8 mm  side = back  inertia = 2e-5 kg*m^2 "
+      "}\n"
+      "  route Crank -> Idler -> Alt\n"
+      "  analysis A { speed = 2000 rpm }\n"
+      "}\n";
+  const ir::Model m = compiledModel(catalogue);
+  ASSERT_EQ(m.pulleys.size(), 3u);
+  EXPECT_EQ(m.pulleys[0].radius, 0.06);
+  EXPECT_NEAR(m.pulleys[1].radius, 0.0391 + 0.0009, 1e-16);
+  EXPECT_NEAR(m.pulleys[2].radius, 0.0259 - 0.0009, 1e-16);
+  EXPECT_NEAR(m.belt.freeLength, 0.908 + 2 * kPi * 0.0009, 1e-15);
+  std::ostringstream pitch;
+  pitch.precision(17);
+  pitch << "drive Catalogue {\n"
+        << "  belt B { EA = 120 kN  DA = 15 N*s  mass = 0.1 kg/m  length = "
+        << m.belt.freeLength * 1e3 << " mm  friction = 0.8 }\n"
+        << "  pulley Crank { center = (0, 0) mm  radius = 60 mm  driven }\n"
+        << "  pulley Alt { center = (0, 300) mm  radius = " << m.pulleys[1].radius * 1e3
+        << " mm  inertia = 1e-3 kg*m^2 }\n"
+        << "  tensioner T { pivot = (-70, 200) mm  arm = 50 mm  angle = -90 deg\n"
+        << "                inertia = 1e-4 kg*m^2  pulley_mass = 0.1 kg\n"
+        << "                spring_rate = 10 N*m/rad  spring_torque = 5 N*m  friction = 0 N*m }\n"
+        << "  pulley Idler { on = T  radius = " << m.pulleys[2].radius * 1e3
+        << " mm  side = back  inertia = 2e-5 kg*m^2 }\n"
+        << "  route Crank -> Idler -> Alt\n"
+        << "  analysis A { speed = 2000 rpm }\n"
+        << "}\n";
+  const design::OperatingPointDesign a = onlyPoint(design::designOf(m));
+  const design::OperatingPointDesign b = onlyPoint(design::designOf(compiledModel(pitch.str())));
+  ASSERT_TRUE(a.closes());
+  EXPECT_NEAR(a.beltLength, b.beltLength, 1e-12);
+  EXPECT_NEAR(a.tensioners[0].angle, b.tensioners[0].angle, 1e-9);
+  for (std::size_t k = 0; k < a.spans.size(); ++k)
+    EXPECT_NEAR(a.spans[k].tension, b.spans[k].tension, 1e-6);
+}
+
+// A tensioner in catalogue form: the free arm at -60 deg (into the belt
+// from the nominal -90 deg), the load stop at -120 deg, 2 N*m at the free
+// arm and 6 N*m/rad: at the nominal angle 2 + 6 pi / 6 N*m, the stops
+// [-120, -60] deg. The design is the one of the drive given so.
+TEST(Design, ATensionerInCatalogueFormIsItsSpringAtTheNominalAngle) {
+  std::string catalogue = armDrive("free_arm = -60 deg  load_stop = -120 deg");
+  const std::string spring = "spring_rate = 10 N*m/rad  spring_torque = 5 N*m";
+  catalogue.replace(catalogue.find(spring), spring.size(),
+                    "spring_rate = 6 N*m/rad  free_arm_torque = 2 N*m");
+  const ir::Model m = compiledModel(catalogue);
+  ASSERT_EQ(m.tensioners.size(), 1u);
+  const ir::Tensioner& t = m.tensioners[0];
+  ASSERT_TRUE(t.spring() && t.stops && t.freeArm);
+  EXPECT_EQ(t.intoBelt, 1);
+  EXPECT_NEAR(t.spring()->torque, 2 + 6 * kPi / 6, 1e-14);
+  EXPECT_NEAR(t.stops->min, -120 * kDegree, 1e-15);
+  EXPECT_NEAR(t.stops->max, -60 * kDegree, 1e-15);
+
+  std::ostringstream explicitSpring;
+  explicitSpring.precision(17);
+  explicitSpring << "spring_rate = 6 N*m/rad  spring_torque = " << 2 + 6 * kPi / 6 << " N*m";
+  std::string given = armDrive();
+  given.replace(given.find(spring), spring.size(), explicitSpring.str());
+  const design::OperatingPointDesign a = onlyPoint(design::designOf(m));
+  const design::OperatingPointDesign b = onlyPoint(design::designOf(compiledModel(given)));
+  ASSERT_TRUE(a.closes());
+  EXPECT_NEAR(a.tensioners[0].angle, b.tensioners[0].angle, 1e-12);
+  EXPECT_NEAR(*a.tensioners[0].toFreeArm, *b.tensioners[0].toFreeArm, 1e-12);
+  // At the free arm the spring has its 2 N*m.
+  EXPECT_NEAR(a.tensioners[0].springTorque - 6 * *a.tensioners[0].toFreeArm, 2, 1e-12);
+}
+
 }  // namespace
 }  // namespace beltc
