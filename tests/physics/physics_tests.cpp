@@ -386,12 +386,15 @@ TEST(Physics, EnergyIsConservedWithoutDampingCvode) {
 
 // An analysis without excitation (`excitation = none`) runs the drive at
 // rest in its nominal motion: from the static equilibrium nothing moves, its
-// arm, clutch and coupling included, while the same file's excited analysis
-// shows the crank's irregularity. At rtol 1e-6 the rest holds to about 1e-9
+// arm, clutch and coupling included (uniform-crank.belt), and a hydraulic
+// tensioner's strut, its check valve staying open (hydraulic-at-rest.belt),
+// while the same file's excited analysis shows the crank's irregularity. At rtol 1e-6 the rest holds to about 1e-9
 // of the speeds (measured: 3e-9 at the arm's pulley); the bounds leave 30x.
-TEST(Physics, AnAnalysisWithoutExcitationLeavesTheDriveAtRest) {
-  const ir::Model ir = compiledModel(
-      testing::readFile(testing::sourcePath("tests/differential/drives/uniform-crank.belt")));
+class AtRest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(AtRest, AnAnalysisWithoutExcitationLeavesTheDriveAtRest) {
+  const ir::Model ir = compiledModel(testing::readFile(
+      testing::sourcePath(std::string("tests/differential/drives/") + GetParam())));
   InterpretedModel model(ir);
   const std::vector<rt::AnalysisSpec> specs = runtimeAnalyses(ir);
   ASSERT_EQ(specs.size(), 2u);
@@ -430,6 +433,9 @@ TEST(Physics, AnAnalysisWithoutExcitationLeavesTheDriveAtRest) {
   const rt::ColumnStatistics& crank = excited.statistics[testing::column(model, "Crank.speed")];
   EXPECT_GT((crank.max - crank.min) / crank.mean(), 0.05);  // 1 deg of order 2: about 7 %
 }
+
+INSTANTIATE_TEST_SUITE_P(Physics, AtRest,
+                         ::testing::Values("uniform-crank.belt", "hydraulic-at-rest.belt"));
 
 // (d) The three integrators agree on the reference drive (with its slack
 // events) to their tolerances.

@@ -250,6 +250,12 @@ TEST(Tensioner, CheckValveAndMaxwellRate) {
   EXPECT_EQ(valveModeOf(0.0, 0.01), ValveMode::Open);
   EXPECT_EQ(valveModeOf(0.0, -0.01), ValveMode::Closed);
   EXPECT_EQ(valveModeOf(5.0, 0.01), ValveMode::Closed);
+  // At rest it stays open: it closes at a contraction of 1 um/s.
+  EXPECT_EQ(valveModeOf(0.0, 0.0), ValveMode::Open);
+  EXPECT_EQ(valveModeOf(0.0, -0.9e-6), ValveMode::Open);
+  EXPECT_EQ(valveModeOf(0.0, -1.1e-6), ValveMode::Closed);
+  EXPECT_GT(valveGuard(ValveMode::Open, 0.0, -0.9e-6), 0.0);
+  EXPECT_LT(valveGuard(ValveMode::Open, 0.0, -1.1e-6), 0.0);
   EXPECT_EQ(hydraulicForceRate(p, ValveMode::Open, 0.0, -0.01), 0.0);
   // dF/dt = c (-dx/dt - F/d), eqs 11-12.
   EXPECT_NEAR(hydraulicForceRate(p, ValveMode::Closed, 80.0, -0.01), 2e6 * (0.01 - 0.01), 1e-9);

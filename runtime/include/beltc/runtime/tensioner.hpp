@@ -278,13 +278,22 @@ constexpr double hydraulicForceRate(const StrutParameters& p, ValveMode mode, do
   return mode == ValveMode::Closed ? p.oilStiffness * (-lengthRate - force / p.oilDamping) : 0.0;
 }
 
-// Closed: the force stays non-negative; open: the strut keeps extending.
+// The contraction speed at which the open valve's ball seats, m/s: a valve
+// needs a reverse flow to close. Without it a strut at rest (a drive
+// without excitation) sits where the valve opens and closes, and its
+// integration noise of 1e-12 m/s chatters it shut and open at every step;
+// 1 um/s is reached within about 1e-8 s of a dynamic run's contraction (at
+// 100 m/s^2), the strut moving by 1e-14 m meanwhile.
+inline constexpr double kValveClosingSpeed = 1e-6;
+
+// Closed: the force stays non-negative; open: the strut keeps extending, or
+// contracts slower than the closing speed.
 constexpr double valveGuard(ValveMode mode, double force, double lengthRate) {
-  return mode == ValveMode::Closed ? force : lengthRate;
+  return mode == ValveMode::Closed ? force : lengthRate + kValveClosingSpeed;
 }
 
 constexpr ValveMode valveModeOf(double force, double lengthRate) {
-  return force > 0 || lengthRate < 0 ? ValveMode::Closed : ValveMode::Open;
+  return force > 0 || lengthRate < -kValveClosingSpeed ? ValveMode::Closed : ValveMode::Open;
 }
 
 // At the event: the valve opens when the hydraulic force has fallen to zero
