@@ -388,8 +388,8 @@ TEST(Physics, EnergyIsConservedWithoutDampingCvode) {
 // rest in its nominal motion: from the static equilibrium nothing moves, its
 // arm, clutch and coupling included (uniform-crank.belt), and a hydraulic
 // tensioner's strut, its check valve staying open (hydraulic-at-rest.belt),
-// while the same file's excited analysis shows the crank's irregularity. At rtol 1e-6 the rest holds to about 1e-9
-// of the speeds (measured: 3e-9 at the arm's pulley); the bounds leave 30x.
+// while the same file's excited analysis shows the crank's irregularity. At rtol 1e-6 the rest
+// holds to about 1e-9 of the speeds (measured: 3e-9 at the arm's pulley); the bounds leave 30x.
 class AtRest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(AtRest, AnAnalysisWithoutExcitationLeavesTheDriveAtRest) {
