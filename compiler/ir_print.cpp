@@ -99,6 +99,7 @@ std::string print(const Model& m, bool positions) {
     out << ", length " << roundTrip(m.belt.length) << " m";
     if (m.belt.pitchOffset) out << ", pitch offset " << roundTrip(*m.belt.pitchOffset) << " m";
     if (m.belt.friction > 0) out << ", friction " << roundTrip(m.belt.friction);
+    if (m.belt.backFriction > 0) out << ", back friction " << roundTrip(m.belt.backFriction);
     out << "\n";
     out << "  loop " << (m.loopSense > 0 ? "counter-clockwise" : "clockwise") << ", engine cycle "
         << roundTrip(m.cycleAngle) << " rad of crank rotation\n";

@@ -6,6 +6,7 @@
 
 #include "beltc/runtime/span.hpp"
 #include "beltc/runtime/tensioner.hpp"
+#include "compiler/results.hpp"
 
 namespace beltc::layout {
 
@@ -91,6 +92,18 @@ bool spanTangents(const ir::Model& m, int loopSense, const std::vector<rt::Point
   return ok;
 }
 
+std::pair<rt::Point, rt::Point> spanEnds(const ir::Model& m, int loopSense,
+                                         const std::vector<rt::Point>& centres, std::size_t k,
+                                         const rt::Tangent<double>& tangent) {
+  const std::size_t n = m.route.size();
+  const std::size_t from = static_cast<std::size_t>(m.route[k % n]);
+  const std::size_t to = static_cast<std::size_t>(m.route[(k + 1) % n]);
+  const ir::Pulley& a = m.pulleys[from];
+  const ir::Pulley& b = m.pulleys[to];
+  return {rt::tangentPoint(centres[from], sense(a, loopSense) * a.radius, tangent.direction),
+          rt::tangentPoint(centres[to], sense(b, loopSense) * b.radius, tangent.direction)};
+}
+
 double wrapAt(const ir::Model& m, int loopSense, const std::vector<rt::Tangent<double>>& tangents,
               std::size_t k) {
   const std::size_t n = m.route.size();
@@ -109,8 +122,9 @@ double beltLength(const ir::Model& m, int loopSense,
 }
 
 double takeUp(const ir::Model& m, const ir::Tensioner& t, double angle,
-              const std::vector<rt::Point>& centres) {
+              std::vector<rt::Point> centres) {
   const rt::ArmPosition arm = rt::armPosition(point(t.pivot), t.armLength, angle);
+  centres[static_cast<std::size_t>(t.pulley)] = arm.center;
   double lengthening = 0;
   for (const ir::Span& s : m.spans) {
     if (s.from != t.pulley && s.to != t.pulley) continue;
@@ -118,13 +132,37 @@ double takeUp(const ir::Model& m, const ir::Tensioner& t, double angle,
     const ir::Pulley& b = m.pulleys[static_cast<std::size_t>(s.to)];
     const rt::SpanStretchPartials partials = rt::spanStretchPartials(
         centres[static_cast<std::size_t>(s.from)], centres[static_cast<std::size_t>(s.to)],
-        sense(a, m.loopSense) * a.radius, sense(b, m.loopSense) * b.radius,
-        {s.length, s.direction, point(s.unit)}, 0, 0);
+        sense(a, m.loopSense) * a.radius, sense(b, m.loopSense) * b.radius, runtimeSpanReference(s),
+        0, 0);
     const rt::Point byCenter =
         s.from == t.pulley ? partials.byLeavingCenter : partials.byArrivingCenter;
     lengthening += byCenter.x * arm.perAngle.x + byCenter.y * arm.perAngle.y;
   }
   return lengthening;
+}
+
+double freeArmStop(const ir::Tensioner& t) {
+  return t.intoBelt > 0 ? t.stops->max : t.stops->min;
+}
+
+double loadStop(const ir::Tensioner& t) {
+  return t.intoBelt > 0 ? t.stops->min : t.stops->max;
+}
+
+namespace {
+double freeSpanLength(const ir::Model& m) {
+  double length = 0;
+  for (const ir::Span& s : m.spans) length += s.length;
+  return length;
+}
+}  // namespace
+
+double installationTension(const ir::Model& m, double freeLength) {
+  return m.belt.stiffness * (m.belt.length - freeLength) / freeSpanLength(m);
+}
+
+double freeLength(const ir::Model& m, double tension) {
+  return m.belt.length - tension * freeSpanLength(m) / m.belt.stiffness;
 }
 
 std::vector<double> anglesWithinStops(const ir::Tensioner& t) {

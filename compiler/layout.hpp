@@ -49,14 +49,21 @@ int pulleyOnSpan(const ir::Model& m, const std::pair<rt::Point, rt::Point>& segm
 bool spanSegment(const ir::Model& m, const ir::Span& s, int moved, rt::Point center,
                  std::pair<rt::Point, rt::Point>& segment);
 
-// The pulleys' centres in the nominal layout, by pulley index (an arm's
-// pulley at the arm's nominal angle).
+// The pulleys' centres as the model holds them, by pulley index: the
+// nominal layout's (an arm's pulley at the arm's nominal angle), or where a
+// step of the lowering has moved an arm's pulley (the stops, for a belt's
+// length).
 std::vector<rt::Point> nominalCentres(const ir::Model& m);
 
 // The common tangents of the route's spans (the k-th leaves route[k]) for a
 // loop sense with the pulleys at `centres`; false if one has none.
 bool spanTangents(const ir::Model& m, int loopSense, const std::vector<rt::Point>& centres,
                   std::vector<rt::Tangent<double>>& tangents);
+
+// The tangent points of the k-th span (leaving, arriving) for its tangent.
+std::pair<rt::Point, rt::Point> spanEnds(const ir::Model& m, int loopSense,
+                                         const std::vector<rt::Point>& centres, std::size_t k,
+                                         const rt::Tangent<double>& tangent);
 
 // The wrap angle of the pulley at route position k, between its spans' tangents.
 double wrapAt(const ir::Model& m, int loopSense, const std::vector<rt::Tangent<double>>& tangents,
@@ -67,13 +74,25 @@ double wrapAt(const ir::Model& m, int loopSense, const std::vector<rt::Tangent<d
 double beltLength(const ir::Model& m, int loopSense,
                   const std::vector<rt::Tangent<double>>& tangents);
 
-// The take-up of arm t: d(belt length) / d(arm angle), m/rad, with its pulley
-// at centres[t.pulley] for the arm at `angle` and the others at theirs. Each
+// The take-up of arm t: d(belt length) / d(arm angle), m/rad, with the arm
+// at `angle` and the other pulleys at `centres`. Each
 // span at the pulley lengthens by its unit vector of travel dotted with the
 // centre's motion (arriving) or shortens by it (leaving): geometry.hpp,
 // spanStretchPartials.
 double takeUp(const ir::Model& m, const ir::Tensioner& t, double angle,
-              const std::vector<rt::Point>& centres);
+              std::vector<rt::Point> centres);
+
+// An arm's free arm, the stop into the belt (where its spring turns it
+// without a belt), and its load stop, the stop out of the belt. Both need
+// the stops and the arm's sense into the belt.
+double freeArmStop(const ir::Tensioner& t);
+double loadStop(const ir::Tensioner& t);
+
+// A belt installed at `tension` F_0 in the nominal layout of pitch length L_0
+// and the belt's unstretched length L: F_0 = EA (L_0 - L) / sum l_0, the
+// spans carrying the strain, the wraps none (eq. 6); each from the other.
+double installationTension(const ir::Model& m, double freeLength);
+double freeLength(const ir::Model& m, double tension);
 
 // The arm angles between a tensioner's stops, in steps of at most 0.1 deg,
 // both stops included (one turn at most: the position repeats).

@@ -110,6 +110,7 @@ class Lowering {
 
   void buildSpans(const std::vector<rt::Tangent<double>>& tangents) {
     const std::size_t n = m_.route.size();
+    const std::vector<rt::Point> centres = layout::nominalCentres(m_);
     m_.spans.clear();
     for (std::size_t k = 0; k < n; ++k) {
       const ir::Pulley& a = pulleyAt(k);
@@ -124,10 +125,7 @@ class Lowering {
           rt::spanReference(point(a.center), point(b.center), sense(a, m_.loopSense) * a.radius,
                             sense(b, m_.loopSense) * b.radius);
       s.unit = {reference.unit.x, reference.unit.y};
-      const rt::Point leave =
-          rt::tangentPoint(point(a.center), sense(a, m_.loopSense) * a.radius, s.direction);
-      const rt::Point arrive =
-          rt::tangentPoint(point(b.center), sense(b, m_.loopSense) * b.radius, s.direction);
+      const auto [leave, arrive] = layout::spanEnds(m_, m_.loopSense, centres, k, tangents[k]);
       s.leavePoint = {leave.x, leave.y};
       s.arrivePoint = {arrive.x, arrive.y};
       s.location = a.routeLocation;
@@ -136,8 +134,7 @@ class Lowering {
     for (std::size_t k = 0; k < n; ++k) {
       ir::Pulley& p = m_.pulleys[static_cast<std::size_t>(m_.route[k])];
       p.rotationSense = sense(p, m_.loopSense);
-      p.wrapAngle = rt::wrapAngle(p.rotationSense, m_.spans[(k + n - 1) % n].direction,
-                                  m_.spans[k].direction);
+      p.wrapAngle = layout::wrapAt(m_, m_.loopSense, tangents, k);
     }
     m_.belt.length = beltLength(m_.loopSense, tangents);
   }
@@ -171,7 +168,7 @@ class Lowering {
     for (int side = 0; stopped && side < 2; ++side) {
       std::vector<std::pair<ir::Pulley*, ir::Vec2>> moved;
       for (const ir::Tensioner& t : m_.tensioners) {
-        const double angle = (t.intoBelt > 0) == (side == 1) ? t.stops->max : t.stops->min;
+        const double angle = side == 1 ? layout::freeArmStop(t) : layout::loadStop(t);
         ir::Pulley& p = m_.pulleys[static_cast<std::size_t>(t.pulley)];
         moved.push_back({&p, p.center});
         const rt::Point at = rt::armPosition(point(t.pivot), t.armLength, angle).center;
@@ -209,9 +206,7 @@ class Lowering {
                               "working position");
       return false;
     }
-    double spans = 0;
-    for (const ir::Span& s : m_.spans) spans += s.length;
-    belt.tension = belt.stiffness * (belt.length - belt.freeLength) / spans;
+    belt.tension = layout::installationTension(m_, belt.freeLength);
     // The range a given `tension` has (belt.cpp).
     if (belt.tension < 1 || belt.tension > 1e5) {
       diagnostics_.report(Code::OutOfRange, belt.lengthLocation,
@@ -486,13 +481,9 @@ class Lowering {
   std::vector<std::pair<rt::Point, rt::Point>> spanSegments(
       const std::vector<rt::Tangent<double>>& tangents, int loopSense) const {
     std::vector<std::pair<rt::Point, rt::Point>> segments;
-    for (std::size_t k = 0; k < tangents.size(); ++k) {
-      const ir::Pulley& a = pulleyAt(k);
-      const ir::Pulley& b = pulleyAt(k + 1);
-      segments.emplace_back(
-          rt::tangentPoint(point(a.center), sense(a, loopSense) * a.radius, tangents[k].direction),
-          rt::tangentPoint(point(b.center), sense(b, loopSense) * b.radius, tangents[k].direction));
-    }
+    const std::vector<rt::Point> centres = layout::nominalCentres(m_);
+    for (std::size_t k = 0; k < tangents.size(); ++k)
+      segments.push_back(layout::spanEnds(m_, loopSense, centres, k, tangents[k]));
     return segments;
   }
 

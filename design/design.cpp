@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
+#include <stdexcept>
+#include <tuple>
 
 #include "beltc/runtime/analysis.hpp"
 #include "beltc/runtime/format.hpp"
@@ -17,22 +20,21 @@ namespace {
 
 using layout::point;
 
-constexpr double kDegree = std::numbers::pi / 180;
-
 // The model's outputs at the equilibrium, by column name (SI values).
 class Outputs {
  public:
-  Outputs(const std::vector<rt::OutputColumn>& columns, std::vector<double> values)
-      : columns_(columns), values_(std::move(values)) {}
+  Outputs(const std::vector<rt::OutputColumn>& columns, const std::vector<double>& values) {
+    for (std::size_t i = 0; i < columns.size(); ++i) values_[columns[i].name] = values[i];
+  }
+  // A span's or a pulley's column; that the model has none is a bug.
   double operator()(const std::string& name) const {
-    for (std::size_t i = 0; i < columns_.size(); ++i)
-      if (columns_[i].name == name) return values_[i];
-    return std::numeric_limits<double>::quiet_NaN();
+    const auto at = values_.find(name);
+    if (at == values_.end()) throw std::logic_error("the model has no output column " + name);
+    return at->second;
   }
 
  private:
-  const std::vector<rt::OutputColumn>& columns_;
-  std::vector<double> values_;
+  std::map<std::string, double> values_;
 };
 
 // The pulleys' centres with the arms at their equilibrium angles.
@@ -58,17 +60,13 @@ void layOut(const ir::Model& m, const Eigen::VectorXd& y, const Outputs& out,
   const std::size_t n = m.route.size();
   for (std::size_t k = 0; k < n; ++k) {
     const ir::Span& s = m.spans[k];
-    const ir::Pulley& a = m.pulleys[static_cast<std::size_t>(s.from)];
-    const ir::Pulley& b = m.pulleys[static_cast<std::size_t>(s.to)];
     SpanDesign d;
     d.name = s.name;
     d.length = tangents[k].length;
-    d.leavePoint = rt::tangentPoint(centres[static_cast<std::size_t>(s.from)],
-                                    a.rotationSense * a.radius, tangents[k].direction);
-    d.arrivePoint = rt::tangentPoint(centres[static_cast<std::size_t>(s.to)],
-                                     b.rotationSense * b.radius, tangents[k].direction);
+    std::tie(d.leavePoint, d.arrivePoint) =
+        layout::spanEnds(m, m.loopSense, centres, k, tangents[k]);
     d.tension = out(s.name + ".force");
-    d.effectiveTension = d.tension - p.centrifugal;
+    d.tensionLessCentrifugal = d.tension - p.centrifugal;
     if (!(d.tension > 0))
       p.problems.push_back("span " + s.name +
                            " is slack: the installation tension is too low for the loads");
@@ -84,13 +82,17 @@ void layOut(const ir::Model& m, const Eigen::VectorXd& y, const Outputs& out,
     d.hubDirection = out(pulley.name + ".hub_load_direction");
     const double arriving = p.spans[(k + n - 1) % n].tension, leaving = p.spans[k].tension;
     const double tight = std::max(arriving, leaving), slack = std::min(arriving, leaving);
-    d.pull = tight - slack;
+    d.effectiveTension = tight - slack;
     // Eq. (13): the belt sticks while F_t - m'v^2 <= (F_s - m'v^2) e^{mu beta}.
     d.requiredRatio = slack > p.centrifugal ? (tight - p.centrifugal) / (slack - p.centrifugal)
                                             : std::numeric_limits<double>::infinity();
-    if (m.belt.friction > 0) {
-      d.capstanLimit = std::exp(m.belt.friction * d.wrap);
+    d.friction = pulley.side == ir::Side::Back ? m.belt.backFriction : m.belt.friction;
+    if (d.friction > 0) {
+      d.capstanLimit = std::exp(d.friction * d.wrap);
       d.slipMargin = *d.capstanLimit / d.requiredRatio;
+      const double passable = std::max(slack - p.centrifugal, 0.0) * (*d.capstanLimit - 1);
+      d.torqueMargin = d.effectiveTension > 0 ? passable / d.effectiveTension
+                                              : std::numeric_limits<double>::infinity();
       if (*d.slipMargin < 1)
         p.problems.push_back(
             "pulley " + pulley.name + " slips: it needs a tension ratio of " +
@@ -98,7 +100,7 @@ void layOut(const ir::Model& m, const Eigen::VectorXd& y, const Outputs& out,
                                             : std::string("infinity (its slack side carries "
                                                           "no more than m'v^2)")) +
             " where the capstan law allows e^(μβ) = " + rt::formatShort(*d.capstanLimit, 4) +
-            " (μ = " + rt::formatShort(m.belt.friction, 3) + ", wrap " +
+            " (μ = " + rt::formatShort(d.friction, 3) + ", wrap " +
             rt::formatShort(d.wrap / kDegree, 4) + " deg)");
     }
     p.pulleys.push_back(std::move(d));
@@ -110,10 +112,8 @@ void layOut(const ir::Model& m, const Eigen::VectorXd& y, const Outputs& out,
     d.angle = t.nominalAngle + y[t.coordinate];
     d.center = centres[static_cast<std::size_t>(t.pulley)];
     if (t.stops) {
-      const double freeArm = t.intoBelt > 0 ? t.stops->max : t.stops->min;
-      const double loadStop = t.intoBelt > 0 ? t.stops->min : t.stops->max;
-      d.toFreeArm = t.intoBelt * (freeArm - d.angle);
-      d.toLoadStop = t.intoBelt * (d.angle - loadStop);
+      d.toFreeArm = t.intoBelt * (layout::freeArmStop(t) - d.angle);
+      d.toLoadStop = t.intoBelt * (d.angle - layout::loadStop(t));
     }
     if (const ir::TorsionSpring* spring = t.spring()) {
       d.springTorque = t.intoBelt * rt::springTorque(spring->torque, spring->rate, t.intoBelt,
@@ -153,7 +153,7 @@ OperatingPointDesign designAt(const ir::Model& m, interp::InterpretedModel& mode
   model.outputs(0.0, y, values.data());
   model.setStaticMode(false);
   model.resetModes(0.0, y);
-  layOut(m, y, Outputs(model.outputColumns(), std::move(values)), p);
+  layOut(m, y, Outputs(model.outputColumns(), values), p);
   return p;
 }
 
@@ -171,14 +171,11 @@ DriveDesign designOf(const ir::Model& m) {
   design.sourceHash = m.sourceHash;
   design.beltName = m.belt.name;
   design.friction = m.belt.friction;
+  design.backFriction = m.belt.backFriction;
   design.pitchOffset = m.belt.pitchOffset;
   design.nominalLength = m.belt.length;
-  double spans = 0;
-  for (const ir::Span& s : m.spans) spans += s.length;
-  // Eq. (6): the spans carry the strain, the wraps none.
-  design.freeLength = m.belt.freeLength > 0
-                          ? m.belt.freeLength
-                          : m.belt.length - m.belt.tension * spans / m.belt.stiffness;
+  design.freeLength =
+      m.belt.freeLength > 0 ? m.belt.freeLength : layout::freeLength(m, m.belt.tension);
   interp::InterpretedModel model(m);
   for (const ir::Analysis& a : m.analyses)
     for (const double speed : a.speeds) design.points.push_back(designAt(m, model, a, speed));

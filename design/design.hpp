@@ -6,8 +6,10 @@
 // positions, spring torques and take-up, and whether the design closes.
 #pragma once
 
+#include <numbers>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "beltc/runtime/geometry.hpp"
@@ -15,12 +17,14 @@
 
 namespace beltc::design {
 
+inline constexpr double kDegree = std::numbers::pi / 180;
+
 struct SpanDesign {
   std::string name;
   double length = 0;                  // m, between the tangent points
   rt::Point leavePoint, arrivePoint;  // m, the tangent points
   double tension = 0;                 // N, the span force (with m'v^2)
-  double effectiveTension = 0;        // N, less m'v^2: what presses the belt on its pulleys
+  double tensionLessCentrifugal = 0;  // N, F - m'v^2: what presses the belt on its pulleys
 };
 
 struct PulleyDesign {
@@ -29,15 +33,19 @@ struct PulleyDesign {
   double wrap = 0;          // rad
   double hubLoad = 0;       // N
   double hubDirection = 0;  // rad, counter-clockwise from +x
-  // F_t - F_s: the force the pulley passes between belt and shaft (its
-  // torque over its radius), N.
-  double pull = 0;
+  // The effective tension F_t - F_s: the force the pulley passes between
+  // belt and shaft (its torque over its pitch radius), N.
+  double effectiveTension = 0;
   // The tension ratio it needs, (F_t - m'v^2) / (F_s - m'v^2) (infinite
   // where the slack side carries no more than m'v^2); the capstan limit
   // e^{mu beta} and their ratio, the slip margin (physics.md §6, eq. 13).
-  // Without the belt's friction coefficient, no capstan limit nor margin.
+  // The torque margin: the effective tension the capstan law lets it pass
+  // with its slack side as it is, (F_s - m'v^2)(e^{mu beta} - 1), over the
+  // one it passes. Both reach 1 together. Without the belt's friction
+  // coefficient (on a back-side pulley, the back's), none of the three.
   double requiredRatio = 1;
-  std::optional<double> capstanLimit, slipMargin;
+  double friction = 0;  // mu on this pulley: the belt's, or its back's on a back-side pulley
+  std::optional<double> capstanLimit, slipMargin, torqueMargin;
 };
 
 struct TensionerDesign {
@@ -75,10 +83,11 @@ struct OperatingPointDesign {
 struct DriveDesign {
   std::string name, sourceFile, sourceHash;
   std::string beltName;
-  double friction = 0;       // mu, 0: not given
+  double friction = 0;                // mu, 0: not given
+  double backFriction = 0;            // mu of the belt's back, 0: none
   std::optional<double> pitchOffset;  // m, when given
-  double nominalLength = 0;  // m, the nominal layout's pitch length
-  double freeLength = 0;     // m, the unstretched pitch length
+  double nominalLength = 0;           // m, the nominal layout's pitch length
+  double freeLength = 0;              // m, the unstretched pitch length
   std::vector<OperatingPointDesign> points;
 
   bool closes() const;

@@ -16,8 +16,6 @@ namespace beltc::design {
 
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180;
-
 // A number with `decimals` decimals ("-0.00" written "0.00"); "inf" where
 // it is infinite.
 std::string fixed(double value, int decimals) {
@@ -94,32 +92,36 @@ std::string table(const DriveDesign& d) {
       << " mm in the nominal layout" << effectiveLengthText(d, d.nominalLength) << "; unstretched "
       << fixed(d.freeLength * 1e3, 2) << " mm" << effectiveLengthText(d, d.freeLength) << "\n";
   if (d.friction > 0)
-    out << "friction coefficient μ = " << rt::formatShort(d.friction, 4)
-        << ": slip margin = e^(μβ) over the tension ratio a pulley needs\n";
+    out << "friction coefficient μ = " << rt::formatShort(d.friction, 4) << " (the back "
+        << rt::formatShort(d.backFriction, 4)
+        << "): slip margin = e^(μβ) over the tension ratio a pulley needs; torque margin = the "
+           "effective tension it can pass over the one it passes\n";
   else
     out << "no friction coefficient (the belt's `friction`): no slip margins\n";
   for (const OperatingPointDesign& p : d.points) {
     out << "\n" << pointTitle(p) << ": " << (p.closes() ? "closes" : "does not close") << "\n";
     for (const std::string& problem : p.problems) out << "  - " << problem << "\n";
-    if (!p.solved) continue;
+    if (!p.solved || p.spans.empty()) continue;
     out << "  belt speed " << fixed(p.beltSpeed, 2) << " m/s, m'v² " << fixed(p.centrifugal, 2)
         << " N; pitch length " << fixed(p.beltLength * 1e3, 2) << " mm"
         << effectiveLengthText(d, p.beltLength) << "\n";
-    if (p.spans.empty()) continue;
     Table spans({"span", "length", "leaves at", "arrives at", "tension", "less m'v²"},
                 {"", "[mm]", "[mm]", "[mm]", "[N]", "[N]"});
     for (const SpanDesign& s : p.spans)
       spans.row({s.name, fixed(s.length * 1e3, 2), pointText(s.leavePoint),
-                 pointText(s.arrivePoint), fixed(s.tension, 1), fixed(s.effectiveTension, 1)});
+                 pointText(s.arrivePoint), fixed(s.tension, 1),
+                 fixed(s.tensionLessCentrifugal, 1)});
     spans.print(out, "  ");
-    Table pulleys(
-        {"pulley", "wrap", "hub load", "direction", "F_t - F_s", "ratio", "e^(μβ)", "slip margin"},
-        {"", "[deg]", "[N]", "[deg]", "[N]", "", "", ""});
+    Table pulleys({"pulley", "wrap", "hub load", "direction", "F_t - F_s", "ratio", "μ", "e^(μβ)",
+                   "slip margin", "torque margin"},
+                  {"", "[deg]", "[N]", "[deg]", "[N]", "", "", "", "", ""});
     for (const PulleyDesign& q : p.pulleys)
       pulleys.row({q.name, fixed(q.wrap / kDegree, 2), fixed(q.hubLoad, 1),
-                   fixed(q.hubDirection / kDegree, 2), fixed(q.pull, 1), fixed(q.requiredRatio, 3),
+                   fixed(q.hubDirection / kDegree, 2), fixed(q.effectiveTension, 1),
+                   fixed(q.requiredRatio, 3), q.friction > 0 ? fixed(q.friction, 3) : "-",
                    q.capstanLimit ? fixed(*q.capstanLimit, 3) : "-",
-                   q.slipMargin ? fixed(*q.slipMargin, 2) : "-"});
+                   q.slipMargin ? fixed(*q.slipMargin, 2) : "-",
+                   q.torqueMargin ? fixed(*q.torqueMargin, 2) : "-"});
     pulleys.print(out, "  ");
     if (p.tensioners.empty()) continue;
     const bool struts = std::any_of(p.tensioners.begin(), p.tensioners.end(),
@@ -196,11 +198,12 @@ std::string csv(const DriveDesign& d) {
   rows.number(belt, "unstretched pitch length", "mm", d.freeLength * 1e3);
   if (d.pitchOffset) rows.number(belt, "pitch offset", "mm", *d.pitchOffset * 1e3);
   if (d.friction > 0) rows.number(belt, "friction coefficient", "", d.friction);
+  if (d.backFriction > 0) rows.number(belt, "back friction coefficient", "", d.backFriction);
   for (const OperatingPointDesign& p : d.points) {
     rows.at(&p);
     rows.text("", "status", "", p.closes() ? "closes" : "does not close");
     for (const std::string& problem : p.problems) rows.text("", "problem", "", problem);
-    if (!p.solved) continue;
+    if (!p.solved || p.spans.empty()) continue;
     rows.number(belt, "speed", "m/s", p.beltSpeed);
     rows.number(belt, "centrifugal tension", "N", p.centrifugal);
     rows.number(belt, "pitch length", "mm", p.beltLength * 1e3);
@@ -210,7 +213,7 @@ std::string csv(const DriveDesign& d) {
       rows.point(e, "leaves at", s.leavePoint);
       rows.point(e, "arrives at", s.arrivePoint);
       rows.number(e, "tension", "N", s.tension);
-      rows.number(e, "tension less m'v^2", "N", s.effectiveTension);
+      rows.number(e, "tension less m'v^2", "N", s.tensionLessCentrifugal);
     }
     for (const PulleyDesign& q : p.pulleys) {
       const std::string e = "pulley " + q.name;
@@ -218,10 +221,12 @@ std::string csv(const DriveDesign& d) {
       rows.number(e, "wrap", "deg", q.wrap / kDegree);
       rows.number(e, "hub load", "N", q.hubLoad);
       rows.number(e, "hub load direction", "deg", q.hubDirection / kDegree);
-      rows.number(e, "pull", "N", q.pull);
+      rows.number(e, "effective tension", "N", q.effectiveTension);
       rows.number(e, "required tension ratio", "", q.requiredRatio);
+      if (q.friction > 0) rows.number(e, "friction coefficient", "", q.friction);
       if (q.capstanLimit) rows.number(e, "capstan limit", "", *q.capstanLimit);
       if (q.slipMargin) rows.number(e, "slip margin", "", *q.slipMargin);
+      if (q.torqueMargin) rows.number(e, "torque margin", "", *q.torqueMargin);
     }
     for (const TensionerDesign& t : p.tensioners) {
       const std::string e = "tensioner " + t.name;
@@ -261,7 +266,7 @@ std::string json(const DriveDesign& d, std::string_view version) {
         {"analysis", p.analysis},        {"speed_rpm", std::stod(rt::speedLabel(p.crankSpeed))},
         {"excitation", !p.uniformCrank}, {"closes", p.closes()},
         {"problems", p.problems},        {"equilibrium", p.solved}};
-    if (p.solved) {
+    if (p.solved && !p.spans.empty()) {
       o["belt_speed_m_per_s"] = p.beltSpeed;
       o["centrifugal_tension_N"] = p.centrifugal;
       o["pitch_length_mm"] = p.beltLength * 1e3;
@@ -272,7 +277,7 @@ std::string json(const DriveDesign& d, std::string_view version) {
                          {"leaves_at_mm", millimetres(s.leavePoint)},
                          {"arrives_at_mm", millimetres(s.arrivePoint)},
                          {"tension_N", number(s.tension)},
-                         {"tension_less_centrifugal_N", number(s.effectiveTension)}});
+                         {"tension_less_centrifugal_N", number(s.tensionLessCentrifugal)}});
       Json& pulleys = o["pulleys"] = Json::array();
       for (const PulleyDesign& q : p.pulleys)
         pulleys.push_back({{"name", q.name},
@@ -280,10 +285,12 @@ std::string json(const DriveDesign& d, std::string_view version) {
                            {"wrap_deg", q.wrap / kDegree},
                            {"hub_load_N", number(q.hubLoad)},
                            {"hub_load_direction_deg", number(q.hubDirection / kDegree)},
-                           {"pull_N", number(q.pull)},
+                           {"effective_tension_N", number(q.effectiveTension)},
                            {"required_tension_ratio", number(q.requiredRatio)},
+                           {"friction", q.friction > 0 ? Json(q.friction) : Json(nullptr)},
                            {"capstan_limit", number(q.capstanLimit)},
-                           {"slip_margin", number(q.slipMargin)}});
+                           {"slip_margin", number(q.slipMargin)},
+                           {"torque_margin", number(q.torqueMargin)}});
       Json& arms = o["tensioners"] = Json::array();
       for (const TensionerDesign& t : p.tensioners)
         arms.push_back({{"name", t.name},
@@ -298,18 +305,20 @@ std::string json(const DriveDesign& d, std::string_view version) {
     }
     points.push_back(std::move(o));
   }
-  const Json document = {{"drive", d.name},
-                         {"source", d.sourceFile},
-                         {"source_hash", d.sourceHash},
-                         {"beltc", std::string(version)},
-                         {"belt",
-                          {{"name", d.beltName},
-                           {"nominal_pitch_length_mm", d.nominalLength * 1e3},
-                           {"unstretched_pitch_length_mm", d.freeLength * 1e3},
-                           {"pitch_offset_mm", number(d.pitchOffset, 1e3)},
-                           {"friction", d.friction > 0 ? Json(d.friction) : Json(nullptr)}}},
-                         {"closes", d.closes()},
-                         {"operating_points", std::move(points)}};
+  const Json document = {
+      {"drive", d.name},
+      {"source", d.sourceFile},
+      {"source_hash", d.sourceHash},
+      {"beltc", std::string(version)},
+      {"belt",
+       {{"name", d.beltName},
+        {"nominal_pitch_length_mm", d.nominalLength * 1e3},
+        {"unstretched_pitch_length_mm", d.freeLength * 1e3},
+        {"pitch_offset_mm", number(d.pitchOffset, 1e3)},
+        {"friction", d.friction > 0 ? Json(d.friction) : Json(nullptr)},
+        {"back_friction", d.backFriction > 0 ? Json(d.backFriction) : Json(nullptr)}}},
+      {"closes", d.closes()},
+      {"operating_points", std::move(points)}};
   return document.dump(2) + "\n";
 }
 

@@ -1,6 +1,7 @@
 // The belt: its stiffness, damping and mass per length, and the
 // installation tension (physics.md §2). Its spans come from the route.
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "beltc/runtime/format.hpp"
@@ -83,6 +84,14 @@ const ElementSchema& schema() {
            .meaning = "effective friction coefficient μ between belt and pulley, the wedge of "
                       "a ribbed belt included: the capstan limit e^{μβ} of the slip margins "
                       "(`beltc design`)"},
+          {.key = "back_friction",
+           .sign = Bound::Sign::Positive,
+           .least = 0.05,
+           .most = 5,
+           .range = "a belt's friction coefficient",
+           .fallback = "`friction` × sin 20° (no wedge)",
+           .example = "back_friction = 0.3",
+           .meaning = "friction coefficient of the belt's flat back, on back-side pulleys"},
           {.key = "direction",
            .shape = ValueShape::Keyword,
            .fallback = "the sense the route closes in; clockwise where it closes both ways "
@@ -115,7 +124,10 @@ void readInstallation(const ast::Declaration& d, PropertyReader& r, Diagnostics&
     diagnostics.note(given[0]->keyLocation, "given here");
   }
   const ast::Property* offset = r.find("pitch_offset");
-  if (offset) belt.pitchOffset = r.quantity("pitch_offset");
+  if (offset) {
+    belt.pitchOffset = r.quantity("pitch_offset");
+    belt.pitchOffsetLocation = offset->keyLocation;
+  }
   if (given.empty()) {
     diagnostics.report(Code::MissingProperty, d.closeLocation,
                        "belt `" + d.name +
@@ -139,8 +151,8 @@ void readInstallation(const ast::Declaration& d, PropertyReader& r, Diagnostics&
                        "`pitch_offset = 0.9 mm`) to give the pitch length");
     return;
   }
-  belt.freeLength =
-      r.quantity("effective_length").value_or(0) + 2 * std::numbers::pi * belt.pitchOffset.value_or(0);
+  belt.freeLength = r.quantity("effective_length").value_or(0) +
+                    2 * std::numbers::pi * belt.pitchOffset.value_or(0);
 }
 
 }  // namespace
@@ -160,8 +172,13 @@ void check(const ast::Declaration& d, CheckContext& c) {
   belt.damping = r.required("DA").value_or(0);
   belt.massPerLength = r.required("mass").value_or(0);
   readInstallation(d, r, c.diagnostics, belt);
+  // The back has no wedge: a ribbed belt's effective coefficient is mu /
+  // sin(alpha / 2) of its 40 deg groove.
+  constexpr double kHalfGroove = 20 * std::numbers::pi / 180;
+  if (r.has("back_friction")) belt.backFriction = r.quantity("back_friction").value_or(0);
   if (r.has("friction")) {
     belt.friction = r.quantity("friction").value_or(0);
+    if (!r.has("back_friction")) belt.backFriction = belt.friction * std::sin(kHalfGroove);
     // Above 2 a coefficient is no belt's (ribbed belts reach about 1 with
     // the wedge); a slip margin from it would flatter the drive.
     if (belt.friction > 2)

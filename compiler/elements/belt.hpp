@@ -22,10 +22,15 @@ struct Belt {
   // How far the pitch line lies outside the effective line on an inner
   // pulley, m (`pitch_offset`), when given.
   std::optional<double> pitchOffset;
+  Location pitchOffsetLocation;  // where it is given (valid also when its value is not)
   // The effective friction coefficient between belt and pulley (the wedge
   // of a ribbed belt included), for the slip margins of the design
   // (physics.md §6); 0 when not given.
   double friction = 0;
+  // On a back-side pulley the belt's flat back grips (no wedge):
+  // `back_friction`, or the wedge taken out of `friction`, mu sin 20 deg (the
+  // 40 deg groove of a ribbed belt); 0 when neither is given.
+  double backFriction = 0;
   // The belt's sense of travel as given (`direction`): +1 counter-clockwise,
   // -1 clockwise, 0 not given (the lowering takes the sense the route
   // closes in, clockwise where both do).

@@ -47,9 +47,10 @@ const ElementSchema& schema() {
            .most = 2,
            .range = "a pulley's diameter",
            .fallback = "—",
-           .meaning = "effective diameter (as catalogues give it), instead of `radius`: the "
-                      "pitch diameter is d_e + 2h on an inner pulley and d_e − 2h on a back-side "
-                      "one, h the belt's `pitch_offset`"},
+           .meaning = "the diameter of the belt's effective line on the pulley (an inner "
+                      "pulley's effective diameter, as catalogues give it), instead of `radius`: "
+                      "the pitch diameter is d_e + 2h on an inner pulley and d_e − 2h on a "
+                      "back-side one, h the belt's `pitch_offset`"},
           {.key = "side",
            .shape = ValueShape::Keyword,
            .fallback = "`inner`",
@@ -208,7 +209,8 @@ void resolved(CheckContext& c) {
   for (ir::Pulley& p : c.model.pulleys) {
     if (!(p.effectiveRadius > 0)) continue;
     if (!belt.pitchOffset) {
-      if (belt.location.valid())
+      // (A `pitch_offset` given with a wrong value has its own error.)
+      if (belt.location.valid() && !belt.pitchOffsetLocation.valid())
         c.diagnostics.report(Code::MissingProperty, p.radiusLocation,
                              "an `effective_diameter` needs the belt's `pitch_offset` (e.g. "
                              "`pitch_offset = 0.9 mm`) to give the pitch diameter");

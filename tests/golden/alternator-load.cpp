@@ -19,7 +19,7 @@ namespace {
 namespace rt = beltc::rt;
 
 constexpr rt::ProgramInfo kProgram = {
-    "AlternatorLoad", "alternator-load", "764bb0a96e0e1092", "0.1.0"};
+    "AlternatorLoad", "alternator-load", "36319f230c8e9e63", "0.1.0"};
 
 // where the drive file declares each element: its line counted from the previous entry's, its
 // column (run-time messages name them)

@@ -19,7 +19,7 @@ namespace {
 namespace rt = beltc::rt;
 
 constexpr rt::ProgramInfo kProgram = {
-    "CrankDamper", "crank-damper", "398fe92994f7519f", "0.1.0"};
+    "CrankDamper", "crank-damper", "8af516c7d9d5daf2", "0.1.0"};
 
 // where the drive file declares each element: its line counted from the previous entry's, its
 // column (run-time messages name them)

@@ -19,7 +19,7 @@ namespace {
 namespace rt = beltc::rt;
 
 constexpr rt::ProgramInfo kProgram = {
-    "MeasuredExcitation", "measured-excitation", "53b404a56d5238e2", "0.1.0"};
+    "MeasuredExcitation", "measured-excitation", "b55e6e736e51abc7", "0.1.0"};
 
 // where the drive file declares each element: its line counted from the previous entry's, its
 // column (run-time messages name them)

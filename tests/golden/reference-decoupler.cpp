@@ -19,7 +19,7 @@ namespace {
 namespace rt = beltc::rt;
 
 constexpr rt::ProgramInfo kProgram = {
-    "ReferenceDecoupler", "reference-decoupler", "197f31e3dcbdc62a", "0.1.0"};
+    "ReferenceDecoupler", "reference-decoupler", "1bd4197d15d9716b", "0.1.0"};
 
 // where the drive file declares each element: its line counted from the previous entry's, its
 // column (run-time messages name them)

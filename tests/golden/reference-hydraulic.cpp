@@ -20,7 +20,7 @@ namespace {
 namespace rt = beltc::rt;
 
 constexpr rt::ProgramInfo kProgram = {
-    "ReferenceHydraulic", "reference-hydraulic", "c5f0d3049330bf4b", "0.1.0"};
+    "ReferenceHydraulic", "reference-hydraulic", "cfdb42f21e609402", "0.1.0"};
 
 // where the drive file declares each element: its line counted from the previous entry's, its
 // column (run-time messages name them)

@@ -18,7 +18,7 @@ namespace {
 namespace rt = beltc::rt;
 
 constexpr rt::ProgramInfo kProgram = {
-    "ReferenceRigid", "reference-rigid", "a72b684a8707f787", "0.1.0"};
+    "ReferenceRigid", "reference-rigid", "4033405b0fab2442", "0.1.0"};
 
 // where the drive file declares each element: its line counted from the previous entry's, its
 // column (run-time messages name them)

@@ -19,7 +19,7 @@ namespace {
 namespace rt = beltc::rt;
 
 constexpr rt::ProgramInfo kProgram = {
-    "Reference", "reference", "c356d59f0e5c2b7f", "0.1.0"};
+    "Reference", "reference", "f22b1904373fbdd2", "0.1.0"};
 
 // where the drive file declares each element: its line counted from the previous entry's, its
 // column (run-time messages name them)

@@ -18,7 +18,7 @@ namespace {
 namespace rt = beltc::rt;
 
 constexpr rt::ProgramInfo kProgram = {
-    "ThreePulley", "three-pulley", "bdb9396f2a190eda", "0.1.0"};
+    "ThreePulley", "three-pulley", "3e3c076ece613325", "0.1.0"};
 
 // where the drive file declares each element: its line counted from the previous entry's, its
 // column (run-time messages name them)

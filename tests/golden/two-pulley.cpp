@@ -18,7 +18,7 @@ namespace {
 namespace rt = beltc::rt;
 
 constexpr rt::ProgramInfo kProgram = {
-    "TwoPulley", "two-pulley", "73d3fd40007b5ece", "0.1.0"};
+    "TwoPulley", "two-pulley", "232576c08b23b39d", "0.1.0"};
 
 // where the drive file declares each element: its line counted from the previous entry's, its
 // column (run-time messages name them)

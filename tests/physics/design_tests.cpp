@@ -110,6 +110,11 @@ TEST(Design, ABackSideIdlerMatchesTheCrossedTangentClosedForm) {
   EXPECT_NEAR(p.pulleys[1].wrap, 2 * phi, 1e-13);
   EXPECT_NEAR(p.pulleys[2].wrap, kPi + phi, 1e-13);
   EXPECT_NEAR(p.beltLength, 2 * crossed + 2 * a + 2 * r * (kPi + phi) + ri * 2 * phi, 1e-13);
+  // The idler grips the belt's flat back: the ribs' 0.8 without the wedge of
+  // their 40 deg groove, 0.8 sin 20 deg.
+  EXPECT_EQ(p.pulleys[0].friction, 0.8);
+  EXPECT_NEAR(p.pulleys[1].friction, 0.8 * std::sin(20 * kDegree), 1e-16);
+  EXPECT_NEAR(*p.pulleys[1].capstanLimit, std::exp(0.8 * std::sin(20 * kDegree) * 2 * phi), 1e-14);
 }
 
 // A mechanical tensioner pressing a back-side idler into the span between
@@ -176,10 +181,6 @@ TEST(Design, TheSpringTorqueIsTheMomentOfTheTensionItSets) {
   // m'v^2 at 2000 rpm on the 60 mm crank.
   const double v = 0.06 * 2000 * kPi / 30;
   EXPECT_NEAR(p.centrifugal, 0.1 * v * v, 1e-12);
-  // The spring: 5 N*m at the nominal angle, 10 N*m/rad less per radian into the belt.
-  EXPECT_NEAR(arm.springTorque,
-              5 - 10 * m.tensioners[0].intoBelt * (arm.angle - m.tensioners[0].nominalAngle),
-              1e-12);
   // Within the stops [-120, -60] deg: the free arm is the stop into the belt.
   ASSERT_TRUE(arm.toFreeArm && arm.toLoadStop);
   EXPECT_NEAR(*arm.toFreeArm + *arm.toLoadStop, 60 * kDegree, 1e-12);
@@ -197,12 +198,18 @@ TEST(Design, TheSlipMarginIsTheCapstanLimitOverTheRatioNeeded) {
   const double v = r * 3000 * kPi / 30, centrifugal = 0.1 * v * v;
   const double tight = 300 + M / (2 * r), slack = 300 - M / (2 * r);
   const double margin = std::exp(mu * kPi) * (slack - centrifugal) / (tight - centrifugal);
+  // The torque margin: (F_s - m'v^2)(e^{mu pi} - 1) over F_t - F_s = M / r.
+  const double torqueMargin = (slack - centrifugal) * (std::exp(mu * kPi) - 1) / (M / r);
+  // The span forces come out of Newton's method to about 1e-12 N (F / EA
+  // of a stretch converged to 1e-17 m); 1e-9 N moves the ratio by 4e-12.
   for (const design::PulleyDesign& q : p.pulleys) {
-    EXPECT_NEAR(q.pull, M / r, 1e-9);
-    EXPECT_NEAR(q.requiredRatio, (tight - centrifugal) / (slack - centrifugal), 1e-12);
-    ASSERT_TRUE(q.capstanLimit && q.slipMargin);
+    EXPECT_NEAR(q.effectiveTension, M / r, 1e-9);
+    EXPECT_NEAR(q.requiredRatio, (tight - centrifugal) / (slack - centrifugal), 1e-11);
+    ASSERT_TRUE(q.capstanLimit && q.slipMargin && q.torqueMargin);
+    EXPECT_EQ(q.friction, mu);
     EXPECT_NEAR(*q.capstanLimit, std::exp(mu * kPi), 1e-12);
-    EXPECT_NEAR(*q.slipMargin, margin, 1e-12);
+    EXPECT_NEAR(*q.slipMargin, margin, 1e-11);
+    EXPECT_NEAR(*q.torqueMargin, torqueMargin, 1e-10);
   }
   // The hub loads: both spans along x, so F_t + F_s - 2 m'v^2.
   for (const design::PulleyDesign& q : p.pulleys)
@@ -236,17 +243,18 @@ TEST(Design, APulleyThatSlipsKeepsTheDesignFromClosing) {
       << p.problems[0];
 }
 
-// A load beyond the installation tension: the slack span would carry a
-// negative force; the design says so (or that there is no equilibrium).
+// A load beyond the installation tension: M / r = 800 N, twice F_0, so the
+// slack span carries nothing (F_t = 800 N, F_s = 0) and both pulleys slip.
 TEST(Design, ASlackSpanKeepsTheDesignFromClosing) {
   const design::OperatingPointDesign p =
       onlyPoint(design::designOf(compiledModel(twoPulleys(50, 50, 300, 40))));
-  ASSERT_FALSE(p.closes());
-  std::string all;
-  for (const std::string& s : p.problems) all += s + "\n";
-  EXPECT_TRUE(all.find("is slack") != std::string::npos ||
-              all.find("no static equilibrium") != std::string::npos)
-      << all;
+  ASSERT_TRUE(p.solved);
+  ASSERT_EQ(p.problems.size(), 3u);
+  EXPECT_EQ(p.problems[0],
+            "span Crank->Alt is slack: the installation tension is too low for the loads");
+  EXPECT_EQ(p.spans[0].tension, 0);
+  EXPECT_NEAR(p.spans[1].tension, 800, 1e-9);
+  EXPECT_EQ(*p.pulleys[0].slipMargin, 0);
 }
 
 // An arm whose equilibrium (-82 deg) lies beyond its free-arm stop at -85

@@ -281,9 +281,10 @@ constexpr double hydraulicForceRate(const StrutParameters& p, ValveMode mode, do
 // The contraction speed at which the open valve's ball seats, m/s: a valve
 // needs a reverse flow to close. Without it a strut at rest (a drive
 // without excitation) sits where the valve opens and closes, and its
-// integration noise of 1e-12 m/s chatters it shut and open at every step;
-// 1 um/s is reached within about 1e-8 s of a dynamic run's contraction (at
-// 100 m/s^2), the strut moving by 1e-14 m meanwhile.
+// integration noise of 1e-12 m/s chatters it shut and open at every step.
+// In a dynamic run it closes later by v_c / a at the strut's acceleration a
+// (3e-7 s at the 3 m/s^2 of the hydraulic reference drive at idle), the
+// strut moving by v_c^2 / (2 a) meanwhile (2e-13 m).
 inline constexpr double kValveClosingSpeed = 1e-6;
 
 // Closed: the force stays non-negative; open: the strut keeps extending, or
