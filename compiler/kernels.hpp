@@ -276,7 +276,7 @@ enum class Form : std::uint8_t {
   X(SeriesExcitation, rt::seriesExcitation, Call, "rt::seriesExcitation")              \
   X(OrderAcceleration, rt::orderAcceleration, Call, "rt::orderAcceleration")           \
   X(SeriesAcceleration, rt::seriesAcceleration, Call, "rt::seriesAcceleration")        \
-  X(SpanStretchPartials, rt::spanStretchPartials, Call, "rt::spanStretchPartials")     \
+  X(SpanStretchPartials, rt::spanStretchPartials<double>, Call, "rt::spanStretchPartials") \
   X(SpanTension, rt::spanTension, Call, "rt::spanTension")                             \
   X(SpanForce, rt::spanForce, Call, "rt::spanForce")                                   \
   X(SpanGuard, rt::spanGuard, Call, "rt::spanGuard")                                   \
@@ -291,7 +291,7 @@ enum class Form : std::uint8_t {
   X(HubLoadDirection, rt::hubLoadDirection, Call, "rt::hubLoadDirection")              \
   X(HubShare, rt::hubShare, Call, "rt::hubShare")                                      \
   X(CentrifugalEnergy, rt::centrifugalEnergy, Call, "rt::centrifugalEnergy")           \
-  X(Rotated, rt::rotated, Call, "rt::rotated")                                         \
+  X(Rotated, rt::rotated<double>, Call, "rt::rotated")                                 \
   X(ArmPositionOf, ops::armPosition, Call, "rt::armPosition")                          \
   X(ArmBeltTorque, rt::armBeltTorque, Call, "rt::armBeltTorque")                       \
   X(StopTorque, rt::stopTorque, Call, "rt::stopTorque")                                \

@@ -1,7 +1,10 @@
 // Belt geometry (physics.md §2, paper eqs 1-3): the common tangent of two
 // pulleys, tangent points, wrap angles and the stretch of a span. Written once
 // for the lowering (nominal layout) and for the run-time kernels (moving
-// centres).
+// centres). The run-time kernels take the scalar type T of the state: double
+// as the generated code and the interpreter run them, rt::Dual (dual.hpp)
+// for their exact derivatives; parameters (radii, the nominal layout) stay
+// double.
 //
 // Sign convention: each pulley has a rotation sense s = +1 (counter-clockwise)
 // or -1 (clockwise) and a signed radius rho = s * r. A span leaves pulley a and
@@ -13,12 +16,15 @@
 
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 
 namespace beltc::rt {
 
-struct Point {
-  double x = 0, y = 0;
+template <class T>
+struct BasicPoint {
+  T x = 0, y = 0;
 };
+using Point = BasicPoint<double>;
 
 template <class T>
 struct Tangent {
@@ -70,9 +76,11 @@ inline double wrapAngle(int sense, double directionIn, double directionOut) {
 // result (tested against libm to a few ulp in tests/unit/geometry_test.cpp).
 
 // The direction (cos a, sin a) of an angle a.
-struct Direction {
-  double cos = 1, sin = 0;
+template <class T>
+struct BasicDirection {
+  T cos = 1, sin = 0;
 };
+using Direction = BasicDirection<double>;
 
 inline Direction direction(double angle) {
   return {std::cos(angle), std::sin(angle)};
@@ -81,28 +89,32 @@ inline Direction direction(double angle) {
 // The angle of (x, y), y / x small: atan2(y, x). For |y| <= x / 8 the odd
 // series atan u = u - u^3/3 + ... to u^17/17 (remainder < u^19/19, relative
 // u^18/19 < 3e-18).
-inline double angleNearZero(double y, double x) {
-  if (x > 0 && std::abs(y) <= 0.125 * x) {
-    const double u = y / x, v = u * u;
+template <class T>
+T angleNearZero(const T& y, const T& x) {
+  using std::abs, std::atan2;
+  if (x > 0 && abs(y) <= 0.125 * x) {
+    const T u = y / x, v = u * u;
     constexpr double c3 = -1.0 / 3, c5 = 1.0 / 5, c7 = -1.0 / 7, c9 = 1.0 / 9, c11 = -1.0 / 11,
                      c13 = 1.0 / 13, c15 = -1.0 / 15, c17 = 1.0 / 17;
     return u + u * v * (c3 + v * (c5 + v * (c7 + v * (c9 + v * (c11 + v * (c13 + v * (c15 + v * c17)))))));
   }
-  return std::atan2(y, x);
+  return atan2(y, x);
 }
 
 // The direction of a0 + d from the direction of a0: a rotation by d. For
 // |d| <= 1/4 rad, sin d to d^11 / 11! and cos d to d^12 / 12! (remainders
 // below 1e-17 relative).
-inline Direction rotated(Direction reference, double d) {
-  double c, s;
-  if (std::abs(d) <= 0.25) {
-    const double v = d * d;
+template <class T>
+BasicDirection<T> rotated(Direction reference, const T& d) {
+  using std::abs, std::cos, std::sin;
+  T c, s;
+  if (abs(d) <= 0.25) {
+    const T v = d * d;
     s = d + d * v * (-1.0 / 6 + v * (1.0 / 120 + v * (-1.0 / 5040 + v * (1.0 / 362880 + v * (-1.0 / 39916800)))));
     c = 1.0 + v * (-0.5 + v * (1.0 / 24 + v * (-1.0 / 720 + v * (1.0 / 40320 + v * (-1.0 / 3628800 + v * (1.0 / 479001600))))));
   } else {
-    c = std::cos(d);
-    s = std::sin(d);
+    c = cos(d);
+    s = sin(d);
   }
   return {reference.cos * c - reference.sin * s, reference.sin * c + reference.cos * s};
 }
@@ -112,8 +124,10 @@ inline Direction rotated(Direction reference, double d) {
 // Both tangent points turn with the span direction g, in the rotation sense of
 // their pulley: r_a dphi_a - r_b dphi_b = (rho_a - rho_b) (g - g0).
 // u = r * rotation deviation (+ slip) is the belt displacement at each end.
-constexpr double spanStretch(double length, double turn, double referenceLength, double drho,
-                             double uLeave, double uArrive) {
+template <class T>
+constexpr T spanStretch(const T& length, const T& turn, double referenceLength, double drho,
+                        const std::type_identity_t<T>& uLeave,
+                        const std::type_identity_t<T>& uArrive) {
   return (length - referenceLength) + drho * turn + (uArrive - uLeave);
 }
 
@@ -127,7 +141,9 @@ struct SpanReference {
 // The unit vector of belt travel without trigonometry: from x_M = l e - drho n
 // (the tangent points, eq. 1) with n = (-e_y, e_x),
 //     e = (l x_M.x - drho x_M.y, drho x_M.x + l x_M.y) / |x_M|^2.
-inline Point spanUnit(double x, double y, double length, double drho, double distanceSquared) {
+template <class T>
+BasicPoint<T> spanUnit(const T& x, const T& y, const std::type_identity_t<T>& length, double drho,
+                       const std::type_identity_t<T>& distanceSquared) {
   return {(length * x - drho * y) / distanceSquared, (drho * x + length * y) / distanceSquared};
 }
 
@@ -154,29 +170,35 @@ inline SpanReference spanReference(Point leavingCenter, Point arrivingCenter, do
 // dn = -e dg, dx_M = (dl + drho dg) e + l dg n, so d(l + drho g) = e . dx_M,
 // i.e. d(stretch)/dc_b = e and d(stretch)/dc_a = -e (the belt is pulled along
 // the span; moving a centre across it only turns the span).
-struct SpanStretchPartials {
-  double stretch;
-  double length, direction;                 // current l and g
-  Point unit;                               // current e
-  double byLeaving, byArriving;             // d stretch / d u_a, d u_b
-  Point byLeavingCenter, byArrivingCenter;  // d stretch / d c_a, d c_b
+template <class T>
+struct BasicSpanStretchPartials {
+  T stretch;
+  T length, direction;                              // current l and g
+  BasicPoint<T> unit;                               // current e
+  T byLeaving, byArriving;                          // d stretch / d u_a, d u_b
+  BasicPoint<T> byLeavingCenter, byArrivingCenter;  // d stretch / d c_a, d c_b
 };
+using SpanStretchPartials = BasicSpanStretchPartials<double>;
 
-inline SpanStretchPartials spanStretchPartials(Point leavingCenter, Point arrivingCenter,
-                                               double rhoLeaving, double rhoArriving,
-                                               const SpanReference& reference, double uLeaving,
-                                               double uArriving) {
-  const double x = arrivingCenter.x - leavingCenter.x, y = arrivingCenter.y - leavingCenter.y;
-  const double distanceSquared = x * x + y * y;
+template <class T>
+BasicSpanStretchPartials<T> spanStretchPartials(const BasicPoint<T>& leavingCenter,
+                                                const BasicPoint<T>& arrivingCenter,
+                                                double rhoLeaving, double rhoArriving,
+                                                const SpanReference& reference,
+                                                const std::type_identity_t<T>& uLeaving,
+                                                const std::type_identity_t<T>& uArriving) {
+  using std::sqrt;
+  const T x = arrivingCenter.x - leavingCenter.x, y = arrivingCenter.y - leavingCenter.y;
+  const T distanceSquared = x * x + y * y;
   const double drho = rhoLeaving - rhoArriving;
   // Without a common tangent (one pulley inside the other: an infeasible
   // state the static equilibrium reports) the span is taken as of length 0.
-  const double lengthSquared = distanceSquared - drho * drho;
-  const double length = lengthSquared > 0 ? std::sqrt(lengthSquared) : 0.0;
-  const Point e =
-      distanceSquared > 0 ? spanUnit(x, y, length, drho, distanceSquared) : reference.unit;
+  const T lengthSquared = distanceSquared - drho * drho;
+  const T length = lengthSquared > 0 ? sqrt(lengthSquared) : T(0.0);
+  const BasicPoint<T> e = distanceSquared > 0 ? spanUnit(x, y, length, drho, distanceSquared)
+                                              : BasicPoint<T>{reference.unit.x, reference.unit.y};
   const Point& e0 = reference.unit;
-  const double turn = angleNearZero(e0.x * e.y - e0.y * e.x, e0.x * e.x + e0.y * e.y);
+  const T turn = angleNearZero(e0.x * e.y - e0.y * e.x, e0.x * e.x + e0.y * e.y);
   return {spanStretch(length, turn, reference.length, drho, uLeaving, uArriving),
           length,
           reference.direction + turn,
