@@ -102,6 +102,25 @@ void PropertyReader::missing(std::string_view key) {
   diagnostics_.report(Code::MissingProperty, ownerLocation_, message);
 }
 
+const ast::Property* PropertyReader::firstOf(std::initializer_list<const char*> keys,
+                                             std::string_view what) {
+  std::vector<const ast::Property*> given;
+  for (const char* key : keys)
+    if (const ast::Property* p = find(key)) given.push_back(p);
+  if (given.empty()) return nullptr;
+  std::sort(given.begin(), given.end(), [](const ast::Property* a, const ast::Property* b) {
+    return std::pair(a->keyLocation.line, a->keyLocation.column) <
+           std::pair(b->keyLocation.line, b->keyLocation.column);
+  });
+  for (std::size_t i = 1; i < given.size(); ++i) {
+    diagnostics_.report(Code::ConflictingProperties, given[i]->keyLocation,
+                        "`" + given[i]->key + "` and `" + given[0]->key + "` both " +
+                            std::string(what) + "; give one");
+    diagnostics_.note(given[0]->keyLocation, "given here");
+  }
+  return given[0];
+}
+
 std::string PropertyReader::valueKind(const ast::Value& v) {
   switch (v.kind.index()) {
     case 0:

@@ -4,6 +4,7 @@
 // finish() reports every key the declaration does not know, with a suggestion.
 #pragma once
 
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -48,6 +49,11 @@ class PropertyReader {
   // Reports that a required key is missing, at the owner's closing brace,
   // with the schema's example.
   void missing(std::string_view key);
+  // Of alternative keys (a belt's `tension`, `length` or `effective_length`),
+  // the one given first in the file, or null; each later one is an error
+  // (E208) "`later` and `first` both <what>; give one" with a note at the
+  // first.
+  const ast::Property* firstOf(std::initializer_list<const char*> keys, std::string_view what);
 
   // The value of `key` as its schema says (dimension, bounds, choices), or
   // nothing when it is not given or wrong (reported).

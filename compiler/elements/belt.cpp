@@ -1,6 +1,5 @@
 // The belt: its stiffness, damping and mass per length, and the
 // installation tension (physics.md §2). Its spans come from the route.
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -110,43 +109,32 @@ namespace {
 // error at the second, with a note at the first.
 void readInstallation(const ast::Declaration& d, PropertyReader& r, Diagnostics& diagnostics,
                       ir::Belt& belt) {
-  std::vector<const ast::Property*> given;
-  for (const char* key : {"tension", "length", "effective_length"})
-    if (const ast::Property* p = r.find(key)) given.push_back(p);
-  std::sort(given.begin(), given.end(), [](const ast::Property* a, const ast::Property* b) {
-    return std::pair(a->keyLocation.line, a->keyLocation.column) <
-           std::pair(b->keyLocation.line, b->keyLocation.column);
-  });
-  for (std::size_t i = 1; i < given.size(); ++i) {
-    diagnostics.report(Code::ConflictingProperties, given[i]->keyLocation,
-                       "`" + given[i]->key + "` and `" + given[0]->key +
-                           "` both set how the belt is installed; give one");
-    diagnostics.note(given[0]->keyLocation, "given here");
-  }
+  const ast::Property* given =
+      r.firstOf({"tension", "length", "effective_length"}, "set how the belt is installed");
   const ast::Property* offset = r.find("pitch_offset");
   if (offset) {
     belt.pitchOffset = r.quantity("pitch_offset");
     belt.pitchOffsetLocation = offset->keyLocation;
   }
-  if (given.empty()) {
+  if (!given) {
     diagnostics.report(Code::MissingProperty, d.closeLocation,
                        "belt `" + d.name +
                            "` needs `tension` (the installation tension, e.g. `tension = 300 N`) "
                            "or its `length` (e.g. `length = 1889 mm`)");
     return;
   }
-  const std::string& key = given[0]->key;
+  const std::string& key = given->key;
   if (key == "tension") {
     belt.tension = r.quantity("tension").value_or(0);
     return;
   }
-  belt.lengthLocation = given[0]->keyLocation;
+  belt.lengthLocation = given->keyLocation;
   if (key == "length") {
     belt.freeLength = r.quantity("length").value_or(0);
     return;
   }
   if (!offset) {
-    diagnostics.report(Code::MissingProperty, given[0]->keyLocation,
+    diagnostics.report(Code::MissingProperty, given->keyLocation,
                        "an `effective_length` needs the belt's `pitch_offset` (e.g. "
                        "`pitch_offset = 0.9 mm`) to give the pitch length");
     return;

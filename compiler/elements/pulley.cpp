@@ -1,6 +1,5 @@
 // A pulley: fixed, on a tensioner's arm (`on`), or the crank (`driven by`);
 // a free one has an inertia and a load (physics.md §1).
-#include <algorithm>
 #include <cmath>
 
 #include "beltc/runtime/format.hpp"
@@ -171,31 +170,18 @@ namespace {
 // an error at the second, with a note at the first.
 void readSize(const ast::Declaration& d, PropertyReader& r, Diagnostics& diagnostics,
               ir::Pulley& p) {
-  std::vector<const ast::Property*> given;
-  for (const char* key : {"radius", "diameter", "effective_diameter"})
-    if (const ast::Property* q = r.find(key)) given.push_back(q);
-  std::sort(given.begin(), given.end(), [](const ast::Property* a, const ast::Property* b) {
-    return std::pair(a->keyLocation.line, a->keyLocation.column) <
-           std::pair(b->keyLocation.line, b->keyLocation.column);
-  });
-  for (std::size_t i = 1; i < given.size(); ++i) {
-    diagnostics.report(Code::ConflictingProperties, given[i]->keyLocation,
-                       "`" + given[i]->key + "` and `" + given[0]->key +
-                           "` both give the size of "
-                           "pulley `" +
-                           d.name + "`; give one");
-    diagnostics.note(given[0]->keyLocation, "given here");
-  }
+  const ast::Property* given = r.firstOf({"radius", "diameter", "effective_diameter"},
+                                        "give the size of pulley `" + d.name + "`");
   p.radius = 1;
-  if (given.empty()) {
+  if (!given) {
     diagnostics.report(Code::MissingProperty, d.closeLocation,
                        "pulley `" + d.name +
                            "` needs its size: `radius` (pitch, e.g. `radius = 40 mm`), "
                            "`diameter` or `effective_diameter`");
     return;
   }
-  const std::string& key = given[0]->key;
-  p.radiusLocation = given[0]->keyLocation;
+  const std::string& key = given->key;
+  p.radiusLocation = given->keyLocation;
   const double size = r.quantity(key).value_or(key == "radius" ? 1 : 2);
   if (key == "effective_diameter")
     p.effectiveRadius = size / 2;
