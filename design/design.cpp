@@ -10,6 +10,7 @@
 
 #include "beltc/runtime/analysis.hpp"
 #include "beltc/runtime/format.hpp"
+#include "beltc/runtime/span.hpp"
 #include "beltc/runtime/tensioner.hpp"
 #include "compiler/layout.hpp"
 #include "interpreter/interpreted_model.hpp"
@@ -83,14 +84,13 @@ void layOut(const ir::Model& m, const Eigen::VectorXd& y, const Outputs& out,
     const double arriving = p.spans[(k + n - 1) % n].tension, leaving = p.spans[k].tension;
     const double tight = std::max(arriving, leaving), slack = std::min(arriving, leaving);
     d.effectiveTension = tight - slack;
-    // Eq. (13): the belt sticks while F_t - m'v^2 <= (F_s - m'v^2) e^{mu beta}.
-    d.requiredRatio = slack > p.centrifugal ? (tight - p.centrifugal) / (slack - p.centrifugal)
-                                            : std::numeric_limits<double>::infinity();
+    // Eq. (13), the capstan law (span.hpp).
+    d.requiredRatio = rt::tensionRatioNeeded(tight, slack, p.centrifugal);
     d.friction = pulley.side == ir::Side::Back ? m.belt.backFriction : m.belt.friction;
     if (d.friction > 0) {
-      d.capstanLimit = std::exp(d.friction * d.wrap);
+      d.capstanLimit = rt::capstanLimit(d.friction, d.wrap);
       d.slipMargin = *d.capstanLimit / d.requiredRatio;
-      const double passable = std::max(slack - p.centrifugal, 0.0) * (*d.capstanLimit - 1);
+      const double passable = rt::passableEffectiveTension(slack, p.centrifugal, *d.capstanLimit);
       d.torqueMargin = d.effectiveTension > 0 ? passable / d.effectiveTension
                                               : std::numeric_limits<double>::infinity();
       if (*d.slipMargin < 1)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <string_view>
@@ -143,6 +144,25 @@ inline double hubLoadDirection(double forceArriving, double arrivingX, double ar
                            centrifugalTension);
   const double angle = std::atan2(f.y, f.x);
   return reference + std::remainder(angle - reference, 2 * std::numbers::pi);
+}
+
+// ------------------------------------------------- the capstan law, eq. (13)
+// A pulley's belt sticks while F_t - m'v^2 <= (F_s - m'v^2) e^{mu beta}
+// (physics.md §6), F_t and F_s the larger and the smaller of its spans'
+// forces: the tension ratio it needs (infinite where the slack side carries
+// no more than m'v^2), the capstan limit, and the effective tension F_t - F_s
+// the law lets it pass with its slack side as it is.
+inline double tensionRatioNeeded(double tight, double slack, double centrifugalTension) {
+  return slack > centrifugalTension
+             ? hubShare(tight, centrifugalTension) / hubShare(slack, centrifugalTension)
+             : std::numeric_limits<double>::infinity();
+}
+inline double capstanLimit(double friction, double wrap) {
+  return std::exp(friction * wrap);
+}
+inline double passableEffectiveTension(double slack, double centrifugalTension,
+                                       double capstanLimit) {
+  return hubShare(slack, centrifugalTension) * (capstanLimit - 1);
 }
 
 }  // namespace beltc::rt
