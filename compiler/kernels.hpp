@@ -130,29 +130,48 @@ inline std::string concatenate(std::string_view a, std::string_view b) {
 constexpr double crankAngle(const rt::CrankMotion& m) { return m.angle; }
 constexpr double crankRate(const rt::CrankMotion& m) { return m.rate; }
 constexpr rt::CrankMotion frozenCrank(double angle) { return {angle, 0.0}; }
-constexpr double pointX(rt::Point p) { return p.x; }
-constexpr double pointY(rt::Point p) { return p.y; }
-constexpr rt::Point point(double x, double y) { return {x, y}; }
-constexpr rt::Direction direction(double cos, double sin) { return {cos, sin}; }
-constexpr rt::Point positionCenter(const rt::ArmPosition& p) { return p.center; }
-constexpr rt::Point positionPerAngle(const rt::ArmPosition& p) { return p.perAngle; }
-constexpr double partialsStretch(const rt::SpanStretchPartials& p) { return p.stretch; }
-constexpr double partialsByLeaving(const rt::SpanStretchPartials& p) { return p.byLeaving; }
-constexpr double partialsByArriving(const rt::SpanStretchPartials& p) { return p.byArriving; }
-constexpr rt::Point partialsByLeavingCenter(const rt::SpanStretchPartials& p) {
+// (On the state's scalar type T, as the kernels they feed: kKernelsOn.)
+template <class T>
+constexpr T pointX(rt::BasicPoint<T> p) { return p.x; }
+template <class T>
+constexpr T pointY(rt::BasicPoint<T> p) { return p.y; }
+template <class T>
+constexpr rt::BasicPoint<T> point(T x, T y) { return {x, y}; }
+template <class T>
+constexpr rt::BasicDirection<T> direction(T cos, T sin) { return {cos, sin}; }
+template <class T>
+constexpr rt::BasicPoint<T> positionCenter(const rt::BasicArmPosition<T>& p) { return p.center; }
+template <class T>
+constexpr rt::BasicPoint<T> positionPerAngle(const rt::BasicArmPosition<T>& p) { return p.perAngle; }
+template <class T>
+constexpr T partialsStretch(const rt::BasicSpanStretchPartials<T>& p) { return p.stretch; }
+template <class T>
+constexpr T partialsByLeaving(const rt::BasicSpanStretchPartials<T>& p) { return p.byLeaving; }
+template <class T>
+constexpr T partialsByArriving(const rt::BasicSpanStretchPartials<T>& p) { return p.byArriving; }
+template <class T>
+constexpr rt::BasicPoint<T> partialsByLeavingCenter(const rt::BasicSpanStretchPartials<T>& p) {
   return p.byLeavingCenter;
 }
-constexpr rt::Point partialsByArrivingCenter(const rt::SpanStretchPartials& p) {
+template <class T>
+constexpr rt::BasicPoint<T> partialsByArrivingCenter(const rt::BasicSpanStretchPartials<T>& p) {
   return p.byArrivingCenter;
 }
-constexpr rt::Point partialsUnit(const rt::SpanStretchPartials& p) { return p.unit; }
-constexpr double partialsLength(const rt::SpanStretchPartials& p) { return p.length; }
-constexpr double strutLength(const rt::StrutGeometry& s) { return s.length; }
-constexpr double strutLengthPerAngle(const rt::StrutGeometry& s) { return s.lengthPerAngle; }
+template <class T>
+constexpr rt::BasicPoint<T> partialsUnit(const rt::BasicSpanStretchPartials<T>& p) { return p.unit; }
+template <class T>
+constexpr T partialsLength(const rt::BasicSpanStretchPartials<T>& p) { return p.length; }
+template <class T>
+constexpr T strutLength(const rt::BasicStrutGeometry<T>& s) { return s.length; }
+template <class T>
+constexpr T strutLengthPerAngle(const rt::BasicStrutGeometry<T>& s) { return s.lengthPerAngle; }
 constexpr double spanLength(const rt::SpanParameters& p) { return p.length; }
 inline double loadMean(const rt::LoadTorque& l) { return l.mean(); }
 inline double loadAt(const rt::LoadTorque& l, double t, double angle) { return l.at(t, angle); }
-inline double loadAtSpeed(const rt::LoadTorque& l, double speed) { return l.atSpeed(speed); }
+template <class T>
+T loadAtSpeed(const rt::LoadTorque& l, T speed) {
+  return l.atSpeed(speed);
+}
 
 constexpr rt::SpanReference spanReference(double length, double direction, rt::Point unit) {
   return {length, direction, unit};
@@ -192,11 +211,13 @@ constexpr rt::SourceTable sourceTable(std::string_view file,
   return {file, positions};
 }
 // The runtime's overloads, by the form the equations use.
-inline rt::ArmPosition armPosition(rt::Point pivot, double length, rt::Direction a) {
+template <class T>
+rt::BasicArmPosition<T> armPosition(rt::Point pivot, double length, rt::BasicDirection<T> a) {
   return rt::armPosition(pivot, length, a);
 }
-inline rt::StrutGeometry strutGeometry(rt::Point pivot, double attachment, rt::Direction arm,
-                                       rt::Point anchor) {
+template <class T>
+rt::BasicStrutGeometry<T> strutGeometry(rt::Point pivot, double attachment,
+                                        rt::BasicDirection<T> arm, rt::Point anchor) {
   return rt::strutGeometry(pivot, attachment, arm, anchor);
 }
 inline std::string clearanceMessage(std::string_view tensioner, std::string_view span,
@@ -229,141 +250,144 @@ enum class Form : std::uint8_t {
   Aggregate,  // text{a, b, ...}
 };
 
-// X(id, function, form, text)
+// X(id, function, form, text). A kernel on the state's scalar type names
+// its instantiation <T>: the table is instantiated with T = double for the
+// generated code and the interpreter, and with T = rt::Dual for the
+// linearisation (interpreter/evaluator.hpp), from this one list.
 #define BELTC_EQ_KERNELS(X)                                                            \
-  X(Add, ops::add, Infix, "+")                                                         \
-  X(Subtract, ops::subtract, Infix, "-")                                               \
-  X(Multiply, ops::multiply, Infix, "*")                                               \
-  X(Divide, ops::divide, Infix, "/")                                                   \
-  X(AddIntegers, ops::addIntegers, Infix, "+")                                         \
-  X(Concatenate, ops::concatenate, Call, "std::string")                                \
-  X(CrankAngle, ops::crankAngle, Member, "angle")                                      \
-  X(CrankRate, ops::crankRate, Member, "rate")                                         \
-  X(FrozenCrank, ops::frozenCrank, Aggregate, "rt::CrankMotion")                       \
-  X(PointX, ops::pointX, Member, "x")                                                  \
-  X(PointY, ops::pointY, Member, "y")                                                  \
-  X(MakePoint, ops::point, Aggregate, "rt::Point")                                     \
-  X(MakeDirection, ops::direction, Aggregate, "rt::Direction")                         \
-  X(PositionCenter, ops::positionCenter, Member, "center")                             \
-  X(PositionPerAngle, ops::positionPerAngle, Member, "perAngle")                       \
-  X(PartialsStretch, ops::partialsStretch, Member, "stretch")                          \
-  X(PartialsByLeaving, ops::partialsByLeaving, Member, "byLeaving")                    \
-  X(PartialsByArriving, ops::partialsByArriving, Member, "byArriving")                 \
-  X(PartialsByLeavingCenter, ops::partialsByLeavingCenter, Member, "byLeavingCenter")  \
-  X(PartialsByArrivingCenter, ops::partialsByArrivingCenter, Member, "byArrivingCenter") \
-  X(PartialsUnit, ops::partialsUnit, Member, "unit")                                   \
-  X(PartialsLength, ops::partialsLength, Member, "length")                             \
-  X(StrutLength, ops::strutLength, Member, "length")                                   \
-  X(StrutLengthPerAngle, ops::strutLengthPerAngle, Member, "lengthPerAngle")           \
-  X(SpanLength, ops::spanLength, Member, "length")                                     \
-  X(LoadMean, ops::loadMean, Method, "mean")                                           \
-  X(LoadAt, ops::loadAt, Method, "at")                                                 \
-  X(LoadAtSpeed, ops::loadAtSpeed, Method, "atSpeed")                                  \
-  X(MakeSpanReference, ops::spanReference, Aggregate, "rt::SpanReference")             \
-  X(MakeFriction, ops::friction, Aggregate, "rt::Friction")                            \
-  X(MakeStops, ops::stops, Aggregate, "rt::StopParameters")                            \
-  X(MakeStrut, ops::strut, Aggregate, "rt::StrutParameters")                           \
-  X(MakeLoadTorque, ops::loadTorque, Aggregate, "rt::LoadTorque")                      \
-  X(MakeSpline, ops::periodicSpline, Call, "rt::PeriodicSpline")                       \
-  X(MakePulleyDisc, ops::pulleyDisc, Aggregate, "rt::PulleyDisc")                      \
-  X(MakeSourcePosition, ops::sourcePosition, Aggregate, "rt::SourcePosition")          \
-  X(MakeSourceTable, ops::sourceTable, Aggregate, "rt::SourceTable")                   \
-  X(Located, rt::located, Call, "rt::located")                                         \
-  X(SpanParametersOf, rt::spanParameters, Call, "rt::spanParameters")                  \
-  X(Harmonic, rt::harmonic, Call, "rt::harmonic")                                      \
-  X(InterpolateClamped, rt::interpolateClamped, Call, "rt::interpolateClamped")        \
-  X(OrderExcitation, rt::orderExcitation, Call, "rt::orderExcitation")                 \
-  X(SeriesExcitation, rt::seriesExcitation, Call, "rt::seriesExcitation")              \
-  X(OrderAcceleration, rt::orderAcceleration, Call, "rt::orderAcceleration")           \
-  X(SeriesAcceleration, rt::seriesAcceleration, Call, "rt::seriesAcceleration")        \
-  X(SpanStretchPartials, rt::spanStretchPartials<double>, Call, "rt::spanStretchPartials") \
-  X(SpanTension, rt::spanTension, Call, "rt::spanTension")                             \
-  X(SpanForce, rt::spanForce, Call, "rt::spanForce")                                   \
-  X(SpanGuard, rt::spanGuard, Call, "rt::spanGuard")                                   \
-  X(SpanGuardName, rt::spanGuardName, Call, "rt::spanGuardName")                       \
-  X(OtherSpanMode, rt::otherSpanMode, Call, "rt::otherSpanMode")                       \
-  X(SpanModeOf, rt::spanModeOf, Call, "rt::spanModeOf")                                \
-  X(SpanStrainEnergy, rt::spanStrainEnergy, Call, "rt::spanStrainEnergy")              \
-  X(SpanDissipation, rt::spanDissipation, Call, "rt::spanDissipation")                 \
-  X(BeltTorque, rt::beltTorque, Call, "rt::beltTorque")                                \
-  X(CoordinateAcceleration, rt::coordinateAcceleration, Call, "rt::coordinateAcceleration") \
-  X(HubLoad, rt::hubLoad, Call, "rt::hubLoad")                                         \
-  X(HubLoadDirection, rt::hubLoadDirection, Call, "rt::hubLoadDirection")              \
-  X(HubShare, rt::hubShare, Call, "rt::hubShare")                                      \
-  X(CentrifugalEnergy, rt::centrifugalEnergy, Call, "rt::centrifugalEnergy")           \
-  X(Rotated, rt::rotated<double>, Call, "rt::rotated")                                 \
-  X(ArmPositionOf, ops::armPosition, Call, "rt::armPosition")                          \
-  X(ArmBeltTorque, rt::armBeltTorque, Call, "rt::armBeltTorque")                       \
-  X(StopTorque, rt::stopTorque, Call, "rt::stopTorque")                                \
-  X(SpringTorque, rt::springTorque, Call, "rt::springTorque")                          \
-  X(StrutGeometryOf, ops::strutGeometry, Call, "rt::strutGeometry")                    \
-  X(StrutSpringForce, rt::strutSpringForce, Call, "rt::strutSpringForce")              \
-  X(StrutTorque, rt::strutTorque, Call, "rt::strutTorque")                             \
-  X(ArmOtherTorque, rt::armOtherTorque, Call, "rt::armOtherTorque")                    \
-  X(FrictionTorque, rt::frictionTorque, Call, "rt::frictionTorque")                    \
+  X(Add, ops::add, Infix, "+")                                                          \
+  X(Subtract, ops::subtract, Infix, "-")                                                \
+  X(Multiply, ops::multiply, Infix, "*")                                                \
+  X(Divide, ops::divide, Infix, "/")                                                    \
+  X(AddIntegers, ops::addIntegers, Infix, "+")                                          \
+  X(Concatenate, ops::concatenate, Call, "std::string")                                 \
+  X(CrankAngle, ops::crankAngle, Member, "angle")                                       \
+  X(CrankRate, ops::crankRate, Member, "rate")                                          \
+  X(FrozenCrank, ops::frozenCrank, Aggregate, "rt::CrankMotion")                        \
+  X(PointX, ops::pointX<T>, Member, "x")                                                \
+  X(PointY, ops::pointY<T>, Member, "y")                                                \
+  X(MakePoint, ops::point<T>, Aggregate, "rt::Point")                                   \
+  X(MakeDirection, ops::direction<T>, Aggregate, "rt::Direction")                       \
+  X(PositionCenter, ops::positionCenter<T>, Member, "center")                           \
+  X(PositionPerAngle, ops::positionPerAngle<T>, Member, "perAngle")                     \
+  X(PartialsStretch, ops::partialsStretch<T>, Member, "stretch")                        \
+  X(PartialsByLeaving, ops::partialsByLeaving<T>, Member, "byLeaving")                  \
+  X(PartialsByArriving, ops::partialsByArriving<T>, Member, "byArriving")               \
+  X(PartialsByLeavingCenter, ops::partialsByLeavingCenter<T>, Member, "byLeavingCenter") \
+  X(PartialsByArrivingCenter, ops::partialsByArrivingCenter<T>, Member, "byArrivingCenter") \
+  X(PartialsUnit, ops::partialsUnit<T>, Member, "unit")                                 \
+  X(PartialsLength, ops::partialsLength<T>, Member, "length")                           \
+  X(StrutLength, ops::strutLength<T>, Member, "length")                                 \
+  X(StrutLengthPerAngle, ops::strutLengthPerAngle<T>, Member, "lengthPerAngle")         \
+  X(SpanLength, ops::spanLength, Member, "length")                                      \
+  X(LoadMean, ops::loadMean, Method, "mean")                                            \
+  X(LoadAt, ops::loadAt, Method, "at")                                                  \
+  X(LoadAtSpeed, ops::loadAtSpeed<T>, Method, "atSpeed")                                \
+  X(MakeSpanReference, ops::spanReference, Aggregate, "rt::SpanReference")              \
+  X(MakeFriction, ops::friction, Aggregate, "rt::Friction")                             \
+  X(MakeStops, ops::stops, Aggregate, "rt::StopParameters")                             \
+  X(MakeStrut, ops::strut, Aggregate, "rt::StrutParameters")                            \
+  X(MakeLoadTorque, ops::loadTorque, Aggregate, "rt::LoadTorque")                       \
+  X(MakeSpline, ops::periodicSpline, Call, "rt::PeriodicSpline")                        \
+  X(MakePulleyDisc, ops::pulleyDisc, Aggregate, "rt::PulleyDisc")                       \
+  X(MakeSourcePosition, ops::sourcePosition, Aggregate, "rt::SourcePosition")           \
+  X(MakeSourceTable, ops::sourceTable, Aggregate, "rt::SourceTable")                    \
+  X(Located, rt::located, Call, "rt::located")                                          \
+  X(SpanParametersOf, rt::spanParameters, Call, "rt::spanParameters")                   \
+  X(Harmonic, rt::harmonic, Call, "rt::harmonic")                                       \
+  X(InterpolateClamped, rt::interpolateClamped<T>, Call, "rt::interpolateClamped")      \
+  X(OrderExcitation, rt::orderExcitation, Call, "rt::orderExcitation")                  \
+  X(SeriesExcitation, rt::seriesExcitation, Call, "rt::seriesExcitation")               \
+  X(OrderAcceleration, rt::orderAcceleration, Call, "rt::orderAcceleration")            \
+  X(SeriesAcceleration, rt::seriesAcceleration, Call, "rt::seriesAcceleration")         \
+  X(SpanStretchPartials, rt::spanStretchPartials<T>, Call, "rt::spanStretchPartials")   \
+  X(SpanTension, rt::spanTension<T>, Call, "rt::spanTension")                           \
+  X(SpanForce, rt::spanForce<T>, Call, "rt::spanForce")                                 \
+  X(SpanGuard, rt::spanGuard, Call, "rt::spanGuard")                                    \
+  X(SpanGuardName, rt::spanGuardName, Call, "rt::spanGuardName")                        \
+  X(OtherSpanMode, rt::otherSpanMode, Call, "rt::otherSpanMode")                        \
+  X(SpanModeOf, rt::spanModeOf, Call, "rt::spanModeOf")                                 \
+  X(SpanStrainEnergy, rt::spanStrainEnergy, Call, "rt::spanStrainEnergy")               \
+  X(SpanDissipation, rt::spanDissipation, Call, "rt::spanDissipation")                  \
+  X(BeltTorque, rt::beltTorque<T>, Call, "rt::beltTorque")                              \
+  X(CoordinateAcceleration, rt::coordinateAcceleration<T>, Call, "rt::coordinateAcceleration") \
+  X(HubLoad, rt::hubLoad, Call, "rt::hubLoad")                                          \
+  X(HubLoadDirection, rt::hubLoadDirection, Call, "rt::hubLoadDirection")               \
+  X(HubShare, rt::hubShare<T>, Call, "rt::hubShare")                                    \
+  X(CentrifugalEnergy, rt::centrifugalEnergy, Call, "rt::centrifugalEnergy")            \
+  X(Rotated, rt::rotated<T>, Call, "rt::rotated")                                       \
+  X(ArmPositionOf, ops::armPosition<T>, Call, "rt::armPosition")                        \
+  X(ArmBeltTorque, rt::armBeltTorque<T>, Call, "rt::armBeltTorque")                     \
+  X(StopTorque, rt::stopTorque, Call, "rt::stopTorque")                                 \
+  X(SpringTorque, rt::springTorque<T>, Call, "rt::springTorque")                        \
+  X(StrutGeometryOf, ops::strutGeometry<T>, Call, "rt::strutGeometry")                  \
+  X(StrutSpringForce, rt::strutSpringForce<T>, Call, "rt::strutSpringForce")            \
+  X(StrutTorque, rt::strutTorque<T>, Call, "rt::strutTorque")                           \
+  X(ArmOtherTorque, rt::armOtherTorque<T>, Call, "rt::armOtherTorque")                  \
+  X(FrictionTorque, rt::frictionTorque, Call, "rt::frictionTorque")                     \
   X(FrictionArmAcceleration, rt::frictionArmAcceleration, Call, "rt::frictionArmAcceleration") \
-  X(HydraulicForceRate, rt::hydraulicForceRate, Call, "rt::hydraulicForceRate")        \
-  X(FrictionGuard, rt::frictionGuard, Call, "rt::frictionGuard")                       \
-  X(FrictionGuardName, rt::frictionGuardName, Call, "rt::frictionGuardName")           \
-  X(StopGuard, rt::stopGuard, Call, "rt::stopGuard")                                   \
-  X(StopGuardName, rt::stopGuardName, Call, "rt::stopGuardName")                       \
-  X(ValveGuard, rt::valveGuard, Call, "rt::valveGuard")                                \
-  X(ValveGuardName, rt::valveGuardName, Call, "rt::valveGuardName")                    \
-  X(ContactGuard, rt::contactGuard, Call, "rt::contactGuard")                          \
-  X(ContactGuardName, rt::contactGuardName, Call, "rt::contactGuardName")              \
-  X(ClearanceGuard, rt::clearanceGuard, Call, "rt::clearanceGuard")                    \
-  X(ClearanceGuardName, rt::clearanceGuardName, Call, "rt::clearanceGuardName")        \
-  X(ContactMessage, rt::contactMessage, Call, "rt::contactMessage")                    \
-  X(ClearanceMessage, ops::clearanceMessage, Call, "rt::clearanceMessage")             \
-  X(ClearanceMessageOfTwo, ops::clearanceMessageOfTwo, Call, "rt::clearanceMessage")   \
-  X(SwitchStop, rt::switchStop, Call, "rt::switchStop")                                \
-  X(SwitchValve, rt::switchValve, Call, "rt::switchValve")                             \
-  X(DamperAfterSwitch, rt::damperForceAfterSwitch, Call, "rt::damperForceAfterSwitch") \
+  X(HydraulicForceRate, rt::hydraulicForceRate, Call, "rt::hydraulicForceRate")         \
+  X(FrictionGuard, rt::frictionGuard, Call, "rt::frictionGuard")                        \
+  X(FrictionGuardName, rt::frictionGuardName, Call, "rt::frictionGuardName")            \
+  X(StopGuard, rt::stopGuard, Call, "rt::stopGuard")                                    \
+  X(StopGuardName, rt::stopGuardName, Call, "rt::stopGuardName")                        \
+  X(ValveGuard, rt::valveGuard, Call, "rt::valveGuard")                                 \
+  X(ValveGuardName, rt::valveGuardName, Call, "rt::valveGuardName")                     \
+  X(ContactGuard, rt::contactGuard, Call, "rt::contactGuard")                           \
+  X(ContactGuardName, rt::contactGuardName, Call, "rt::contactGuardName")               \
+  X(ClearanceGuard, rt::clearanceGuard, Call, "rt::clearanceGuard")                     \
+  X(ClearanceGuardName, rt::clearanceGuardName, Call, "rt::clearanceGuardName")         \
+  X(ContactMessage, rt::contactMessage, Call, "rt::contactMessage")                     \
+  X(ClearanceMessage, ops::clearanceMessage, Call, "rt::clearanceMessage")              \
+  X(ClearanceMessageOfTwo, ops::clearanceMessageOfTwo, Call, "rt::clearanceMessage")    \
+  X(SwitchStop, rt::switchStop, Call, "rt::switchStop")                                 \
+  X(SwitchValve, rt::switchValve, Call, "rt::switchValve")                              \
+  X(DamperAfterSwitch, rt::damperForceAfterSwitch, Call, "rt::damperForceAfterSwitch")  \
   X(FrictionModeAfterSwitch, rt::frictionModeAfterSwitch, Call, "rt::frictionModeAfterSwitch") \
   X(FrictionRateAfterSwitch, rt::frictionRateAfterSwitch, Call, "rt::frictionRateAfterSwitch") \
-  X(ArmModeAtRest, rt::armModeAtRest, Call, "rt::armModeAtRest")                       \
-  X(StopModeOf, rt::stopModeOf, Call, "rt::stopModeOf")                                \
-  X(ValveModeOf, rt::valveModeOf, Call, "rt::valveModeOf")                             \
-  X(ModeOfRate, rt::modeOfRate, Call, "rt::modeOfRate")                                \
-  X(ArmDisplacement, rt::armDisplacement, Call, "rt::armDisplacement")                 \
-  X(LockedFraction, rt::lockedIndicator, Call, "rt::lockedIndicator")                  \
-  X(SpringEnergy, rt::springEnergy, Call, "rt::springEnergy")                          \
-  X(StopEnergy, rt::stopEnergy, Call, "rt::stopEnergy")                                \
-  X(StrutSpringEnergy, rt::strutSpringEnergy, Call, "rt::strutSpringEnergy")           \
-  X(HydraulicEnergy, rt::hydraulicEnergy, Call, "rt::hydraulicEnergy")                 \
-  X(StopDissipation, rt::stopDissipation, Call, "rt::stopDissipation")                 \
-  X(HydraulicDissipation, rt::hydraulicDissipation, Call, "rt::hydraulicDissipation")  \
-  X(FrictionDissipation, rt::frictionDissipation, Call, "rt::frictionDissipation")     \
-  X(ArmInfeasibility, ops::armInfeasibility, Call, "rt::armInfeasibility")             \
-  X(MakeSpringCoupling, ops::springCoupling, Aggregate, "rt::SpringCoupling")          \
-  X(MakeClutch, ops::clutch, Aggregate, "rt::ClutchParameters")                        \
-  X(SpringCouplingTorque, rt::springCouplingTorque, Call, "rt::springCouplingTorque")  \
-  X(SpringCouplingEnergy, rt::springCouplingEnergy, Call, "rt::springCouplingEnergy")  \
+  X(ArmModeAtRest, rt::armModeAtRest, Call, "rt::armModeAtRest")                        \
+  X(StopModeOf, rt::stopModeOf, Call, "rt::stopModeOf")                                 \
+  X(ValveModeOf, rt::valveModeOf, Call, "rt::valveModeOf")                              \
+  X(ModeOfRate, rt::modeOfRate, Call, "rt::modeOfRate")                                 \
+  X(ArmDisplacement, rt::armDisplacement, Call, "rt::armDisplacement")                  \
+  X(LockedFraction, rt::lockedIndicator, Call, "rt::lockedIndicator")                   \
+  X(SpringEnergy, rt::springEnergy, Call, "rt::springEnergy")                           \
+  X(StopEnergy, rt::stopEnergy, Call, "rt::stopEnergy")                                 \
+  X(StrutSpringEnergy, rt::strutSpringEnergy, Call, "rt::strutSpringEnergy")            \
+  X(HydraulicEnergy, rt::hydraulicEnergy, Call, "rt::hydraulicEnergy")                  \
+  X(StopDissipation, rt::stopDissipation, Call, "rt::stopDissipation")                  \
+  X(HydraulicDissipation, rt::hydraulicDissipation, Call, "rt::hydraulicDissipation")   \
+  X(FrictionDissipation, rt::frictionDissipation, Call, "rt::frictionDissipation")      \
+  X(ArmInfeasibility, ops::armInfeasibility, Call, "rt::armInfeasibility")              \
+  X(MakeSpringCoupling, ops::springCoupling, Aggregate, "rt::SpringCoupling")           \
+  X(MakeClutch, ops::clutch, Aggregate, "rt::ClutchParameters")                         \
+  X(SpringCouplingTorque, rt::springCouplingTorque<T>, Call, "rt::springCouplingTorque") \
+  X(SpringCouplingEnergy, rt::springCouplingEnergy, Call, "rt::springCouplingEnergy")   \
   X(SpringCouplingDissipation, rt::springCouplingDissipation, Call, "rt::springCouplingDissipation") \
   X(FrictionCouplingTorque, rt::frictionCouplingTorque, Call, "rt::frictionCouplingTorque") \
-  X(CouplingStuck, rt::couplingStuck, Call, "rt::couplingStuck")                       \
-  X(CouplingGuard, rt::couplingGuard, Call, "rt::couplingGuard")                       \
-  X(CouplingGuardName, rt::couplingGuardName, Call, "rt::couplingGuardName")           \
+  X(CouplingStuck, rt::couplingStuck, Call, "rt::couplingStuck")                        \
+  X(CouplingGuard, rt::couplingGuard, Call, "rt::couplingGuard")                        \
+  X(CouplingGuardName, rt::couplingGuardName, Call, "rt::couplingGuardName")            \
   X(CouplingModeAfterSwitch, rt::couplingModeAfterSwitch, Call, "rt::couplingModeAfterSwitch") \
-  X(CouplingModeOf, rt::couplingModeOf, Call, "rt::couplingModeOf")                    \
-  X(StuckFraction, rt::stuckIndicator, Call, "rt::stuckIndicator")                     \
+  X(CouplingModeOf, rt::couplingModeOf, Call, "rt::couplingModeOf")                     \
+  X(StuckFraction, rt::stuckIndicator, Call, "rt::stuckIndicator")                      \
   X(CouplingFrictionDissipation, rt::couplingFrictionDissipation, Call, "rt::couplingFrictionDissipation") \
-  X(ClutchWindUp, rt::clutchWindUp, Call, "rt::clutchWindUp")                          \
-  X(ClutchTorque, rt::clutchTorque, Call, "rt::clutchTorque")                          \
-  X(ClutchHeld, rt::clutchHeld, Call, "rt::clutchHeld")                                \
-  X(ClutchHeldTorque, rt::clutchHeldTorque, Call, "rt::clutchHeldTorque")              \
+  X(ClutchWindUp, rt::clutchWindUp<T>, Call, "rt::clutchWindUp")                        \
+  X(ClutchTorque, rt::clutchTorque<T>, Call, "rt::clutchTorque")                        \
+  X(ClutchHeld, rt::clutchHeld, Call, "rt::clutchHeld")                                 \
+  X(ClutchHeldTorque, rt::clutchHeldTorque, Call, "rt::clutchHeldTorque")               \
   X(ClutchHeldTorqueByPrescribed, rt::clutchHeldTorqueByPrescribed, Call, "rt::clutchHeldTorqueByPrescribed") \
-  X(ClutchGuard, rt::clutchGuard, Call, "rt::clutchGuard")                             \
-  X(ClutchOverrunGuard, rt::clutchOverrunGuard, Call, "rt::clutchOverrunGuard")        \
-  X(ClutchGuardName, rt::clutchGuardName, Call, "rt::clutchGuardName")                 \
+  X(ClutchGuard, rt::clutchGuard, Call, "rt::clutchGuard")                              \
+  X(ClutchOverrunGuard, rt::clutchOverrunGuard, Call, "rt::clutchOverrunGuard")         \
+  X(ClutchGuardName, rt::clutchGuardName, Call, "rt::clutchGuardName")                  \
   X(ClutchModeAfterSwitch, rt::clutchModeAfterSwitch, Call, "rt::clutchModeAfterSwitch") \
   X(ClutchOffsetAfterSwitch, rt::clutchOffsetAfterSwitch, Call, "rt::clutchOffsetAfterSwitch") \
   X(ClutchDrivenRateAfterSwitch, rt::clutchDrivenRateAfterSwitch, Call, "rt::clutchDrivenRateAfterSwitch") \
-  X(ClutchModeOf, rt::clutchModeOf, Call, "rt::clutchModeOf")                          \
-  X(EngagedFraction, rt::engagedIndicator, Call, "rt::engagedIndicator")               \
-  X(EngagedWindUp, rt::engagedWindUp, Call, "rt::engagedWindUp")                      \
-  X(ClutchEnergy, rt::clutchEnergy, Call, "rt::clutchEnergy")                          \
-  X(ClutchDissipation, rt::clutchDissipation, Call, "rt::clutchDissipation")           \
+  X(ClutchModeOf, rt::clutchModeOf, Call, "rt::clutchModeOf")                           \
+  X(EngagedFraction, rt::engagedIndicator, Call, "rt::engagedIndicator")                \
+  X(EngagedWindUp, rt::engagedWindUp, Call, "rt::engagedWindUp")                        \
+  X(ClutchEnergy, rt::clutchEnergy, Call, "rt::clutchEnergy")                           \
+  X(ClutchDissipation, rt::clutchDissipation, Call, "rt::clutchDissipation")            \
   X(ArmInfeasibilityWithoutStops, ops::armInfeasibilityWithoutStops, Call, "rt::armInfeasibility")
 
 enum class Kernel : std::uint16_t {
@@ -391,12 +415,19 @@ constexpr KernelInfo kernelInfo(const char* name, R (*)(A...), Form form, const 
 }
 }  // namespace detail
 
-inline constexpr std::array<KernelInfo, static_cast<std::size_t>(Kernel::Count)> kKernels = {{
-#define BELTC_EQ_KERNEL_INFO(id, function, form, text) \
-  detail::kernelInfo(#id, &function, Form::form, text),
-    BELTC_EQ_KERNELS(BELTC_EQ_KERNEL_INFO)
+namespace detail {
+template <class T>
+constexpr std::array<KernelInfo, static_cast<std::size_t>(Kernel::Count)> kernelTable() {
+  return {{
+#define BELTC_EQ_KERNEL_INFO(id, function, form, text) kernelInfo(#id, &function, Form::form, text),
+      BELTC_EQ_KERNELS(BELTC_EQ_KERNEL_INFO)
 #undef BELTC_EQ_KERNEL_INFO
-}};
+  }};
+}
+}  // namespace detail
+
+inline constexpr std::array<KernelInfo, static_cast<std::size_t>(Kernel::Count)> kKernels =
+    detail::kernelTable<double>();
 
 constexpr const KernelInfo& info(Kernel k) {
   return kKernels[static_cast<std::size_t>(k)];

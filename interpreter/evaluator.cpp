@@ -12,12 +12,92 @@ namespace {
 
 namespace ops = eq::ops;  // as the kernel table names them
 
+// A structure of reals on rt::Dual and the same on double: the values and
+// the derivatives interleaved, the values alone (for the conversions
+// between them, which the kernels written for double need).
+template <class X>
+struct OnDouble {
+  using type = X;
+};
+template <>
+struct OnDouble<rt::Dual> {
+  using type = double;
+};
+template <template <class> class B>
+struct OnDouble<B<rt::Dual>> {
+  using type = B<double>;
+};
+template <class X>
+using OnDoubleOf = typename OnDouble<std::remove_cvref_t<X>>::type;
+
+// Its values; `varying` is set if any of them has a derivative.
+template <class X>
+OnDoubleOf<X> valuesOf(const X& x, bool& varying) {
+  using P = OnDoubleOf<X>;
+  static_assert(sizeof(X) == 2 * sizeof(P) && std::is_trivially_copyable_v<X>);
+  double both[sizeof(X) / sizeof(double)];
+  std::memcpy(both, &x, sizeof(X));
+  double values[sizeof(P) / sizeof(double)];
+  for (std::size_t i = 0; i < std::size(values); ++i) {
+    values[i] = both[2 * i];
+    varying = varying || both[2 * i + 1] != 0;
+  }
+  P p;
+  std::memcpy(&p, values, sizeof(P));
+  return p;
+}
+
+// A value on double as a constant on rt::Dual (no derivative).
+template <class X>
+X constantOf(const OnDoubleOf<X>& p) {
+  using P = OnDoubleOf<X>;
+  double values[sizeof(P) / sizeof(double)];
+  std::memcpy(values, &p, sizeof(P));
+  double both[sizeof(X) / sizeof(double)] = {};
+  for (std::size_t i = 0; i < std::size(values); ++i) both[2 * i] = values[i];
+  X x;
+  std::memcpy(&x, both, sizeof(X));
+  return x;
+}
+
+// Where a kernel's operand or result of type A is kept on S.
+template <class S, class A>
+using StoredOn = OnScalar<S, StorageOf<OnDoubleOf<A>>>;
+
+// An operand as the kernel takes it: as stored, or (a kernel for double on
+// a value on rt::Dual) its values.
+template <class A, class Stored>
+decltype(auto) operandAs(const Stored& x, bool& varying) {
+  if constexpr (std::is_same_v<std::remove_cvref_t<A>, Stored> ||
+                std::is_same_v<OnDoubleOf<Stored>, Stored>)
+    return (x);
+  else
+    return valuesOf(x, varying);
+}
+
 // A kernel's call on the frame: its operands from their arenas, its result
 // into its own.
-template <auto F, class R, class... A, std::size_t... I>
-void invoke(R (*)(A...), Frame& f, const Instruction& ins, std::index_sequence<I...>) {
+template <class S, eq::Kernel K, auto F, class R, class... A, std::size_t... I>
+void invoke(R (*)(A...), BasicFrame<S>& f, const BasicInstruction<S>& ins,
+            std::index_sequence<I...>) {
   const int* operands = f.operands(ins.first);
-  f.at<StorageOf<R>>(ins.result) = F(f.at<StorageOf<A>>(operands[I])...);
+  if constexpr (std::is_same_v<S, double>) {
+    f.template at<StorageOf<R>>(ins.result) = F(f.template at<StorageOf<A>>(operands[I])...);
+  } else {
+    bool varying = false;
+    using Result = StoredOn<S, R>;
+    if constexpr (std::is_same_v<std::remove_cvref_t<R>, Result> ||
+                  std::is_same_v<OnDoubleOf<Result>, Result>) {
+      f.template at<Result>(ins.result) =
+          F(operandAs<A>(f.template at<StoredOn<S, A>>(operands[I]), varying)...);
+    } else {
+      const R r = F(operandAs<A>(f.template at<StoredOn<S, A>>(operands[I]), varying)...);
+      if (varying)
+        throw std::logic_error(std::string("the derivative of the equations reaches kernel ") +
+                               eq::info(K).name + ", which is written for double only");
+      f.template at<Result>(ins.result) = constantOf<Result>(r);
+    }
+  }
 }
 
 template <class R, class... A>
@@ -25,9 +105,9 @@ constexpr std::size_t arity(R (*)(A...)) {
   return sizeof...(A);
 }
 
-template <auto F>
-void runKernel(Frame& f, const Instruction& ins) {
-  invoke<F>(F, f, ins, std::make_index_sequence<arity(F)>{});
+template <class S, eq::Kernel K, auto F>
+void runKernel(BasicFrame<S>& f, const BasicInstruction<S>& ins) {
+  invoke<S, K, F>(F, f, ins, std::make_index_sequence<arity(F)>{});
 }
 
 // Where a member accessor (a kernel of the Member form: a structure of
@@ -61,11 +141,17 @@ std::size_t memberOffset() {
   return offsetOf(F);
 }
 
-std::size_t (*const kMemberOffsets[])() = {
+// (On double: the Field instructions are the double evaluator's.)
+template <class T>
+constexpr std::array<std::size_t (*)(), static_cast<std::size_t>(eq::Kernel::Count)>
+memberOffsets() {
+  return {
 #define BELTC_EQ_KERNEL_OFFSET(id, function, form, text) &memberOffset<&function>,
-    BELTC_EQ_KERNELS(BELTC_EQ_KERNEL_OFFSET)
+      BELTC_EQ_KERNELS(BELTC_EQ_KERNEL_OFFSET)
 #undef BELTC_EQ_KERNEL_OFFSET
-};
+  };
+}
+constexpr auto kMemberOffsets = memberOffsets<double>();
 
 std::size_t sizeOf(eq::Type type) {
   switch (type) {
@@ -78,24 +164,37 @@ std::size_t sizeOf(eq::Type type) {
   return 0;
 }
 
-constexpr void (*kRunners[])(Frame&, const Instruction&) = {
-#define BELTC_EQ_KERNEL_RUNNER(id, function, form, text) &runKernel<&function>,
-    BELTC_EQ_KERNELS(BELTC_EQ_KERNEL_RUNNER)
-#undef BELTC_EQ_KERNEL_RUNNER
-};
-
+// The kernels on the scalar type T (kernels.hpp).
 template <class T>
-void copyValue(Frame& f, const Instruction& ins) {
-  f.at<T>(ins.result) = f.at<T>(f.operands(ins.first)[0]);
+constexpr std::array<void (*)(BasicFrame<T>&, const BasicInstruction<T>&),
+                     static_cast<std::size_t>(eq::Kernel::Count)>
+runners() {
+  return {
+#define BELTC_EQ_KERNEL_RUNNER(id, function, form, text) &runKernel<T, eq::Kernel::id, &function>,
+      BELTC_EQ_KERNELS(BELTC_EQ_KERNEL_RUNNER)
+#undef BELTC_EQ_KERNEL_RUNNER
+  };
+}
+template <class S>
+constexpr auto kRunners = runners<S>();
+
+template <class S, class T>
+void copyValue(BasicFrame<S>& f, const BasicInstruction<S>& ins) {
+  f.template at<T>(ins.result) = f.template at<T>(f.operands(ins.first)[0]);
 }
 
 // A list's items (operand 0: how many) into the list; its capacity stays.
-template <class T>
-void buildList(Frame& f, const Instruction& ins) {
+// (Lists are of constants: on rt::Dual an item with a derivative is an error.)
+template <class S, class T>
+void buildList(BasicFrame<S>& f, const BasicInstruction<S>& ins) {
   const int* operands = f.operands(ins.first);
-  std::vector<T>& list = f.at<std::vector<T>>(ins.result);
+  std::vector<T>& list = f.template at<std::vector<T>>(ins.result);
   list.clear();
-  for (int i = 1; i <= operands[0]; ++i) list.push_back(f.at<T>(operands[i]));
+  for (int i = 1; i <= operands[0]; ++i) {
+    bool varying = false;
+    list.push_back(operandAs<T>(f.template at<OnScalar<S, T>>(operands[i]), varying));
+    if (varying) throw std::logic_error("the derivative of the equations reaches a list");
+  }
 }
 
 // Whether a stored type is a list (std::vector) of items.
@@ -110,59 +209,59 @@ struct ListItem<std::vector<T>> {
 
 // A literal into its slot: a number, a flag, a text, or an enumerator of a
 // mode or kind by its value.
-template <class T>
-void setLiteral(Frame& f, int index, const eq::Node& n) {
+template <class S, class T>
+void setLiteral(BasicFrame<S>& f, int index, const eq::Node& n) {
   if constexpr (std::is_same_v<T, std::string>)
-    f.at<T>(index) = n.text;
+    f.template at<T>(index) = n.text;
   else if constexpr (std::is_same_v<T, bool>)
-    f.at<T>(index) = n.number != 0;
+    f.template at<T>(index) = n.number != 0;
   else if constexpr (std::is_arithmetic_v<T>)
-    f.at<T>(index) = static_cast<T>(n.number);
+    f.template at<T>(index) = static_cast<T>(n.number);
+  else if constexpr (std::is_same_v<T, rt::Dual>)
+    f.template at<T>(index) = rt::Dual(n.number);
   else if constexpr (std::is_enum_v<T>)
-    f.at<T>(index) = static_cast<T>(static_cast<std::underlying_type_t<T>>(n.number));
+    f.template at<T>(index) = static_cast<T>(static_cast<std::underlying_type_t<T>>(n.number));
   else
     throw std::logic_error("equation IR: no literal of this type");
 }
 
-template <class T>
-int allocateOf(Frame& f) {
-  return f.allocate<T>();
-}
-
 }  // namespace
 
-char* Frame::address(eq::Type type, int index) {
+template <class S>
+char* BasicFrame<S>::address(eq::Type type, int index) {
   switch (type) {
 #define BELTC_EQ_ADDRESS(id, storage, spelling) \
   case eq::Type::id:                            \
-    return reinterpret_cast<char*>(&at<storage>(index));
+    return reinterpret_cast<char*>(&at<OnScalar<S, storage>>(index));
     BELTC_EQ_TYPES(BELTC_EQ_ADDRESS)
 #undef BELTC_EQ_ADDRESS
   }
   return nullptr;
 }
 
-int Evaluator::allocate(eq::Type type) {
+template <class S>
+int BasicEvaluator<S>::allocate(eq::Type type) {
   switch (type) {
 #define BELTC_EQ_ALLOCATE(id, storage, spelling) \
   case eq::Type::id:                             \
-    return frame_.allocate<storage>();
+    return frame_.template allocate<OnScalar<S, storage>>();
     BELTC_EQ_TYPES(BELTC_EQ_ALLOCATE)
 #undef BELTC_EQ_ALLOCATE
   }
   throw std::logic_error("equation IR: a value of no type");
 }
 
-void Evaluator::emitCopy(eq::Type type, int from, int to, Tape& tape) {
+template <class S>
+void BasicEvaluator<S>::emitCopy(eq::Type type, int from, int to, Tape& tape) {
   if (from == to) return;  // the same storage (an alias)
   Instruction ins;
   ins.result = to;
   ins.first = static_cast<int>(frame_.operandList().size());
   frame_.operandList().push_back(from);
   switch (type) {
-#define BELTC_EQ_COPY(id, storage, spelling) \
-  case eq::Type::id:                         \
-    ins.run = &copyValue<storage>;           \
+#define BELTC_EQ_COPY(id, storage, spelling)       \
+  case eq::Type::id:                               \
+    ins.run = &copyValue<S, OnScalar<S, storage>>; \
     break;
     BELTC_EQ_TYPES(BELTC_EQ_COPY)
 #undef BELTC_EQ_COPY
@@ -170,16 +269,17 @@ void Evaluator::emitCopy(eq::Type type, int from, int to, Tape& tape) {
   tape.code.push_back(ins);
 }
 
-int Evaluator::literalIndex(const eq::Node& n) {
+template <class S>
+int BasicEvaluator<S>::literalIndex(const eq::Node& n) {
   const auto key = std::make_pair(static_cast<int>(n.type),
                                   n.type == eq::Type::Text ? n.text : rt::roundTrip(n.number));
   if (const auto found = literals_.find(key); found != literals_.end()) return found->second;
   const int index = allocate(n.type);
   literals_.emplace(key, index);
   switch (n.type) {
-#define BELTC_EQ_LITERAL(id, storage, spelling) \
-  case eq::Type::id:                            \
-    setLiteral<storage>(frame_, index, n);      \
+#define BELTC_EQ_LITERAL(id, storage, spelling)            \
+  case eq::Type::id:                                       \
+    setLiteral<S, OnScalar<S, storage>>(frame_, index, n); \
     break;
     BELTC_EQ_TYPES(BELTC_EQ_LITERAL)
 #undef BELTC_EQ_LITERAL
@@ -187,7 +287,8 @@ int Evaluator::literalIndex(const eq::Node& n) {
   return index;
 }
 
-int Evaluator::compile(eq::NodeId id, Tape& tape, int destination) {
+template <class S>
+int BasicEvaluator<S>::compile(eq::NodeId id, Tape& tape, int destination) {
   const eq::Node& n = program_.node(id);
   switch (n.kind) {
     case eq::Node::Kind::Literal: {
@@ -210,7 +311,8 @@ int Evaluator::compile(eq::NodeId id, Tape& tape, int destination) {
       }
       Instruction ins;
       ins.result = destination >= 0 ? destination : allocate(n.type);
-      if (eq::info(n.kernel).form == eq::Form::Member) {
+      // (On rt::Dual a member is a call, on the structure's derivatives too.)
+      if (eq::info(n.kernel).form == eq::Form::Member && std::is_same_v<S, double>) {
         ins.op = Instruction::Op::Field;
         ins.structure = program_.node(n.args[0]).type;
         ins.type = n.type;
@@ -235,7 +337,7 @@ int Evaluator::compile(eq::NodeId id, Tape& tape, int destination) {
           ins.op = Instruction::Op::Divide;
           break;
         default:
-          ins.run = kRunners[static_cast<std::size_t>(n.kernel)];
+          ins.run = kRunners<S>[static_cast<std::size_t>(n.kernel)];
           ins.first = static_cast<int>(frame_.operandList().size());
           for (std::size_t i = 1; i < key.size(); ++i) frame_.operandList().push_back(key[i]);
       }
@@ -286,7 +388,7 @@ int Evaluator::compile(eq::NodeId id, Tape& tape, int destination) {
 #define BELTC_EQ_LIST(id, storage, spelling)                         \
   case eq::Type::id:                                                 \
     if constexpr (!std::is_void_v<typename ListItem<storage>::type>) \
-      ins.run = &buildList<typename ListItem<storage>::type>;        \
+      ins.run = &buildList<S, typename ListItem<storage>::type>;     \
     else                                                             \
       throw std::logic_error("equation IR: no list of this type");   \
     break;
@@ -300,7 +402,8 @@ int Evaluator::compile(eq::NodeId id, Tape& tape, int destination) {
   throw std::logic_error("equation IR: a node of no kind");
 }
 
-void Evaluator::compileBlock(const eq::Block& block, Tape& tape) {
+template <class S>
+void BasicEvaluator<S>::compileBlock(const eq::Block& block, Tape& tape) {
   for (const eq::Statement& s : block.statements) {
     switch (s.kind) {
       case eq::Statement::Kind::Set: {
@@ -340,7 +443,8 @@ void Evaluator::compileBlock(const eq::Block& block, Tape& tape) {
   }
 }
 
-Evaluator::Evaluator(const eq::Program& program) : program_(program) {
+template <class S>
+BasicEvaluator<S>::BasicEvaluator(const eq::Program& program) : program_(program) {
   for (const eq::Slot& s : program_.slots) slotIndex_.push_back(allocate(s.type));
   stateIndex_.assign(static_cast<std::size_t>(program_.stateSize), -1);
   for (std::size_t i = 0; i < program_.slots.size(); ++i)
@@ -420,7 +524,8 @@ Evaluator::Evaluator(const eq::Program& program) : program_(program) {
   run(constants[0]);
 }
 
-void Evaluator::resolve(Tape& tape) {
+template <class S>
+void BasicEvaluator<S>::resolve(Tape& tape) {
   for (Instruction& ins : tape.code) {
     if (ins.op != Instruction::Op::Field) continue;
     ins.from = frame_.address(ins.structure, ins.a) + ins.b;
@@ -428,9 +533,10 @@ void Evaluator::resolve(Tape& tape) {
   }
 }
 
-int Evaluator::run(const Tape& tape) {
+template <class S>
+int BasicEvaluator<S>::run(const Tape& tape) {
   const std::size_t end = tape.code.size();
-  double* const r = frame_.reals();  // the arenas do not grow once compiled
+  S* const r = frame_.reals();  // the arenas do not grow once compiled
   for (std::size_t pc = 0; pc < end;) {
     const Instruction& ins = tape.code[pc];
     switch (ins.op) {
@@ -465,13 +571,13 @@ int Evaluator::run(const Tape& tape) {
         ++pc;
         break;
       case Instruction::Op::JumpUnless:
-        pc = frame_.at<bool>(ins.result) ? pc + 1 : static_cast<std::size_t>(ins.target);
+        pc = frame_.template at<bool>(ins.result) ? pc + 1 : static_cast<std::size_t>(ins.target);
         break;
       case Instruction::Op::Jump:
         pc = static_cast<std::size_t>(ins.target);
         break;
       case Instruction::Op::ReturnIfAny:
-        if (!frame_.at<std::string>(ins.result).empty()) return ins.result;
+        if (!frame_.template at<std::string>(ins.result).empty()) return ins.result;
         ++pc;
         break;
     }
@@ -479,54 +585,63 @@ int Evaluator::run(const Tape& tape) {
   return -1;
 }
 
-void Evaluator::load(double t, const double* y) {
-  frame_.at<double>(timeIndex_) = t;
+template <class S>
+void BasicEvaluator<S>::load(double t, const S* y) {
+  frame_.template at<S>(timeIndex_) = t;
   for (std::size_t i = 0; i < stateIndex_.size(); ++i)
-    if (stateIndex_[i] >= 0) frame_.at<double>(stateIndex_[i]) = y[i];
+    if (stateIndex_[i] >= 0) frame_.template at<S>(stateIndex_[i]) = y[i];
 }
 
-void Evaluator::store(double* y) {
+template <class S>
+void BasicEvaluator<S>::store(S* y) {
   for (std::size_t i = 0; i < stateIndex_.size(); ++i)
-    if (stateIndex_[i] >= 0) y[i] = frame_.at<double>(stateIndex_[i]);
+    if (stateIndex_[i] >= 0) y[i] = frame_.template at<S>(stateIndex_[i]);
 }
 
-void Evaluator::setOperatingPoint(double crankSpeed) {
-  frame_.at<double>(crankSpeedIndex_) = crankSpeed;
+template <class S>
+void BasicEvaluator<S>::setOperatingPoint(double crankSpeed) {
+  frame_.template at<S>(crankSpeedIndex_) = crankSpeed;
   run(chosen(operatingPoint_));
 }
 
-void Evaluator::setUniformCrank(bool on) {
-  if (program_.uniformCrank >= 0) frame_.at<bool>(slotIndex(program_.uniformCrank)) = on;
+template <class S>
+void BasicEvaluator<S>::setUniformCrank(bool on) {
+  if (program_.uniformCrank >= 0) frame_.template at<bool>(slotIndex(program_.uniformCrank)) = on;
 }
 
-void Evaluator::setStaticMode(bool on) {
-  frame_.at<bool>(staticIndex_) = on;
+template <class S>
+void BasicEvaluator<S>::setStaticMode(bool on) {
+  frame_.template at<bool>(staticIndex_) = on;
   staticMode_ = on;
 }
 
-void Evaluator::rhs(double t, const double* y, double* dy) {
+template <class S>
+void BasicEvaluator<S>::rhs(double t, const S* y, S* dy) {
   load(t, y);
   run(chosen(rhs_));
   for (std::size_t i = 0; i < derivativeIndex_.size(); ++i)
-    dy[i] = frame_.at<double>(derivativeIndex_[i]);
+    dy[i] = frame_.template at<S>(derivativeIndex_[i]);
 }
 
-void Evaluator::guards(double t, const double* y, double* g) {
+template <class S>
+void BasicEvaluator<S>::guards(double t, const S* y, S* g) {
   load(t, y);
   run(chosen(guards_));
-  for (std::size_t i = 0; i < guardIndex_.size(); ++i) g[i] = frame_.at<double>(guardIndex_[i]);
+  for (std::size_t i = 0; i < guardIndex_.size(); ++i) g[i] = frame_.template at<S>(guardIndex_[i]);
 }
 
-std::string Evaluator::guardName(int guard) {
+template <class S>
+std::string BasicEvaluator<S>::guardName(int guard) {
   if (guard < 0 || guard >= static_cast<int>(guardLabels_.size()))
     return "guard " + std::to_string(guard);
   run(guardLabels_[static_cast<std::size_t>(guard)]);
-  return frame_.at<std::string>(guardLabel_[static_cast<std::size_t>(guard)]);
+  return frame_.template at<std::string>(guardLabel_[static_cast<std::size_t>(guard)]);
 }
 
-void Evaluator::switchModes(const std::vector<int>& fired, double t, double* y) {
+template <class S>
+void BasicEvaluator<S>::switchModes(const std::vector<int>& fired, double t, S* y) {
   load(t, y);
-  if (haltIndex_ >= 0) frame_.at<std::string>(haltIndex_).clear();
+  if (haltIndex_ >= 0) frame_.template at<std::string>(haltIndex_).clear();
   for (const int g : fired)
     if (g >= 0 && g < static_cast<int>(switches_.size()))
       run(chosen(switches_[static_cast<std::size_t>(g)]));
@@ -534,42 +649,54 @@ void Evaluator::switchModes(const std::vector<int>& fired, double t, double* y) 
   store(y);
 }
 
-void Evaluator::resetModes(double t, const double* y) {
+template <class S>
+void BasicEvaluator<S>::resetModes(double t, const S* y) {
   load(t, y);
   run(chosen(reset_));
 }
 
-void Evaluator::outputs(double t, const double* y, double* values) {
+template <class S>
+void BasicEvaluator<S>::outputs(double t, const S* y, S* values) {
   load(t, y);
   run(chosen(outputs_));
   for (std::size_t c = 0; c < outputIndex_.size(); ++c)
-    values[c] = frame_.at<double>(outputIndex_[c]);
+    values[c] = frame_.template at<S>(outputIndex_[c]);
 }
 
-double Evaluator::energy(double t, const double* y) {
+template <class S>
+S BasicEvaluator<S>::energy(double t, const S* y) {
   load(t, y);
   run(chosen(energy_));
-  return frame_.at<double>(energyIndex_);
+  return frame_.template at<S>(energyIndex_);
 }
 
-double Evaluator::dissipatedPower(double t, const double* y) {
+template <class S>
+S BasicEvaluator<S>::dissipatedPower(double t, const S* y) {
   load(t, y);
   run(chosen(power_));
-  return frame_.at<double>(powerIndex_);
+  return frame_.template at<S>(powerIndex_);
 }
 
-std::string Evaluator::infeasibility(double t, const double* y) {
+template <class S>
+std::string BasicEvaluator<S>::infeasibility(double t, const S* y) {
   load(t, y);
   const int found = run(chosen(infeasibility_));
-  return found >= 0 ? frame_.at<std::string>(found) : std::string();
+  return found >= 0 ? frame_.template at<std::string>(found) : std::string();
 }
 
-const rt::SourceTable& Evaluator::sources() {
-  return frame_.at<rt::SourceTable>(slotIndex(program_.sources));
+template <class S>
+const rt::SourceTable& BasicEvaluator<S>::sources() {
+  return frame_.template at<rt::SourceTable>(slotIndex(program_.sources));
 }
 
-std::string Evaluator::haltReason() {
-  return haltIndex_ >= 0 ? frame_.at<std::string>(haltIndex_) : std::string();
+template <class S>
+std::string BasicEvaluator<S>::haltReason() {
+  return haltIndex_ >= 0 ? frame_.template at<std::string>(haltIndex_) : std::string();
 }
+
+template class BasicFrame<double>;
+template class BasicFrame<rt::Dual>;
+template class BasicEvaluator<double>;
+template class BasicEvaluator<rt::Dual>;
 
 }  // namespace beltc::interp

@@ -4,6 +4,16 @@
 // the program is compiled; evaluating allocates nothing (lists keep their
 // capacity). It knows no element: what a kernel does is the runtime's, what
 // it is called on is the program's.
+//
+// It is written for the state's scalar type S: double for `beltc sim` and
+// the differential tests (Evaluator), rt::Dual for the exact Jacobian of the
+// right-hand side (TangentEvaluator, interpreted_model.hpp): the same tapes,
+// with every value that can depend on the state (a Real, a point, a
+// direction, a span's partials, an arm's position, a strut's geometry)
+// carrying its derivative along one seeded direction, and the kernels on
+// those types called in their rt::Dual instantiation (kernels.hpp). A kernel
+// written for double only is called on the values; should a derivative
+// reach it, that is an error naming it (a kernel to be written for T).
 #pragma once
 
 #include <array>
@@ -13,6 +23,7 @@
 #include <tuple>
 #include <vector>
 
+#include "beltc/runtime/dual.hpp"
 #include "compiler/equations.hpp"
 
 namespace beltc::interp {
@@ -35,14 +46,50 @@ struct StorageOf<std::span<const T>> {
 // bool has no vector of its own elements.
 template <class T>
 using ArenaOf = std::conditional_t<std::is_same_v<T, bool>, std::deque<bool>, std::vector<T>>;
+
+// How a value of a stored type is kept on the scalar type S: the types that
+// can depend on the state on S, the rest as they are.
+template <class S, class X>
+struct OnScalar {
+  using type = X;
+};
+template <class S>
+struct OnScalar<S, double> {
+  using type = S;
+};
+template <class S>
+struct OnScalar<S, rt::Point> {
+  using type = rt::BasicPoint<S>;
+};
+template <class S>
+struct OnScalar<S, rt::Direction> {
+  using type = rt::BasicDirection<S>;
+};
+template <class S>
+struct OnScalar<S, rt::SpanStretchPartials> {
+  using type = rt::BasicSpanStretchPartials<S>;
+};
+template <class S>
+struct OnScalar<S, rt::ArmPosition> {
+  using type = rt::BasicArmPosition<S>;
+};
+template <class S>
+struct OnScalar<S, rt::StrutGeometry> {
+  using type = rt::BasicStrutGeometry<S>;
+};
 }  // namespace detail
+
+template <class S, class X>
+using OnScalar = typename detail::OnScalar<S, X>::type;
 
 template <class T>
 using StorageOf = typename detail::StorageOf<std::remove_cvref_t<T>>::type;
 
-class Frame;
+template <class S>
+class BasicFrame;
 
-struct Instruction {
+template <class S>
+struct BasicInstruction {
   // Arithmetic on Reals is done in the loop itself (a, b: the operands'
   // indices); every other kernel is a Call.
   enum class Op : std::uint8_t {
@@ -56,7 +103,7 @@ struct Instruction {
     Jump,
     ReturnIfAny
   } op = Op::Call;
-  void (*run)(Frame&, const Instruction&) = nullptr;  // Call
+  void (*run)(BasicFrame<S>&, const BasicInstruction&) = nullptr;  // Call
   int result = -1;   // Call and arithmetic: the arena index of the result; JumpUnless: the flag's
   int first = 0;     // Call: where its operands' indices start in Frame::operands
   int target = 0;    // jumps: the instruction to go on at
@@ -69,7 +116,8 @@ struct Instruction {
   std::size_t size = 0;
 };
 
-class Frame {
+template <class S>
+class BasicFrame {
  public:
   template <class T>
   T& at(int index) {
@@ -82,7 +130,7 @@ class Frame {
     return static_cast<int>(arena.size()) - 1;
   }
   const int* operands(int first) const { return operands_.data() + first; }
-  double* reals() { return std::get<std::vector<double>>(arenas_).data(); }
+  S* reals() { return std::get<std::vector<S>>(arenas_).data(); }
   // The address of a value (for the Field instructions, once no arena grows).
   char* address(eq::Type type, int index);
   std::vector<int>& operandList() { return operands_; }
@@ -90,7 +138,7 @@ class Frame {
  private:
   // One arena per type (the last one, of no type, ends the list).
   std::tuple<
-#define BELTC_EQ_ARENA_MEMBER(id, storage, spelling) detail::ArenaOf<storage>,
+#define BELTC_EQ_ARENA_MEMBER(id, storage, spelling) detail::ArenaOf<OnScalar<S, storage>>,
       BELTC_EQ_TYPES(BELTC_EQ_ARENA_MEMBER)
 #undef BELTC_EQ_ARENA_MEMBER
           std::vector<char>>
@@ -99,11 +147,15 @@ class Frame {
 };
 
 // A compiled program: where each slot is, and a tape per block.
-class Evaluator {
+template <class S>
+class BasicEvaluator {
  public:
-  explicit Evaluator(const eq::Program& program);
-  Evaluator(const Evaluator&) = delete;
-  Evaluator& operator=(const Evaluator&) = delete;
+  using Frame = BasicFrame<S>;
+  using Instruction = BasicInstruction<S>;
+
+  explicit BasicEvaluator(const eq::Program& program);
+  BasicEvaluator(const BasicEvaluator&) = delete;
+  BasicEvaluator& operator=(const BasicEvaluator&) = delete;
 
   const eq::Program& program() const { return program_; }
 
@@ -111,17 +163,17 @@ class Evaluator {
   void setOperatingPoint(double crankSpeed);
   void setStaticMode(bool on);
   void setUniformCrank(bool on);
-  void rhs(double t, const double* y, double* dy);
-  void guards(double t, const double* y, double* g);
+  void rhs(double t, const S* y, S* dy);
+  void guards(double t, const S* y, S* g);
   std::string guardName(int guard);
   // Runs the switches of the guards that fired (in order), then the block
   // after them; y is updated where a switch resets a state.
-  void switchModes(const std::vector<int>& fired, double t, double* y);
-  void resetModes(double t, const double* y);
-  void outputs(double t, const double* y, double* values);
-  double energy(double t, const double* y);
-  double dissipatedPower(double t, const double* y);
-  std::string infeasibility(double t, const double* y);
+  void switchModes(const std::vector<int>& fired, double t, S* y);
+  void resetModes(double t, const S* y);
+  void outputs(double t, const S* y, S* values);
+  S energy(double t, const S* y);
+  S dissipatedPower(double t, const S* y);
+  std::string infeasibility(double t, const S* y);
   std::string haltReason();
   // Where the drive file declares its elements (a constant of the program).
   const rt::SourceTable& sources();
@@ -137,8 +189,8 @@ class Evaluator {
   const Tape& chosen(const Tapes& tapes) const { return tapes[staticMode_ ? 1 : 0]; }
   // Runs a tape; returns the index of a non-empty Text it returned, or -1.
   int run(const Tape& tape);
-  void load(double t, const double* y);
-  void store(double* y);
+  void load(double t, const S* y);
+  void store(S* y);
   void compileBlock(const eq::Block& block, Tape& tape);
   // The Field instructions' addresses, once every arena has its size.
   void resolve(Tape& tape);
@@ -173,5 +225,10 @@ class Evaluator {
   std::vector<Tape> guardLabels_;
   std::vector<Tapes> switches_;
 };
+
+using Evaluator = BasicEvaluator<double>;
+using TangentEvaluator = BasicEvaluator<rt::Dual>;
+extern template class BasicEvaluator<double>;
+extern template class BasicEvaluator<rt::Dual>;
 
 }  // namespace beltc::interp

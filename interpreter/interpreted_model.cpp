@@ -16,4 +16,25 @@ InterpretedModel::InterpretedModel(const ir::Model& model) : ir_(model) {
   evaluator_ = std::make_unique<Evaluator>(program);
 }
 
+Eigen::MatrixXd InterpretedModel::jacobian(double t, const State& y) {
+  if (!tangent_) tangent_ = std::make_unique<TangentEvaluator>(evaluator_->program());
+  TangentEvaluator& tangent = *tangent_;
+  tangent.setStaticMode(static_);
+  tangent.setUniformCrank(uniform_);
+  tangent.setOperatingPoint(crankSpeed_);
+  const std::size_t n = static_cast<std::size_t>(stateSize_);
+  std::vector<rt::Dual> state(n), rate(n);
+  for (std::size_t i = 0; i < n; ++i) state[i] = y[static_cast<Eigen::Index>(i)];
+  tangent.resetModes(t, state.data());
+  Eigen::MatrixXd j(stateSize_, stateSize_);
+  for (std::size_t k = 0; k < n; ++k) {
+    state[k].tangent = 1;
+    tangent.rhs(t, state.data(), rate.data());
+    state[k].tangent = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      j(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = rate[i].tangent;
+  }
+  return j;
+}
+
 }  // namespace beltc::interp

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Dense>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -31,10 +32,27 @@ class InterpretedModel {
   int coordinateCount() const { return coordinates_; }
   double cycleAngle() const { return ir_.cycleAngle; }
 
-  void setOperatingPoint(double crankSpeed) { evaluator_->setOperatingPoint(crankSpeed); }
-  void setStaticMode(bool on) { evaluator_->setStaticMode(on); }
-  void setUniformCrank(bool on) { evaluator_->setUniformCrank(on); }
+  void setOperatingPoint(double crankSpeed) {
+    crankSpeed_ = crankSpeed;
+    evaluator_->setOperatingPoint(crankSpeed);
+  }
+  void setStaticMode(bool on) {
+    static_ = on;
+    evaluator_->setStaticMode(on);
+  }
+  void setUniformCrank(bool on) {
+    uniform_ = on;
+    evaluator_->setUniformCrank(on);
+  }
   void rhs(double t, const State& y, State& dy) const { evaluator_->rhs(t, y.data(), dy.data()); }
+
+  // The Jacobian d(dy/dt)/dy of the right-hand side at (t, y), exact: the
+  // same tapes evaluated on rt::Dual, one seed per state entry
+  // (evaluator.hpp), at the operating point, static flag and uniform crank
+  // set last, in the modes that resetModes gives at (t, y). Throws
+  // std::logic_error should a derivative reach a kernel written for double
+  // only.
+  Eigen::MatrixXd jacobian(double t, const State& y);
 
   int guardCount() const { return guardCount_; }
   void guards(double t, const State& y, double* g) const { evaluator_->guards(t, y.data(), g); }
@@ -74,6 +92,10 @@ class InterpretedModel {
   std::vector<int> guardSources_;
   // Its frame changes in const functions (the values of an evaluation).
   std::unique_ptr<Evaluator> evaluator_;
+  // The same program on rt::Dual, compiled at the first Jacobian.
+  std::unique_ptr<TangentEvaluator> tangent_;
+  double crankSpeed_ = 0;
+  bool static_ = false, uniform_ = false;
 };
 
 static_assert(rt::DriveModel<InterpretedModel>);

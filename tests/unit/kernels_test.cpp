@@ -109,10 +109,10 @@ TEST(Excitation, PeriodicSplineConvergesAtFourthOrder) {
 
 TEST(Spans, TensionForceGuardAndEnergy) {
   const SpanParameters p = spanParameters(300, 120e3, 15, 0.2);
-  EXPECT_DOUBLE_EQ(spanTension(p, 1e-4, 0), 300 + 120e3 * 1e-4 / 0.2);
-  EXPECT_DOUBLE_EQ(spanTension(p, 0, 0.1), 300 + 15 * 0.1 / 0.2);
-  EXPECT_EQ(spanForce(SpanMode::Slack, 100), 0);
-  EXPECT_EQ(spanForce(SpanMode::Taut, -1), -1);  // until the event is located
+  EXPECT_DOUBLE_EQ(spanTension(p, 1e-4, 0.0), 300 + 120e3 * 1e-4 / 0.2);
+  EXPECT_DOUBLE_EQ(spanTension(p, 0.0, 0.1), 300 + 15 * 0.1 / 0.2);
+  EXPECT_EQ(spanForce(SpanMode::Slack, 100.0), 0);
+  EXPECT_EQ(spanForce(SpanMode::Taut, -1.0), -1);  // until the event is located
   EXPECT_EQ(spanModeOf(-1), SpanMode::Slack);
   EXPECT_EQ(spanGuard(SpanMode::Slack, -5), 5);
   EXPECT_EQ(otherSpanMode(SpanMode::Taut), SpanMode::Slack);
@@ -122,13 +122,13 @@ TEST(Spans, TensionForceGuardAndEnergy) {
   EXPECT_EQ(spanStrainEnergy(p, 2 * slack), spanStrainEnergy(p, slack));
   const double h = 1e-7, x = 3e-4;
   EXPECT_NEAR((spanStrainEnergy(p, x + h) - spanStrainEnergy(p, x - h)) / (2 * h),
-              spanTension(p, x, 0), 1e-6);
+              spanTension(p, x, 0.0), 1e-6);
 }
 
 TEST(Spans, BeltTorqueAndHubLoad) {
   // On a fixed centre: Q = r (F_leave - F_arrive).
-  EXPECT_DOUBLE_EQ(beltTorque(0.05, 400, -1, 300, 1), 0.05 * 100);
-  EXPECT_DOUBLE_EQ(coordinateAcceleration(2, 10, 4), 3);
+  EXPECT_DOUBLE_EQ(beltTorque(0.05, 400.0, -1, 300, 1), 0.05 * 100);
+  EXPECT_DOUBLE_EQ(coordinateAcceleration(2, 10.0, 4), 3);
   // A pulley wrapped by half a turn: both spans pull the same way.
   EXPECT_DOUBLE_EQ(hubLoad(300, 0, 1, 300, 0, -1, 0), 600);
   // Less the centrifugal part m' v^2 of each.

@@ -44,6 +44,22 @@ struct RunOptions {
 // The file of an operating point's time series: "<analysis>-<speed>rpm.csv".
 std::string seriesFileName(const AnalysisSpec& analysis, double crankSpeed);
 
+// The spans without force in state y, by name, comma-separated (empty: all
+// taut), in the modes resetModes last set.
+template <DriveModel M>
+std::string slackSpans(M& model, const typename M::State& y) {
+  std::vector<double> values(model.outputColumns().size());
+  model.outputs(0.0, y, values.data());
+  std::string slack;
+  const auto& columns = model.outputColumns();
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    const std::string& name = columns[i].name;
+    if (name.size() > 6 && name.ends_with(".force") && values[i] <= 0)
+      slack += (slack.empty() ? "" : ", ") + name.substr(0, name.size() - 6);
+  }
+  return slack;
+}
+
 // The static equilibrium (physics.md §2): the positions q with dq/dt = 0 at
 // which the accelerations vanish under the mean loads, the crank held at its
 // position at t = 0, arms without friction or end stops, check valves open
@@ -84,15 +100,7 @@ bool staticEquilibrium(M& model, typename M::State& y, std::string& message,
                    " fails most";
     }
     model.resetModes(0.0, y);
-    std::vector<double> values(model.outputColumns().size());
-    model.outputs(0.0, y, values.data());
-    std::string slack;
-    const auto& columns = model.outputColumns();
-    for (std::size_t i = 0; i < columns.size(); ++i) {
-      const std::string& name = columns[i].name;
-      if (name.size() > 6 && name.ends_with(".force") && values[i] <= 0)
-        slack += (slack.empty() ? "" : ", ") + name.substr(0, name.size() - 6);
-    }
+    const std::string slack = slackSpans(model, y);
     if (!slack.empty())
       message += "; the belt goes slack in " + slack +
                  " (is the installation tension too low for the load torques?)";

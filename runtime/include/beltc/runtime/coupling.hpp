@@ -11,6 +11,9 @@
 #include <cmath>
 #include <string>
 #include <string_view>
+#include <type_traits>
+
+#include "beltc/runtime/scalar.hpp"
 
 namespace beltc::rt {
 
@@ -29,8 +32,10 @@ struct SpringCoupling {
 enum class CouplingMode : unsigned char { Stuck, SlidingForward, SlidingBack };
 
 // M = M0 + k dtheta + d domega.
-constexpr double springCouplingTorque(const SpringCoupling& s, double relativeAngle,
-                                      double relativeRate) {
+// (T: the state's scalar type, geometry.hpp.)
+template <StateScalar T>
+constexpr T springCouplingTorque(const SpringCoupling& s, const T& relativeAngle,
+                                 const std::type_identity_t<T>& relativeRate) {
   return s.preload + s.rate * relativeAngle + s.damping * relativeRate;
 }
 
@@ -133,7 +138,8 @@ struct ClutchParameters {
 
 // The wind-up: the relative rotation since the clutch engaged (`offset`:
 // the relative rotation then).
-constexpr double clutchWindUp(double relativeAngle, double offset) {
+template <StateScalar T>
+constexpr T clutchWindUp(const T& relativeAngle, double offset) {
   return relativeAngle - offset;
 }
 
@@ -142,13 +148,20 @@ constexpr double clutchWindUp(double relativeAngle, double offset) {
 // iterates), where the odd extension keeps the torque smooth.
 // |psi|^e: e = 1.5, the usual clutch law, as |psi| sqrt|psi| (a third of
 // std::pow's time).
-inline double clutchPower(double psi, double exponent) {
-  const double a = std::abs(psi);
-  return exponent == 1.5 ? a * std::sqrt(a) : std::pow(a, exponent);
+// (With T = Dual: pow, whose derivative e |psi|^(e-1) is finite at psi = 0.)
+template <StateScalar T>
+T clutchPower(const T& psi, double exponent) {
+  using std::abs, std::pow;
+  const T a = abs(psi);
+  if constexpr (std::is_same_v<T, double>)
+    return exponent == 1.5 ? a * std::sqrt(a) : std::pow(a, exponent);
+  else
+    return pow(a, exponent);
 }
 
-inline double clutchSpringTorque(const ClutchParameters& c, double windUp) {
-  const double m = c.stiffness * clutchPower(windUp, c.exponent);
+template <StateScalar T>
+T clutchSpringTorque(const ClutchParameters& c, const T& windUp) {
+  const T m = c.stiffness * clutchPower(windUp, c.exponent);
   return windUp < 0 ? -m : m;
 }
 
@@ -164,9 +177,10 @@ inline double clutchStiffnessAt(const ClutchParameters& c, double torque) {
 // 0) the Coulomb drag against the sliding. Engaged, the races move together
 // up to the wind-up's elasticity and the Coulomb drag does not act. (Held:
 // the torque that holds the bodies together, clutchHeldTorque.)
-inline double clutchTorque(const ClutchParameters& c, ClutchMode mode, double windUp,
-                           double relativeRate) {
-  const double drag = c.dragViscous * relativeRate;
+template <StateScalar T>
+T clutchTorque(const ClutchParameters& c, ClutchMode mode, const T& windUp,
+               const std::type_identity_t<T>& relativeRate) {
+  const T drag = c.dragViscous * relativeRate;
   if (mode == ClutchMode::Engaged) return clutchSpringTorque(c, windUp) + drag;
   // Free: the driven side runs ahead (from domega = 0 as it breaks loose).
   return drag - c.dragCoulomb;

@@ -69,4 +69,12 @@ inline Dual atan2(const Dual& y, const Dual& x) {
   return {std::atan2(y.value, x.value), (x.value * y.tangent - y.value * x.tangent) / r2};
 }
 
+// d x^e = e x^(e-1) dx, for the exponent a constant; 0 where x = 0 and
+// e > 1 (a clutch's c |psi|^e at psi = 0), not 0 * infinity.
+inline Dual pow(const Dual& x, double exponent) {
+  const double v = std::pow(x.value, exponent);
+  if (x.tangent == 0) return {v, 0.0};
+  return {v, exponent * std::pow(x.value, exponent - 1) * x.tangent};
+}
+
 }  // namespace beltc::rt

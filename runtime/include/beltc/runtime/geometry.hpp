@@ -18,6 +18,8 @@
 #include <numbers>
 #include <type_traits>
 
+#include "beltc/runtime/scalar.hpp"
+
 namespace beltc::rt {
 
 template <class T>
@@ -34,7 +36,7 @@ struct Tangent {
 };
 
 // The span from a to b. `dx, dy` = c_b - c_a.
-template <class T>
+template <StateScalar T>
 Tangent<T> commonTangent(const T& dx, const T& dy, const T& rhoA, const T& rhoB) {
   using std::asin, std::atan2, std::sqrt;
   const T distanceSquared = dx * dx + dy * dy;
@@ -89,7 +91,7 @@ inline Direction direction(double angle) {
 // The angle of (x, y), y / x small: atan2(y, x). For |y| <= x / 8 the odd
 // series atan u = u - u^3/3 + ... to u^17/17 (remainder < u^19/19, relative
 // u^18/19 < 3e-18).
-template <class T>
+template <StateScalar T>
 T angleNearZero(const T& y, const T& x) {
   using std::abs, std::atan2;
   if (x > 0 && abs(y) <= 0.125 * x) {
@@ -104,7 +106,7 @@ T angleNearZero(const T& y, const T& x) {
 // The direction of a0 + d from the direction of a0: a rotation by d. For
 // |d| <= 1/4 rad, sin d to d^11 / 11! and cos d to d^12 / 12! (remainders
 // below 1e-17 relative).
-template <class T>
+template <StateScalar T>
 BasicDirection<T> rotated(Direction reference, const T& d) {
   using std::abs, std::cos, std::sin;
   T c, s;
@@ -124,7 +126,7 @@ BasicDirection<T> rotated(Direction reference, const T& d) {
 // Both tangent points turn with the span direction g, in the rotation sense of
 // their pulley: r_a dphi_a - r_b dphi_b = (rho_a - rho_b) (g - g0).
 // u = r * rotation deviation (+ slip) is the belt displacement at each end.
-template <class T>
+template <StateScalar T>
 constexpr T spanStretch(const T& length, const T& turn, double referenceLength, double drho,
                         const std::type_identity_t<T>& uLeave,
                         const std::type_identity_t<T>& uArrive) {
@@ -141,7 +143,7 @@ struct SpanReference {
 // The unit vector of belt travel without trigonometry: from x_M = l e - drho n
 // (the tangent points, eq. 1) with n = (-e_y, e_x),
 //     e = (l x_M.x - drho x_M.y, drho x_M.x + l x_M.y) / |x_M|^2.
-template <class T>
+template <StateScalar T>
 BasicPoint<T> spanUnit(const T& x, const T& y, const std::type_identity_t<T>& length, double drho,
                        const std::type_identity_t<T>& distanceSquared) {
   return {(length * x - drho * y) / distanceSquared, (drho * x + length * y) / distanceSquared};
@@ -180,7 +182,7 @@ struct BasicSpanStretchPartials {
 };
 using SpanStretchPartials = BasicSpanStretchPartials<double>;
 
-template <class T>
+template <StateScalar T>
 BasicSpanStretchPartials<T> spanStretchPartials(const BasicPoint<T>& leavingCenter,
                                                 const BasicPoint<T>& arrivingCenter,
                                                 double rhoLeaving, double rhoArriving,

@@ -40,7 +40,10 @@ struct LoadTorque {
 
   // A load over speed at the pulley's absolute speed (rad/s), the end values
   // beyond the table. In the static equilibrium, at the nominal speed.
-  double atSpeed(double speed) const { return interpolateClamped(keys, values, speed); }
+  template <StateScalar T>
+  T atSpeed(const T& speed) const {
+    return interpolateClamped(keys, values, speed);
+  }
 
   // The load for the static equilibrium that starts an operating point: the
   // mean over a revolution for a table over angle, the value at t = 0 for a

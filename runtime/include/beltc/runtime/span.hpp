@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include "beltc/runtime/geometry.hpp"
 
@@ -32,13 +33,17 @@ constexpr SpanParameters spanParameters(double tension, double stiffness, double
 enum class SpanMode : unsigned char { Taut, Slack };
 
 // Eq. (6) without the max: the tension the span has while it is taut.
-constexpr double spanTension(const SpanParameters& p, double stretch, double stretchRate) {
+// (T: the state's scalar type, geometry.hpp.)
+template <StateScalar T>
+constexpr T spanTension(const SpanParameters& p, const T& stretch,
+                        const std::type_identity_t<T>& stretchRate) {
   return p.tension + p.stiffnessPerLength * stretch + p.dampingPerLength * stretchRate;
 }
 
 // Eq. (6): a belt cannot push. In the slack mode the span carries nothing.
-constexpr double spanForce(SpanMode mode, double tension) {
-  return mode == SpanMode::Taut ? tension : 0.0;
+template <StateScalar T>
+constexpr T spanForce(SpanMode mode, const T& tension) {
+  return mode == SpanMode::Taut ? tension : T(0.0);
 }
 
 // The mode a tension implies (at a start, or in the static equilibrium).
@@ -88,14 +93,19 @@ constexpr double spanDissipation(const SpanParameters& p, SpanMode mode, double 
 // u = r * rotation. On a fixed centre the partials are -1 and +1 (eq. 3), so
 // Q = r (F_leave - F_arrive); the interpreter takes them from the general
 // geometry (spanStretchPartials), the generated code folds them.
-constexpr double beltTorque(double radius, double forceLeaving, double partialLeaving,
-                            double forceArriving, double partialArriving) {
+template <StateScalar T>
+constexpr T beltTorque(double radius, const T& forceLeaving,
+                       const std::type_identity_t<T>& partialLeaving,
+                       const std::type_identity_t<T>& forceArriving,
+                       const std::type_identity_t<T>& partialArriving) {
   return -(forceLeaving * partialLeaving + forceArriving * partialArriving) * radius;
 }
 
 // The equation of motion of a coordinate with inertia J (physics.md §1):
 // J d2q/dt2 = Q - M_load.
-constexpr double coordinateAcceleration(double inertia, double generalizedForce, double load) {
+template <StateScalar T>
+constexpr T coordinateAcceleration(double inertia, const T& generalizedForce,
+                                   const std::type_identity_t<T>& load) {
   return (generalizedForce - load) / inertia;
 }
 
@@ -103,8 +113,9 @@ constexpr double coordinateAcceleration(double inertia, double generalizedForce,
 // the wrapped belt carries its own centrifugal tension m' v^2 (physics.md
 // §2). The hub load and the belt's force on a moving centre (an arm) are
 // made of it.
-constexpr double hubShare(double force, double centrifugalTension) {
-  return force > centrifugalTension ? force - centrifugalTension : 0.0;
+template <StateScalar T>
+constexpr T hubShare(const T& force, double centrifugalTension) {
+  return force > centrifugalTension ? force - centrifugalTension : T(0.0);
 }
 
 // The energy of the centrifugal tension T_c = m' v^2 in a span of stretch

@@ -7,11 +7,15 @@
 #include <cstddef>
 #include <span>
 
+#include "beltc/runtime/scalar.hpp"
+
 namespace beltc::rt {
 
 // Piecewise linear; constant beyond the first and the last key.
-inline double interpolateClamped(std::span<const double> keys, std::span<const double> values,
-                                 double x) {
+// (On the state's scalar type T, scalar.hpp: a load over the pulley's
+// speed; an integer x is taken as a double, by the overload below.)
+template <StateScalar T>
+T interpolateClamped(std::span<const double> keys, std::span<const double> values, const T& x) {
   const std::size_t n = keys.size();
   if (n == 1 || x <= keys[0]) return values[0];
   if (x >= keys[n - 1]) return values[n - 1];
@@ -20,8 +24,12 @@ inline double interpolateClamped(std::span<const double> keys, std::span<const d
     const std::size_t mid = (lo + hi) / 2;
     (keys[mid] <= x ? lo : hi) = mid;
   }
-  const double w = (x - keys[lo]) / (keys[hi] - keys[lo]);
+  const T w = (x - keys[lo]) / (keys[hi] - keys[lo]);
   return values[lo] + w * (values[hi] - values[lo]);
+}
+inline double interpolateClamped(std::span<const double> keys, std::span<const double> values,
+                                 double x) {
+  return interpolateClamped<double>(keys, values, x);
 }
 
 // Piecewise linear and periodic with `period`: keys lie in [0, period), and

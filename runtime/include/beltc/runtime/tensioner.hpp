@@ -18,13 +18,17 @@ namespace beltc::rt {
 // ---------------------------------------------------------------- kinematics
 
 // Where the arm puts its pulley, and how fast that point moves per radian.
-struct ArmPosition {
-  Point center;
-  Point perAngle;  // d center / d angle
+// (T: the state's scalar type, geometry.hpp.)
+template <class T>
+struct BasicArmPosition {
+  BasicPoint<T> center;
+  BasicPoint<T> perAngle;  // d center / d angle
 };
+using ArmPosition = BasicArmPosition<double>;
 
 // The arm along direction a = (cos, sin) from the pivot.
-inline ArmPosition armPosition(Point pivot, double length, Direction a) {
+template <StateScalar T>
+BasicArmPosition<T> armPosition(Point pivot, double length, BasicDirection<T> a) {
   return {{pivot.x + length * a.cos, pivot.y + length * a.sin}, {-length * a.sin, length * a.cos}};
 }
 
@@ -34,15 +38,20 @@ inline ArmPosition armPosition(Point pivot, double length, double angle) {
 
 // The strut from the point at `attachment` along the arm to a fixed anchor:
 // its length x and dx / d angle (the lever's nonlinear kinematics).
-struct StrutGeometry {
-  double length;
-  double lengthPerAngle;
+template <class T>
+struct BasicStrutGeometry {
+  T length;
+  T lengthPerAngle;
 };
+using StrutGeometry = BasicStrutGeometry<double>;
 
-inline StrutGeometry strutGeometry(Point pivot, double attachment, Direction arm, Point anchor) {
-  const ArmPosition p = armPosition(pivot, attachment, arm);
-  const double dx = p.center.x - anchor.x, dy = p.center.y - anchor.y;
-  const double length = std::sqrt(dx * dx + dy * dy);
+template <StateScalar T>
+BasicStrutGeometry<T> strutGeometry(Point pivot, double attachment, BasicDirection<T> arm,
+                                    Point anchor) {
+  using std::sqrt;
+  const BasicArmPosition<T> p = armPosition(pivot, attachment, arm);
+  const T dx = p.center.x - anchor.x, dy = p.center.y - anchor.y;
+  const T length = sqrt(dx * dx + dy * dy);
   return {length, (dx * p.perAngle.x + dy * p.perAngle.y) / length};
 }
 
@@ -52,8 +61,11 @@ inline StrutGeometry strutGeometry(Point pivot, double attachment, double angle,
 
 // The belt's torque on an arm by virtual work: -F d(stretch)/d(angle) for each
 // of the two spans at its pulley, through the pulley centre's motion.
-constexpr double armBeltTorque(Point perAngle, double forceLeaving, Point leavingByCenter,
-                               double forceArriving, Point arrivingByCenter) {
+template <StateScalar T>
+constexpr T armBeltTorque(const BasicPoint<T>& perAngle, const std::type_identity_t<T>& forceLeaving,
+                          const BasicPoint<std::type_identity_t<T>>& leavingByCenter,
+                          const std::type_identity_t<T>& forceArriving,
+                          const BasicPoint<std::type_identity_t<T>>& arrivingByCenter) {
   return -(forceLeaving * (leavingByCenter.x * perAngle.x + leavingByCenter.y * perAngle.y) +
            forceArriving * (arrivingByCenter.x * perAngle.x + arrivingByCenter.y * perAngle.y));
 }
@@ -63,8 +75,9 @@ constexpr double armBeltTorque(Point perAngle, double forceLeaving, Point leavin
 // The spring's torque, pushing the pulley into the belt: M_0 at the nominal
 // angle, less the rate times the turn beyond it (physics.md §3). `intoBelt`
 // is +1 when a counter-clockwise turn presses the pulley into the belt.
-constexpr double springTorque(double torqueAtNominal, double rate, int intoBelt, double angle,
-                              double nominalAngle) {
+template <StateScalar T>
+constexpr T springTorque(double torqueAtNominal, double rate, int intoBelt, const T& angle,
+                         double nominalAngle) {
   return intoBelt * torqueAtNominal - rate * (angle - nominalAngle);
 }
 
@@ -262,7 +275,8 @@ struct StrutParameters {
 };
 
 // The spring part of the strut force (pushing the strut apart).
-constexpr double strutSpringForce(const StrutParameters& p, double length) {
+template <StateScalar T>
+constexpr T strutSpringForce(const StrutParameters& p, const T& length) {
   return p.preload + p.rate * (p.nominalLength - length);
 }
 
@@ -364,13 +378,17 @@ constexpr double armDisplacement(double armLength, int intoBelt, double angle,
 
 // All torques on the arm but friction: the belt's, the spring's or strut's,
 // the stop's (counter-clockwise positive).
-constexpr double armOtherTorque(double belt, double spring, double stop) {
+template <StateScalar T>
+constexpr T armOtherTorque(const T& belt, const std::type_identity_t<T>& spring,
+                           const std::type_identity_t<T>& stop) {
   return belt + spring + stop;
 }
 
 // The strut's torque on the arm: its force (spring and hydraulic, pushing
 // apart) times d(length)/d(angle), by virtual work.
-constexpr double strutTorque(double springForce, double hydraulicForce, double lengthPerAngle) {
+template <StateScalar T>
+constexpr T strutTorque(const T& springForce, const std::type_identity_t<T>& hydraulicForce,
+                        const std::type_identity_t<T>& lengthPerAngle) {
   return (springForce + hydraulicForce) * lengthPerAngle;
 }
 

@@ -1,0 +1,121 @@
+// The exact Jacobian of the right-hand side (InterpretedModel::jacobian:
+// forward mode over the equation IR's kernels) against central differences
+// of the right-hand side itself, on every example and test drive, at the
+// static equilibrium of its first operating point and away from it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "beltc/runtime/analysis.hpp"
+#include "compiler/frontend.hpp"
+#include "interpreter/interpreted_model.hpp"
+#include "test_paths.hpp"
+
+namespace beltc::testing {
+namespace {
+
+// Every example and test drive with a belt and an analysis (not the files
+// of rigs only: they have no drive to linearise).
+std::vector<std::string> everyDrive() {
+  std::vector<std::string> files;
+  for (const char* dir : {"examples", "tests/differential/drives"})
+    for (const auto& e : std::filesystem::directory_iterator(sourcePath(dir))) {
+      if (e.path().extension() != ".belt") continue;
+      SourceManager sources;
+      Diagnostics diagnostics(sources);
+      const auto m = compileDrive(e.path().string(), sources, diagnostics);
+      if (!m || (!m->rigOnly && !m->analyses.empty())) files.push_back(e.path().string());
+    }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// Central differences, Richardson-extrapolated from steps h and h/2,
+// h_k = 1e-5 max(1, |y_k|): truncation O(h^4) (the clutches' c psi^1.5
+// near psi = 0 has large third derivatives, against which plain central
+// differences at 1e-6 are off by 5e-7), rounding about eps |f| / h. An
+// entry agrees within 1e-6 of the largest entry of its row (the row's
+// scale: the same equation's other partials); the worst over all drives is
+// 2.7e-9 of it (a clutch's).
+Eigen::MatrixXd centralDifferences(interp::InterpretedModel& model, double t,
+                                   const interp::InterpretedModel::State& y) {
+  const int n = model.stateSize();
+  Eigen::MatrixXd j(n, n);
+  interp::InterpretedModel::State plus(n), minus(n), shifted = y;
+  const auto difference = [&](int k, double h) {
+    shifted[k] = y[k] + h;
+    model.rhs(t, shifted, plus);
+    shifted[k] = y[k] - h;
+    model.rhs(t, shifted, minus);
+    shifted[k] = y[k];
+    return Eigen::VectorXd((plus - minus) / (2 * h));
+  };
+  for (int k = 0; k < n; ++k) {
+    const double h = 1e-5 * std::max(1.0, std::abs(y[k]));
+    j.col(k) = (4 * difference(k, h / 2) - difference(k, h)) / 3;
+  }
+  return j;
+}
+
+void expectAgree(const Eigen::MatrixXd& exact, const Eigen::MatrixXd& numeric,
+                 const std::string& what) {
+  ASSERT_EQ(exact.rows(), numeric.rows());
+  for (Eigen::Index i = 0; i < exact.rows(); ++i) {
+    const double scale = std::max(exact.row(i).cwiseAbs().maxCoeff(), 1e-300);
+    for (Eigen::Index k = 0; k < exact.cols(); ++k)
+      EXPECT_NEAR(exact(i, k), numeric(i, k), 1e-6 * scale)
+          << what << ": d(dy/dt)[" << i << "]/dy[" << k << "]";
+  }
+}
+
+class EveryDrive : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryDrive, TheExactJacobianMatchesCentralDifferences) {
+  SourceManager sources;
+  Diagnostics diagnostics(sources);
+  const auto m = compileDrive(GetParam(), sources, diagnostics);
+  ASSERT_TRUE(m) << GetParam();
+  interp::InterpretedModel model(*m);
+  const ir::Analysis& a = m->analyses.front();
+  model.setOperatingPoint(a.speeds.front());
+  model.setUniformCrank(a.uniformCrank);
+  interp::InterpretedModel::State y(model.stateSize());
+  std::string message;
+  bool solved = false;
+  rt::staticEquilibrium(model, y, message, &solved);
+  ASSERT_TRUE(solved) << message;
+  const std::string name = std::filesystem::path(GetParam()).stem().string();
+  // At the equilibrium, as the linear modes take it: the static flag on.
+  model.setStaticMode(true);
+  model.resetModes(0.0, y);
+  const Eigen::MatrixXd exact = model.jacobian(0.0, y);
+  expectAgree(exact, centralDifferences(model, 0.0, y), name + " at the equilibrium");
+  // The rows of the coordinates are the rates: d q_i / dt = qdot_i.
+  const int n = model.coordinateCount();
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < model.stateSize(); ++k)
+      EXPECT_EQ(exact(i, k), k == n + i ? 1.0 : 0.0) << name << " row " << i;
+  // Away from it (every coordinate moved, every rate non-zero), in the modes
+  // that state has.
+  interp::InterpretedModel::State moved = y;
+  for (int k = 0; k < model.stateSize(); ++k) moved[k] += 1e-4 * std::cos(1.0 + k);
+  model.resetModes(0.0, moved);
+  expectAgree(model.jacobian(0.0, moved), centralDifferences(model, 0.0, moved),
+              name + " away from the equilibrium");
+  model.setStaticMode(false);
+  model.resetModes(0.0, y);
+}
+
+INSTANTIATE_TEST_SUITE_P(Drives, EveryDrive, ::testing::ValuesIn(everyDrive()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string n = std::filesystem::path(info.param).stem().string();
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace beltc::testing
