@@ -11,13 +11,10 @@
 #include "beltc/runtime/format.hpp"
 #include "beltc/runtime/output.hpp"
 #include "design/design.hpp"
+#include "design/text.hpp"
 
 namespace beltc::design {
 
-namespace {
-
-// A number with `decimals` decimals ("-0.00" written "0.00"); "inf" where
-// it is infinite.
 std::string fixed(double value, int decimals) {
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
   char text[48];
@@ -26,6 +23,8 @@ std::string fixed(double value, int decimals) {
   if (s.starts_with("-") && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
   return s;
 }
+
+namespace {
 
 std::string pointText(rt::Point p) {
   return "(" + fixed(p.x * 1e3, 2) + ", " + fixed(p.y * 1e3, 2) + ")";

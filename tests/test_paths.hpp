@@ -48,6 +48,16 @@ inline std::map<std::string, std::string> filesIn(const std::filesystem::path& d
 inline std::string readExample(const std::string& name) {
   return readFile(sourcePath("examples/" + name));
 }
+// The reference drive without belt mass and with its tensioner's spring and
+// stops taken out: a drive with no static equilibrium.
+inline std::string referenceWithoutSpring() {
+  std::string text = readExample("reference.belt");
+  text.replace(text.find("mass = 0.10 kg/m"), 16, "mass = 0 kg/m");
+  text.replace(text.find("spring_rate = 25 N*m/rad"), 24, "spring_rate = 0 N*m/rad");
+  text.replace(text.find("spring_torque = 36 N*m"), 22, "spring_torque = 0 N*m");
+  text.replace(text.find("stops = [-120, -60] deg"), 23, "");
+  return text;
+}
 // Adds flags for the generated programs the tests build (BELTC_EXTRA_CXXFLAGS),
 // keeping the ones set already (a sanitizer's, say).
 inline void addProgramFlags(const std::string& flags) {

@@ -70,6 +70,12 @@ int main(int argc, char** argv) {
                                     "does not close");
   std::string designOut;
   design->add_option("--out", designOut, "also write DIR/design.csv and DIR/design.json");
+  auto* modes = app.add_subcommand("modes",
+                                   "the linear modes of each operating point (arms free and "
+                                   "stuck), the Campbell diagram and the resonance speeds");
+  std::string modesOut;
+  modes->add_option("--out", modesOut,
+                    "also write DIR/modes.csv, DIR/campbell.csv and DIR/modes.json");
   auto* cache = app.add_subcommand("cache", "show the program cache: where it is, its programs");
   auto* clean = cache->add_subcommand("clean", "remove the cached programs");
   double olderThanDays = 0;
@@ -77,7 +83,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.set_version_flag("--version", beltc::versionText());
   int maxErrors = beltc::Diagnostics::kDefaultLimit;
-  for (CLI::App* command : {check, ir, emit, build, run, sim, design}) {
+  for (CLI::App* command : {check, ir, emit, build, run, sim, design, modes}) {
     command->add_option("file", file, "drive file (*.belt)")->required();
     command
         ->add_option("--max-errors", maxErrors,
@@ -142,6 +148,7 @@ int main(int argc, char** argv) {
     if (*run) return beltc::runCommand(file, options);
     if (*sim) return beltc::simCommand(file, options);
     if (*design) return beltc::designCommand(file, designOut);
+    if (*modes) return beltc::modesCommand(file, modesOut);
     if (*clean) return beltc::cacheCleanCommand(olderThanDays);
     if (*cache) return beltc::cacheCommand();
   } catch (const std::bad_alloc&) {

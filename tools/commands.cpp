@@ -19,6 +19,7 @@
 #include "compiler/hash.hpp"
 #include "compiler/version.hpp"
 #include "design/design.hpp"
+#include "design/modes.hpp"
 #include "interpreter/simulate.hpp"
 #include "tools/files.hpp"
 #include "tools/process.hpp"
@@ -210,35 +211,69 @@ int cacheCleanCommand(double olderThanDays) {
   return 0;
 }
 
-int designCommand(const std::string& file, const std::string& outputDirectory) {
-  const auto model = frontEnd(file);
-  if (!model) return 1;
+namespace {
+
+// A drive that is laid out at its analyses' speeds (not a file of rigs, not
+// one without analyses): `purpose` ("to lay out") and `what` ("the design
+// is laid out") say what for, in the messages.
+std::optional<ir::Model> driveWithAnalyses(const std::string& file, const std::string& purpose,
+                                           const std::string& what) {
+  auto model = frontEnd(file);
+  if (!model) return std::nullopt;
   if (model->rigOnly) {
-    std::cerr << "error: " << file << " holds test rigs only: it has no drive to lay out\n";
-    return 1;
+    std::cerr << "error: " << file << " holds test rigs only: it has no drive " << purpose << "\n";
+    return std::nullopt;
   }
   if (model->analyses.empty()) {
-    std::cerr << "error: " << file
-              << " has no analysis: the design is laid out at the speeds of its analyses (add "
-                 "one, e.g. `analysis Idle { speed = 800 rpm }`)\n";
-    return 1;
+    std::cerr << "error: " << file << " has no analysis: " << what
+              << " at the speeds of its analyses (add one, e.g. `analysis Idle { speed = 800 "
+                 "rpm }`)\n";
+    return std::nullopt;
   }
+  return model;
+}
+
+// Files into the directory (made if need be), each written whole or not at all.
+bool writeFiles(const std::string& directory,
+                const std::vector<std::pair<std::string, std::string>>& files) {
+  std::error_code ec;
+  fs::create_directories(directory, ec);
+  std::string error;
+  for (const auto& [name, text] : files)
+    if (!writeFileAtomically((fs::path(directory) / name).string(), text, error)) {
+      std::cerr << "error: " << error << "\n";
+      return false;
+    }
+  return true;
+}
+
+}  // namespace
+
+int designCommand(const std::string& file, const std::string& outputDirectory) {
+  const auto model = driveWithAnalyses(file, "to lay out", "the design is laid out");
+  if (!model) return 1;
   const design::DriveDesign d = design::designOf(*model);
   std::cout << design::table(d);
-  if (!outputDirectory.empty()) {
-    std::error_code ec;
-    fs::create_directories(outputDirectory, ec);
-    std::string error;
-    for (const auto& [name, text] :
-         {std::pair<std::string, std::string>{"design.csv", design::csv(d)},
-          {"design.json", design::json(d, kBeltcVersion)}}) {
-      if (!writeFileAtomically((fs::path(outputDirectory) / name).string(), text, error)) {
-        std::cerr << "error: " << error << "\n";
-        return 1;
-      }
-    }
-  }
+  if (!outputDirectory.empty() &&
+      !writeFiles(outputDirectory, {{"design.csv", design::csv(d)},
+                                    {"design.json", design::json(d, kBeltcVersion)}}))
+    return 1;
   return d.closes() ? 0 : 2;
+}
+
+int modesCommand(const std::string& file, const std::string& outputDirectory) {
+  const auto model = driveWithAnalyses(file, "to linearise", "the modes are found");
+  if (!model) return 1;
+  const design::DriveModes d = design::modesOf(*model);
+  std::cout << design::modesTable(d);
+  if (!outputDirectory.empty() &&
+      !writeFiles(outputDirectory, {{"modes.csv", design::modesCsv(d)},
+                                    {"campbell.csv", design::campbellCsv(d)},
+                                    {"modes.json", design::modesJson(d, kBeltcVersion)}}))
+    return 1;
+  const bool all = std::all_of(d.points.begin(), d.points.end(),
+                               [](const design::OperatingPointModes& p) { return p.solved; });
+  return all ? 0 : 2;
 }
 
 int simCommand(const std::string& file, const rt::RunOptions& options) {

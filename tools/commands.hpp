@@ -20,6 +20,10 @@ int simCommand(const std::string& file, const rt::RunOptions& options);
 // point on stdout, and as DIR/design.csv and DIR/design.json; 2 if one
 // does not close.
 int designCommand(const std::string& file, const std::string& outputDirectory);
+// `beltc modes FILE [--out DIR]`: the linear modes of each operating point
+// on stdout, and as DIR/modes.csv, DIR/campbell.csv and DIR/modes.json; 2
+// if one has no static equilibrium to linearise about.
+int modesCommand(const std::string& file, const std::string& outputDirectory);
 // `beltc cache`: where the program cache is, its size and entries.
 int cacheCommand();
 // `beltc cache clean [--older-than DAYS]`: removes the entries unused for

@@ -549,11 +549,7 @@ TEST(Results, DoubtfulOperatingPointsCarryWarnings) {
 // the centrifugal tension, which presses on no pulley).
 TEST(Results, AFailedStaticEquilibriumNamesTheBalanceThatFailsMost) {
   const fs::path work = workDirectory();
-  std::string text = testing::readExample("reference.belt");
-  text.replace(text.find("mass = 0.10 kg/m"), 16, "mass = 0 kg/m");
-  text.replace(text.find("spring_rate = 25 N*m/rad"), 24, "spring_rate = 0 N*m/rad");
-  text.replace(text.find("spring_torque = 36 N*m"), 22, "spring_torque = 0 N*m");
-  text.replace(text.find("stops = [-120, -60] deg"), 23, "");
+  const std::string text = testing::referenceWithoutSpring();
   std::ofstream(work / "loose.belt") << text;
   const ProcessResult r =
       runProcess({beltc(), "sim", (work / "loose.belt").string(), "--quiet", "--no-series",

@@ -1,6 +1,7 @@
 // `beltc design` end to end: the table on the terminal, design.csv and
 // design.json with --out (the same numbers in both), the exit status of a
-// design that does not close, and the files it refuses.
+// design that does not close, and the files it refuses. `beltc modes` the
+// same way: modes.csv, campbell.csv and modes.json.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -116,6 +117,76 @@ TEST(DesignCommand, RefusesAFileOfRigsAndOneWithoutAnalyses) {
   r = runProcess({beltc(), "design", (dir / "still.belt").string()}, true);
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_NE(r.output.find("has no analysis: the design is laid out at the speeds of its analyses"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(ModesCommand, WritesTheSameModesToTheCsvTheCampbellDiagramAndTheJson) {
+  const fs::path dir = workDirectory();
+  const ProcessResult r = runProcess(
+      {beltc(), "modes", testing::sourcePath("examples/reference.belt"), "--out", dir.string()},
+      true);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("Idle at 800 rpm\n  arms free:\n"), std::string::npos) << r.output;
+  std::ifstream in(dir / "modes.json");
+  const nlohmann::json json = nlohmann::json::parse(in);
+  EXPECT_EQ(json["drive"], "Reference");
+  EXPECT_EQ(json["excitation_orders"], nlohmann::json::array({2.0, 4.0}));
+  const auto& points = json["operating_points"];
+  ASSERT_EQ(points.size(), 6u);
+  // campbell.csv: a row per operating point, set and mode, as the JSON has them.
+  std::map<std::string, double> campbell;
+  const auto rows = testing::readCsv((dir / "campbell.csv").string());
+  ASSERT_EQ(rows[0].size(), 6u);
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    campbell[rows[i][0] + "|" + rows[i][1] + "|" + rows[i][2] + "|" + rows[i][3]] =
+        std::stod(rows[i][4]);
+  std::size_t modes = 0;
+  for (const auto& p : points) {
+    ASSERT_EQ(p["linearised"], true);
+    for (const auto& [set, key] :
+         {std::pair<std::string, std::string>{"free", "arms_free"}, {"stuck", "arms_stuck"}}) {
+      const auto& list = p[key]["modes"];
+      ASSERT_FALSE(list.empty());
+      for (std::size_t k = 0; k < list.size(); ++k, ++modes) {
+        const std::string at = p["analysis"].get<std::string>() + "|" +
+                               rt::roundTrip(p["speed_rpm"].get<double>()) + "|" + set + "|" +
+                               std::to_string(k + 1);
+        EXPECT_EQ(campbell.at(at), list[k]["frequency_Hz"].get<double>()) << at;
+        if (k > 0) {
+          EXPECT_GE(list[k]["frequency_Hz"].get<double>(),
+                    list[k - 1]["frequency_Hz"].get<double>());
+        }
+      }
+    }
+  }
+  EXPECT_EQ(campbell.size(), modes);
+  // Each resonance lies on its mode's line between two of the sweep's
+  // speeds: k n / 60 = f.
+  ASSERT_FALSE(json["resonances"].empty());
+  for (const auto& res : json["resonances"]) {
+    EXPECT_EQ(res["analysis"], "Sweep");
+    EXPECT_NEAR(res["order"].get<double>() * res["speed_rpm"].get<double>() / 60,
+                res["frequency_Hz"].get<double>(), 1e-9 * res["frequency_Hz"].get<double>());
+    EXPECT_GE(res["speed_rpm"].get<double>(), 700);
+    EXPECT_LE(res["speed_rpm"].get<double>(), 1700);
+  }
+}
+
+TEST(ModesCommand, RefusesAFileOfRigsAndSaysWhereThereIsNoEquilibrium) {
+  const fs::path dir = workDirectory();
+  ProcessResult r =
+      runProcess({beltc(), "modes", testing::sourcePath("examples/rig-mechanical.belt")}, true);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("holds test rigs only: it has no drive to linearise"), std::string::npos)
+      << r.output;
+  // A tensioner without a spring: no static equilibrium to linearise about.
+  const std::string text = testing::referenceWithoutSpring();
+  std::ofstream(dir / "loose.belt") << text;
+  r = runProcess({beltc(), "modes", (dir / "loose.belt").string()}, true);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("Idle at 800 rpm\n  no linearisation: Newton's method found no static "
+                          "equilibrium"),
             std::string::npos)
       << r.output;
 }

@@ -1,0 +1,206 @@
+// The linear modes (modes.hpp, docs/modes.md).
+#include "design/modes.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include "beltc/runtime/analysis.hpp"
+#include "interpreter/interpreted_model.hpp"
+
+namespace beltc::design {
+
+namespace {
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+
+// The engine orders of the crank's excitation: its harmonics', or those of
+// a time series' Fourier series over one engine cycle (orders j 2 pi /
+// cycle, j = 1 ... up to order 12) whose amplitude is at least 1% of the
+// largest. The trapezoidal rule on the series' own samples, closed over the
+// cycle.
+std::vector<double> excitationOrders(const ir::Model& m) {
+  std::vector<double> orders;
+  if (m.excitation < 0) return orders;
+  const ir::Excitation& e = m.excitations[static_cast<std::size_t>(m.excitation)];
+  if (e.kind == ir::Excitation::Kind::Orders) {
+    for (const ir::Harmonic& h : e.harmonics) orders.push_back(h.order);
+  } else {
+    const std::vector<double>& angle = e.series.crankAngle;
+    const std::vector<double>& deviation = e.series.deviation;
+    const double cycle = m.cycleAngle;
+    const std::size_t count = angle.size();
+    std::vector<std::pair<double, double>> amplitudes;  // order, amplitude
+    double largest = 0;
+    for (int j = 1; j * kTwoPi / cycle <= 12 + 1e-9 && count > 1; ++j) {
+      const double w = j * kTwoPi / cycle;
+      std::complex<double> c = 0;
+      for (std::size_t i = 0; i < count; ++i) {
+        const double a0 = angle[i], d0 = deviation[i];
+        const double a1 = i + 1 < count ? angle[i + 1] : angle[0] + cycle;
+        const double d1 = i + 1 < count ? deviation[i + 1] : deviation[0];
+        c += 0.5 * (a1 - a0) * (d0 * std::polar(1.0, -w * a0) + d1 * std::polar(1.0, -w * a1));
+      }
+      const double amplitude = 2 * std::abs(c) / cycle;
+      amplitudes.emplace_back(w, amplitude);
+      largest = std::max(largest, amplitude);
+    }
+    for (const auto& [order, amplitude] : amplitudes)
+      if (amplitude >= 0.01 * largest && amplitude > 0) orders.push_back(order);
+  }
+  std::sort(orders.begin(), orders.end());
+  orders.erase(std::unique(orders.begin(), orders.end()), orders.end());
+  return orders;
+}
+
+// The eigen-decomposition of the linearised equations restricted to the
+// state entries `kept` (the coordinates first, then their rates, then
+// internal states): coordinates[i] is the state-layout index of kept[i] for
+// i < coordinateCount.
+ModeSet modeSetOf(const ir::Model& m, const Eigen::MatrixXd& jacobian, const std::vector<int>& kept,
+                  std::size_t keptCoordinates) {
+  ModeSet set;
+  const Eigen::Index size = static_cast<Eigen::Index>(kept.size());
+  if (size == 0) return set;
+  Eigen::MatrixXd a(size, size);
+  for (Eigen::Index i = 0; i < size; ++i)
+    for (Eigen::Index k = 0; k < size; ++k)
+      a(i, k) = jacobian(kept[static_cast<std::size_t>(i)], kept[static_cast<std::size_t>(k)]);
+  Eigen::EigenSolver<Eigen::MatrixXd> solver(a);
+  if (solver.info() != Eigen::Success) return set;
+  const auto& values = solver.eigenvalues();
+  const auto& vectors = solver.eigenvectors();
+  for (Eigen::Index j = 0; j < size; ++j) {
+    const std::complex<double> lambda = values[j];
+    const double magnitude = std::abs(lambda);
+    // Real (to the rounding of the decomposition): no oscillation.
+    if (std::abs(lambda.imag()) <= 1e-9 * std::max(magnitude, 1e-300)) {
+      set.decayRates.push_back(lambda.real());
+      continue;
+    }
+    if (lambda.imag() < 0) continue;  // its conjugate's mode
+    Mode mode;
+    mode.frequency = magnitude / kTwoPi;
+    mode.dampingRatio = -lambda.real() / magnitude;
+    // The shape: the coordinates' part of the eigenvector over its largest.
+    std::complex<double> largest = 0;
+    for (std::size_t i = 0; i < keptCoordinates; ++i)
+      if (std::abs(vectors(static_cast<Eigen::Index>(i), j)) > std::abs(largest))
+        largest = vectors(static_cast<Eigen::Index>(i), j);
+    for (std::size_t i = 0; i < keptCoordinates; ++i) {
+      const ir::StateEntry& entry = m.stateLayout[static_cast<std::size_t>(kept[i])];
+      const std::complex<double> share =
+          largest == 0.0 ? 0.0 : vectors(static_cast<Eigen::Index>(i), j) / largest;
+      mode.shape.push_back({entry.element, entry.coordinate, share.real()});
+    }
+    set.modes.push_back(std::move(mode));
+  }
+  std::sort(set.modes.begin(), set.modes.end(),
+            [](const Mode& x, const Mode& y) { return x.frequency < y.frequency; });
+  std::sort(set.decayRates.begin(), set.decayRates.end());
+  return set;
+}
+
+// Whether a coordinate is a tensioner arm's angle.
+bool isArm(const ir::Model& m, const ir::StateEntry& entry) {
+  return std::any_of(m.tensioners.begin(), m.tensioners.end(),
+                     [&](const ir::Tensioner& t) { return t.name == entry.element; });
+}
+
+OperatingPointModes modesAt(const ir::Model& m, interp::InterpretedModel& model,
+                            const ir::Analysis& analysis, double crankSpeed) {
+  OperatingPointModes p;
+  p.analysis = analysis.name;
+  p.crankSpeed = crankSpeed;
+  model.setOperatingPoint(crankSpeed);
+  model.setUniformCrank(analysis.uniformCrank);
+  Eigen::VectorXd y(model.stateSize());
+  std::string message;
+  rt::staticEquilibrium(model, y, message, &p.solved);
+  p.problem = message;
+  if (!p.solved) return p;
+  // Linearised as the static equilibrium is found (analysis.hpp): mean
+  // loads, arms without friction or stops, check valves open, clutches
+  // engaged.
+  model.setStaticMode(true);
+  model.resetModes(0.0, y);
+  const Eigen::MatrixXd j = model.jacobian(0.0, y);
+  // A slack span carries nothing, and nothing changes that to first order:
+  // the modes are those of the drive without it.
+  if (const std::string slack = rt::slackSpans(model, y); !slack.empty())
+    p.problem += (p.problem.empty() ? "" : "; ") +
+                 ("slack at the equilibrium: " + slack + " (not in the modes)");
+  model.setStaticMode(false);
+  model.resetModes(0.0, y);
+  const int n = model.coordinateCount();
+  for (const bool stuck : {false, true}) {
+    if (stuck && m.tensioners.empty()) break;
+    std::vector<int> coordinates;
+    for (int i = 0; i < n; ++i)
+      if (!stuck || !isArm(m, m.stateLayout[static_cast<std::size_t>(i)])) coordinates.push_back(i);
+    std::vector<int> kept = coordinates;
+    for (const int i : coordinates) kept.push_back(n + i);
+    // An internal state the linearisation holds still (its row zero: a
+    // damper behind an open valve) is left out; others stay.
+    for (int i = 2 * n; i < model.stateSize(); ++i)
+      if (j.row(i).cwiseAbs().maxCoeff() > 0) kept.push_back(i);
+    (stuck ? p.stuck : p.free) = modeSetOf(m, j, kept, coordinates.size());
+  }
+  return p;
+}
+
+// Where order k meets the modes of one set over one analysis's points
+// (sorted by speed).
+void resonancesOf(const std::vector<const OperatingPointModes*>& points, bool stuck, double order,
+                  std::vector<Resonance>& out) {
+  const auto modesOf = [&](const OperatingPointModes* p) -> const std::vector<Mode>& {
+    return stuck ? p->stuck.modes : p->free.modes;
+  };
+  std::size_t count = 0;
+  for (const auto* p : points) count = std::max(count, modesOf(p).size());
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto excitation = [&](double crankSpeed) { return order * crankSpeed / kTwoPi; };
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+      const std::vector<Mode>& a = modesOf(points[i]);
+      const std::vector<Mode>& b = modesOf(points[i + 1]);
+      if (k >= a.size() || k >= b.size()) continue;
+      const double n0 = points[i]->crankSpeed, n1 = points[i + 1]->crankSpeed;
+      const double g0 = a[k].frequency - excitation(n0), g1 = b[k].frequency - excitation(n1);
+      if (!(g0 > 0 && g1 <= 0) && !(g0 < 0 && g1 >= 0)) continue;
+      const double s = g0 / (g0 - g1);
+      const double speed = n0 + s * (n1 - n0);
+      out.push_back({points[i]->analysis, stuck ? "stuck" : "free", static_cast<int>(k + 1), order,
+                     speed, excitation(speed)});
+    }
+  }
+}
+
+}  // namespace
+
+DriveModes modesOf(const ir::Model& m) {
+  DriveModes d;
+  d.name = m.name;
+  d.sourceFile = m.sourceFile;
+  d.sourceHash = m.sourceHash;
+  d.orders = excitationOrders(m);
+  d.hasTensioners = !m.tensioners.empty();
+  interp::InterpretedModel model(m);
+  for (const ir::Analysis& a : m.analyses) {
+    const std::size_t first = d.points.size();
+    for (const double speed : a.speeds) d.points.push_back(modesAt(m, model, a, speed));
+    std::vector<const OperatingPointModes*> points;
+    for (std::size_t i = first; i < d.points.size(); ++i)
+      if (d.points[i].solved) points.push_back(&d.points[i]);
+    std::sort(points.begin(), points.end(),
+              [](const auto* x, const auto* y) { return x->crankSpeed < y->crankSpeed; });
+    if (points.size() < 2 || a.uniformCrank) continue;
+    for (const double order : d.orders)
+      for (const bool stuck : {false, true})
+        if (!stuck || d.hasTensioners) resonancesOf(points, stuck, order, d.resonances);
+  }
+  return d;
+}
+
+}  // namespace beltc::design
