@@ -233,6 +233,7 @@ std::vector<Field> analysisFields(const rt::AnalysisSpec& a) {
       field(Field::Kind::Real, "relativeTolerance", a.relativeTolerance),
       field(Field::Kind::Real, "absoluteTolerance", a.absoluteTolerance),
       field(Field::Kind::Flag, "uniformCrank", a.uniformCrank),
+      field(Field::Kind::Flag, "modes", a.modes),
       field(Field::Kind::Integer, "source", a.source, {}, "in kSourcePositions")};
 }
 

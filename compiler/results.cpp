@@ -79,6 +79,7 @@ std::vector<rt::AnalysisSpec> runtimeAnalyses(const ir::Model& model) {
     s.relativeTolerance = a.relativeTolerance;
     s.absoluteTolerance = a.absoluteTolerance;
     s.uniformCrank = a.uniformCrank;
+    s.modes = a.modes;
     specs.push_back(std::move(s));
   }
   return specs;

@@ -31,11 +31,14 @@ std::vector<double> excitationOrders(const ir::Model& m) {
     const std::vector<double>& angle = e.series.crankAngle;
     const std::vector<double>& deviation = e.series.deviation;
     const double cycle = m.cycleAngle;
+    // Crank revolutions per cycle (2 for a four-stroke): harmonic j is
+    // order j / revolutions, exactly.
+    const double revolutions = std::round(cycle / kTwoPi);
     const std::size_t count = angle.size();
     std::vector<std::pair<double, double>> amplitudes;  // order, amplitude
     double largest = 0;
-    for (int j = 1; j * kTwoPi / cycle <= 12 + 1e-9 && count > 1; ++j) {
-      const double w = j * kTwoPi / cycle;
+    for (int j = 1; j / revolutions <= 12 && count > 1; ++j) {
+      const double w = j / revolutions;
       std::complex<double> c = 0;
       for (std::size_t i = 0; i < count; ++i) {
         const double a0 = angle[i], d0 = deviation[i];
@@ -44,7 +47,7 @@ std::vector<double> excitationOrders(const ir::Model& m) {
         c += 0.5 * (a1 - a0) * (d0 * std::polar(1.0, -w * a0) + d1 * std::polar(1.0, -w * a1));
       }
       const double amplitude = 2 * std::abs(c) / cycle;
-      amplitudes.emplace_back(w, amplitude);
+      amplitudes.emplace_back(w, amplitude);  // w: the order, rad of phase per crank rad
       largest = std::max(largest, amplitude);
     }
     for (const auto& [order, amplitude] : amplitudes)
@@ -59,24 +62,28 @@ std::vector<double> excitationOrders(const ir::Model& m) {
 // state entries `kept` (the coordinates first, then their rates, then
 // internal states): coordinates[i] is the state-layout index of kept[i] for
 // i < coordinateCount.
-ModeSet modeSetOf(const ir::Model& m, const Eigen::MatrixXd& jacobian, const std::vector<int>& kept,
-                  std::size_t keptCoordinates) {
-  ModeSet set;
+// False (with `why`) if the decomposition fails.
+bool modeSetOf(const ir::Model& m, const Eigen::MatrixXd& jacobian, const std::vector<int>& kept,
+               std::size_t keptCoordinates, ModeSet& set, std::string& why) {
   const Eigen::Index size = static_cast<Eigen::Index>(kept.size());
-  if (size == 0) return set;
+  if (size == 0) return true;
   Eigen::MatrixXd a(size, size);
   for (Eigen::Index i = 0; i < size; ++i)
     for (Eigen::Index k = 0; k < size; ++k)
       a(i, k) = jacobian(kept[static_cast<std::size_t>(i)], kept[static_cast<std::size_t>(k)]);
   Eigen::EigenSolver<Eigen::MatrixXd> solver(a);
-  if (solver.info() != Eigen::Success) return set;
+  if (solver.info() != Eigen::Success) {
+    why = "the eigenvalue decomposition of the linearised equations did not converge";
+    return false;
+  }
   const auto& values = solver.eigenvalues();
   const auto& vectors = solver.eigenvectors();
   for (Eigen::Index j = 0; j < size; ++j) {
     const std::complex<double> lambda = values[j];
     const double magnitude = std::abs(lambda);
-    // Real (to the rounding of the decomposition): no oscillation.
-    if (std::abs(lambda.imag()) <= 1e-9 * std::max(magnitude, 1e-300)) {
+    // Real (to the rounding of the decomposition, which splits a double
+    // real eigenvalue by about sqrt(eps) of it): no oscillation.
+    if (std::abs(lambda.imag()) <= 1e-7 * std::max(magnitude, 1e-300)) {
       set.decayRates.push_back(lambda.real());
       continue;
     }
@@ -84,23 +91,28 @@ ModeSet modeSetOf(const ir::Model& m, const Eigen::MatrixXd& jacobian, const std
     Mode mode;
     mode.frequency = magnitude / kTwoPi;
     mode.dampingRatio = -lambda.real() / magnitude;
-    // The shape: the coordinates' part of the eigenvector over its largest.
-    std::complex<double> largest = 0;
+    // The shape: the coordinates' part of the eigenvector over its largest
+    // (that one exactly 1).
+    std::size_t largest = 0;
     for (std::size_t i = 0; i < keptCoordinates; ++i)
-      if (std::abs(vectors(static_cast<Eigen::Index>(i), j)) > std::abs(largest))
-        largest = vectors(static_cast<Eigen::Index>(i), j);
+      if (std::abs(vectors(static_cast<Eigen::Index>(i), j)) >
+          std::abs(vectors(static_cast<Eigen::Index>(largest), j)))
+        largest = i;
+    const std::complex<double> scale = vectors(static_cast<Eigen::Index>(largest), j);
     for (std::size_t i = 0; i < keptCoordinates; ++i) {
       const ir::StateEntry& entry = m.stateLayout[static_cast<std::size_t>(kept[i])];
-      const std::complex<double> share =
-          largest == 0.0 ? 0.0 : vectors(static_cast<Eigen::Index>(i), j) / largest;
-      mode.shape.push_back({entry.element, entry.coordinate, share.real()});
+      const double share = i == largest ? 1.0
+                           : scale == 0.0
+                               ? 0.0
+                               : (vectors(static_cast<Eigen::Index>(i), j) / scale).real();
+      mode.shape.push_back({entry.element, entry.coordinate, share});
     }
     set.modes.push_back(std::move(mode));
   }
   std::sort(set.modes.begin(), set.modes.end(),
             [](const Mode& x, const Mode& y) { return x.frequency < y.frequency; });
   std::sort(set.decayRates.begin(), set.decayRates.end());
-  return set;
+  return true;
 }
 
 // Whether a coordinate is a tensioner arm's angle.
@@ -118,8 +130,11 @@ OperatingPointModes modesAt(const ir::Model& m, interp::InterpretedModel& model,
   model.setUniformCrank(analysis.uniformCrank);
   Eigen::VectorXd y(model.stateSize());
   std::string message;
-  rt::staticEquilibrium(model, y, message, &p.solved);
+  // An equilibrium the drive cannot take (an arm beyond its stop, a pulley
+  // in another) is none to linearise about.
+  const bool feasible = rt::staticEquilibrium(model, y, message, &p.solved);
   p.problem = message;
+  p.solved = p.solved && feasible;
   if (!p.solved) return p;
   // Linearised as the static equilibrium is found (analysis.hpp): mean
   // loads, arms without friction or stops, check valves open, clutches
@@ -134,6 +149,11 @@ OperatingPointModes modesAt(const ir::Model& m, interp::InterpretedModel& model,
                  ("slack at the equilibrium: " + slack + " (not in the modes)");
   model.setStaticMode(false);
   model.resetModes(0.0, y);
+  if (!j.allFinite()) {
+    p.solved = false;
+    p.problem = "the linearised equations have a derivative that is not finite at the equilibrium";
+    return p;
+  }
   const int n = model.coordinateCount();
   for (const bool stuck : {false, true}) {
     if (stuck && m.tensioners.empty()) break;
@@ -146,7 +166,12 @@ OperatingPointModes modesAt(const ir::Model& m, interp::InterpretedModel& model,
     // damper behind an open valve) is left out; others stay.
     for (int i = 2 * n; i < model.stateSize(); ++i)
       if (j.row(i).cwiseAbs().maxCoeff() > 0) kept.push_back(i);
-    (stuck ? p.stuck : p.free) = modeSetOf(m, j, kept, coordinates.size());
+    std::string why;
+    if (!modeSetOf(m, j, kept, coordinates.size(), stuck ? p.stuck : p.free, why)) {
+      p.solved = false;
+      p.problem = why;
+      return p;
+    }
   }
   return p;
 }
@@ -165,7 +190,9 @@ void resonancesOf(const std::vector<const OperatingPointModes*>& points, bool st
     for (std::size_t i = 0; i + 1 < points.size(); ++i) {
       const std::vector<Mode>& a = modesOf(points[i]);
       const std::vector<Mode>& b = modesOf(points[i + 1]);
-      if (k >= a.size() || k >= b.size()) continue;
+      // Mode k is the same mode on both sides only if both have as many
+      // (a mode that turns overdamped renumbers those above it).
+      if (k >= a.size() || a.size() != b.size()) continue;
       const double n0 = points[i]->crankSpeed, n1 = points[i + 1]->crankSpeed;
       const double g0 = a[k].frequency - excitation(n0), g1 = b[k].frequency - excitation(n1);
       if (!(g0 > 0 && g1 <= 0) && !(g0 < 0 && g1 >= 0)) continue;
@@ -179,7 +206,7 @@ void resonancesOf(const std::vector<const OperatingPointModes*>& points, bool st
 
 }  // namespace
 
-DriveModes modesOf(const ir::Model& m) {
+DriveModes modesOf(const ir::Model& m, const std::function<bool(const ir::Analysis&)>& include) {
   DriveModes d;
   d.name = m.name;
   d.sourceFile = m.sourceFile;
@@ -188,6 +215,7 @@ DriveModes modesOf(const ir::Model& m) {
   d.hasTensioners = !m.tensioners.empty();
   interp::InterpretedModel model(m);
   for (const ir::Analysis& a : m.analyses) {
+    if (include && !include(a)) continue;
     const std::size_t first = d.points.size();
     for (const double speed : a.speeds) d.points.push_back(modesAt(m, model, a, speed));
     std::vector<const OperatingPointModes*> points;

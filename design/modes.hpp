@@ -8,6 +8,7 @@
 // order of the crank's excitation meets a mode.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -68,8 +69,9 @@ struct DriveModes {
 };
 
 // The modes at every operating point of the model's analyses (a drive with
-// a belt: not a rig-only model).
-DriveModes modesOf(const ir::Model& model);
+// a belt: not a rig-only model), or of those `include` takes.
+DriveModes modesOf(const ir::Model& model,
+                   const std::function<bool(const ir::Analysis&)>& include = nullptr);
 
 // As the terminal shows it; modes.csv (one figure per row), campbell.csv
 // (frequency over engine speed) and modes.json (docs/modes.md).

@@ -2,6 +2,7 @@
 // modes.json (docs/modes.md says what each figure is).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>

@@ -86,17 +86,21 @@ void invoke(R (*)(A...), BasicFrame<S>& f, const BasicInstruction<S>& ins,
   } else {
     bool varying = false;
     using Result = StoredOn<S, R>;
-    if constexpr (std::is_same_v<std::remove_cvref_t<R>, Result> ||
-                  std::is_same_v<OnDoubleOf<Result>, Result>) {
-      f.template at<Result>(ins.result) =
-          F(operandAs<A>(f.template at<StoredOn<S, A>>(operands[I]), varying)...);
-    } else {
-      const R r = F(operandAs<A>(f.template at<StoredOn<S, A>>(operands[I]), varying)...);
-      if (varying)
-        throw std::logic_error(std::string("the derivative of the equations reaches kernel ") +
-                               eq::info(K).name + ", which is written for double only");
-      f.template at<Result>(ins.result) = constantOf<Result>(r);
-    }
+    using Plain = std::remove_cvref_t<R>;
+    const auto result = F(operandAs<A>(f.template at<StoredOn<S, A>>(operands[I]), varying)...);
+    // An operand's derivative went into a part of the kernel written for
+    // double (a parameter typed double, or a result that keeps no
+    // derivative): only a discrete result (a mode, a flag, a text) may take
+    // it.
+    constexpr bool discrete = std::is_same_v<Plain, bool> || std::is_integral_v<Plain> ||
+                              std::is_enum_v<Plain> || std::is_same_v<Plain, std::string>;
+    if (varying && !discrete)
+      throw std::logic_error(std::string("the derivative of the equations reaches kernel ") +
+                             eq::info(K).name + ", which is written for double there");
+    if constexpr (std::is_same_v<Plain, Result> || std::is_same_v<OnDoubleOf<Result>, Result>)
+      f.template at<Result>(ins.result) = result;
+    else
+      f.template at<Result>(ins.result) = constantOf<Result>(result);
   }
 }
 

@@ -19,8 +19,11 @@
 #include <array>
 #include <deque>
 #include <map>
+#include <span>
 #include <string>
+#include <string_view>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 #include "beltc/runtime/dual.hpp"

@@ -144,6 +144,65 @@ int buildCommand(const std::string& file, const std::string& executable) {
   return 0;
 }
 
+namespace {
+
+// A drive that is laid out at its analyses' speeds (not a file of rigs, not
+// one without analyses): `purpose` ("to lay out") and `what` ("the design
+// is laid out") say what for, in the messages.
+std::optional<ir::Model> driveWithAnalyses(const std::string& file, const std::string& purpose,
+                                           const std::string& what) {
+  auto model = frontEnd(file);
+  if (!model) return std::nullopt;
+  if (model->rigOnly) {
+    std::cerr << "error: " << file << " holds test rigs only: it has no drive " << purpose << "\n";
+    return std::nullopt;
+  }
+  if (model->analyses.empty()) {
+    std::cerr << "error: " << file << " has no analysis: " << what
+              << " at the speeds of its analyses (add one, e.g. `analysis Idle { speed = 800 "
+                 "rpm }`)\n";
+    return std::nullopt;
+  }
+  return model;
+}
+
+// Files into the directory (made if need be), each written whole or not at all.
+bool writeFiles(const std::string& directory,
+                const std::vector<std::pair<std::string, std::string>>& files) {
+  std::error_code ec;
+  fs::create_directories(directory, ec);
+  std::string error;
+  for (const auto& [name, text] : files)
+    if (!writeFileAtomically((fs::path(directory) / name).string(), text, error)) {
+      std::cerr << "error: " << error << "\n";
+      return false;
+    }
+  return true;
+}
+
+// The linear modes of the analyses with `modes = true` (of --analysis
+// alone, if given) beside the results of a run that wrote them (status 0
+// or 2): modes.csv, campbell.csv and modes.json, as `beltc modes` has them.
+int writeRunModes(const ir::Model& m, const rt::RunOptions& options, int status) {
+  if (status != 0 && status != 2) return status;
+  const auto selected = [&](const ir::Analysis& a) {
+    return a.modes && (options.onlyAnalysis.empty() || a.name == options.onlyAnalysis);
+  };
+  if (std::none_of(m.analyses.begin(), m.analyses.end(), selected)) return status;
+  const design::DriveModes d = design::modesOf(m, selected);
+  if (!writeFiles(options.outputDirectory,
+                  {{std::string(rt::kModesFiles[0]), design::modesCsv(d)},
+                   {std::string(rt::kModesFiles[1]), design::campbellCsv(d)},
+                   {std::string(rt::kModesFiles[2]), design::modesJson(d, kBeltcVersion)}}))
+    return 1;
+  if (!options.quiet)
+    std::cout << "linear modes in " << options.outputDirectory
+              << "/ (modes.csv, campbell.csv, modes.json)\n";
+  return status;
+}
+
+}  // namespace
+
 int runCommand(const std::string& file, const rt::RunOptions& options) {
   const auto model = frontEnd(file);
   if (!model || !analysisNamed(*model, file, options.onlyAnalysis)) return 1;
@@ -157,7 +216,7 @@ int runCommand(const std::string& file, const rt::RunOptions& options) {
     std::cerr << "error: cannot start " << program->string() << ": " << r.startError << "\n";
     return 1;
   }
-  return r.exitCode;
+  return writeRunModes(*model, options, r.exitCode);
 }
 
 namespace {
@@ -211,44 +270,6 @@ int cacheCleanCommand(double olderThanDays) {
   return 0;
 }
 
-namespace {
-
-// A drive that is laid out at its analyses' speeds (not a file of rigs, not
-// one without analyses): `purpose` ("to lay out") and `what` ("the design
-// is laid out") say what for, in the messages.
-std::optional<ir::Model> driveWithAnalyses(const std::string& file, const std::string& purpose,
-                                           const std::string& what) {
-  auto model = frontEnd(file);
-  if (!model) return std::nullopt;
-  if (model->rigOnly) {
-    std::cerr << "error: " << file << " holds test rigs only: it has no drive " << purpose << "\n";
-    return std::nullopt;
-  }
-  if (model->analyses.empty()) {
-    std::cerr << "error: " << file << " has no analysis: " << what
-              << " at the speeds of its analyses (add one, e.g. `analysis Idle { speed = 800 "
-                 "rpm }`)\n";
-    return std::nullopt;
-  }
-  return model;
-}
-
-// Files into the directory (made if need be), each written whole or not at all.
-bool writeFiles(const std::string& directory,
-                const std::vector<std::pair<std::string, std::string>>& files) {
-  std::error_code ec;
-  fs::create_directories(directory, ec);
-  std::string error;
-  for (const auto& [name, text] : files)
-    if (!writeFileAtomically((fs::path(directory) / name).string(), text, error)) {
-      std::cerr << "error: " << error << "\n";
-      return false;
-    }
-  return true;
-}
-
-}  // namespace
-
 int designCommand(const std::string& file, const std::string& outputDirectory) {
   const auto model = driveWithAnalyses(file, "to lay out", "the design is laid out");
   if (!model) return 1;
@@ -267,9 +288,10 @@ int modesCommand(const std::string& file, const std::string& outputDirectory) {
   const design::DriveModes d = design::modesOf(*model);
   std::cout << design::modesTable(d);
   if (!outputDirectory.empty() &&
-      !writeFiles(outputDirectory, {{"modes.csv", design::modesCsv(d)},
-                                    {"campbell.csv", design::campbellCsv(d)},
-                                    {"modes.json", design::modesJson(d, kBeltcVersion)}}))
+      !writeFiles(outputDirectory,
+                  {{std::string(rt::kModesFiles[0]), design::modesCsv(d)},
+                   {std::string(rt::kModesFiles[1]), design::campbellCsv(d)},
+                   {std::string(rt::kModesFiles[2]), design::modesJson(d, kBeltcVersion)}}))
     return 1;
   const bool all = std::all_of(d.points.begin(), d.points.end(),
                                [](const design::OperatingPointModes& p) { return p.solved; });
@@ -279,7 +301,7 @@ int modesCommand(const std::string& file, const std::string& outputDirectory) {
 int simCommand(const std::string& file, const rt::RunOptions& options) {
   const auto model = frontEnd(file);
   if (!model || !analysisNamed(*model, file, options.onlyAnalysis)) return 1;
-  return interp::simulate(*model, options);
+  return writeRunModes(*model, options, interp::simulate(*model, options));
 }
 
 }  // namespace beltc

@@ -61,6 +61,14 @@ const ElementSchema& schema() {
              .meaning = "`none`: the crank turns uniformly in this analysis, its excitation "
                         "left out (the drive at rest in its nominal motion, in the same file)",
              .keywords = {"none"}},
+            {.key = "modes",
+             .shape = ValueShape::Keyword,
+             .fallback = "`false`",
+             .meaning = "`true`: `beltc run` and `beltc sim` also write the linear modes of its "
+                        "operating points, the Campbell diagram and the resonance speeds "
+                        "(modes.csv, campbell.csv, modes.json in the results directory, as "
+                        "`beltc modes` finds them: docs/modes.md)",
+             .keywords = {"false", "true"}},
         }};
     for (PropertySchema& p : toleranceProperties(
              "`1e-6`", "`1e-8`", "of the integrator, on the state in SI units (rad, rad/s)"))
@@ -206,6 +214,7 @@ void check(const ast::Declaration& d, CheckContext& c) {
   if (const auto dt = r.quantity("output every")) a.outputInterval = *dt;
   if (const auto k = r.keyword("integrator")) a.integrator = static_cast<ir::IntegratorKind>(*k);
   a.uniformCrank = r.keyword("excitation").has_value();
+  a.modes = r.keyword("modes").value_or(0) == 1;
   c.readTolerances(r, a.relativeTolerance, a.absoluteTolerance);
   checkLimits(d, a, c.diagnostics);
   c.noBlocks(d);

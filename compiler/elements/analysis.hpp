@@ -23,6 +23,7 @@ struct Analysis {
   double relativeTolerance = 1e-6;
   double absoluteTolerance = 1e-8;
   bool uniformCrank = false;  // `excitation = none`: the crank turns uniformly
+  bool modes = false;         // `modes = true`: run and sim also write its linear modes
 };
 
 }  // namespace beltc::ir

@@ -143,6 +143,12 @@ int runProgram(const ProgramInfo& info, const std::vector<AnalysisSpec>& analyse
       for (const AnalysisSpec& a : analyses)
         if (only.empty() || a.name == only)
           for (const double speed : a.speeds) files.push_back(seriesFileName(a, speed));
+    // Written by beltc run and sim after the analyses (the interpreter's
+    // linearisation); listed here so that the next run replaces them.
+    if (std::any_of(analyses.begin(), analyses.end(), [&](const AnalysisSpec& a) {
+          return a.modes && (only.empty() || a.name == only);
+        }))
+      for (const std::string_view name : kModesFiles) files.emplace_back(name);
   }
   if (runRigs) {
     files.push_back("rigs.csv");

@@ -4,6 +4,7 @@
 // same way: modes.csv, campbell.csv and modes.json.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -161,19 +162,70 @@ TEST(ModesCommand, WritesTheSameModesToTheCsvTheCampbellDiagramAndTheJson) {
     }
   }
   EXPECT_EQ(campbell.size(), modes);
-  // Each resonance lies on its mode's line between two of the sweep's
-  // speeds: k n / 60 = f.
+  // Each resonance: where its mode's line in campbell.csv, linear between
+  // the sweep's neighbouring speeds (700 to 1700 rpm, 250 apart), meets the
+  // order's, k n / 60.
   ASSERT_FALSE(json["resonances"].empty());
   for (const auto& res : json["resonances"]) {
     EXPECT_EQ(res["analysis"], "Sweep");
-    EXPECT_NEAR(res["order"].get<double>() * res["speed_rpm"].get<double>() / 60,
-                res["frequency_Hz"].get<double>(), 1e-9 * res["frequency_Hz"].get<double>());
-    EXPECT_GE(res["speed_rpm"].get<double>(), 700);
-    EXPECT_LE(res["speed_rpm"].get<double>(), 1700);
+    const double n = res["speed_rpm"].get<double>(), k = res["order"].get<double>();
+    ASSERT_GT(n, 700);
+    ASSERT_LT(n, 1700);
+    const double below = 700 + 250 * std::floor((n - 700) / 250);
+    const std::string line =
+        "|" + res["set"].get<std::string>() + "|" + std::to_string(res["mode"].get<int>());
+    const double f0 = campbell.at("Sweep|" + rt::roundTrip(below) + line);
+    const double f1 = campbell.at("Sweep|" + rt::roundTrip(below + 250) + line);
+    const double f = f0 + (f1 - f0) * (n - below) / 250;
+    EXPECT_NEAR(k * n / 60, f, 1e-9 * f) << line;
+    EXPECT_NEAR(res["frequency_Hz"].get<double>(), f, 1e-9 * f) << line;
   }
 }
 
-TEST(ModesCommand, RefusesAFileOfRigsAndSaysWhereThereIsNoEquilibrium) {
+// `modes = true` on an analysis: beltc sim and beltc run write its modes
+// beside the summary, the rows `beltc modes` has for that analysis; the next
+// run without it removes them (the results directory's manifest lists them).
+TEST(ModesCommand, AnAnalysisWithModesHasThemWrittenBesideItsSummary) {
+  const fs::path dir = workDirectory();
+  std::string text = testing::readExample("two-pulley.belt");
+  const std::size_t idle = text.find("analysis Idle {");
+  ASSERT_NE(idle, std::string::npos);
+  text.insert(text.find('\n', idle) + 1, "    modes = true\n");
+  text.insert(text.rfind('}'), "  analysis Other { speed = 900 rpm  settle = 2 cycles }\n");
+  std::ofstream(dir / "two.belt") << text;
+  const std::string file = (dir / "two.belt").string();
+  ProcessResult r = runProcess({beltc(), "modes", file, "--out", (dir / "modes").string()}, true);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::string expected;
+  for (const auto& row : testing::readCsv((dir / "modes" / "campbell.csv").string()))
+    if (row[0] != "Other") {
+      for (std::size_t i = 0; i < row.size(); ++i) expected += (i ? "," : "") + row[i];
+      expected += "\n";
+    }
+  ASSERT_NE(expected.find("\nIdle,800,free,1,"), std::string::npos) << expected;
+  for (const char* command : {"sim", "run"}) {
+    const fs::path out = dir / command;
+    r = runProcess({beltc(), command, file, "--out", out.string(), "--no-series"}, true);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("linear modes in " + out.string() +
+                            "/ (modes.csv, campbell.csv, modes.json)"),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(testing::readFile((out / "campbell.csv").string()), expected) << command;
+    EXPECT_TRUE(fs::exists(out / "modes.csv"));
+    EXPECT_TRUE(fs::exists(out / "modes.json"));
+    EXPECT_TRUE(fs::exists(out / "summary.csv"));
+  }
+  // Without `modes = true` the next run into the directory leaves none.
+  text.erase(text.find("    modes = true\n"), 17);
+  std::ofstream(dir / "two.belt") << text;
+  r = runProcess({beltc(), "sim", file, "--out", (dir / "sim").string(), "--no-series"}, true);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "sim" / "campbell.csv"));
+  EXPECT_TRUE(fs::exists(dir / "sim" / "summary.csv"));
+}
+
+TEST(ModesCommand, RefusesAFileOfRigsAndSaysWhereThereIsNoEquilibriumToLineariseAbout) {
   const fs::path dir = workDirectory();
   ProcessResult r =
       runProcess({beltc(), "modes", testing::sourcePath("examples/rig-mechanical.belt")}, true);
@@ -188,6 +240,17 @@ TEST(ModesCommand, RefusesAFileOfRigsAndSaysWhereThereIsNoEquilibrium) {
   EXPECT_NE(r.output.find("Idle at 800 rpm\n  no linearisation: Newton's method found no static "
                           "equilibrium"),
             std::string::npos)
+      << r.output;
+  // An equilibrium the drive cannot take (the arm beyond its stop) is none
+  // either.
+  r = runProcess(
+      {beltc(), "modes", testing::sourcePath("tests/differential/drives/arm-beyond-stop.belt")},
+      true);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(
+      r.output.find("  no linearisation: arm-beyond-stop.belt:9:13: tensioner T would have to "
+                    "pass its upper end stop"),
+      std::string::npos)
       << r.output;
 }
 

@@ -735,6 +735,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .relativeTolerance = 1e-06,
        .absoluteTolerance = 1e-08,
        .uniformCrank = false,
+       .modes = false,
        .source = 9},  // in kSourcePositions
   };
   return list;

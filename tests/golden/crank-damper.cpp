@@ -1232,6 +1232,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .relativeTolerance = 1e-07,
        .absoluteTolerance = 1e-09,
        .uniformCrank = false,
+       .modes = false,
        .source = 14},  // in kSourcePositions
       // analysis Sweep
       {.name = "Sweep",
@@ -1246,6 +1247,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .relativeTolerance = 1e-06,
        .absoluteTolerance = 1e-08,
        .uniformCrank = false,
+       .modes = false,
        .source = 15},  // in kSourcePositions
   };
   return list;

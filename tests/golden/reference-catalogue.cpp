@@ -1187,6 +1187,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .relativeTolerance = 1e-07,
        .absoluteTolerance = 1e-09,
        .uniformCrank = false,
+       .modes = false,
        .source = 12},  // in kSourcePositions
   };
   return list;

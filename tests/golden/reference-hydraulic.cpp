@@ -1037,6 +1037,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .relativeTolerance = 1e-07,
        .absoluteTolerance = 1e-09,
        .uniformCrank = false,
+       .modes = false,
        .source = 10},  // in kSourcePositions
       // analysis Sweep
       {.name = "Sweep",
@@ -1050,6 +1051,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .relativeTolerance = 1e-06,
        .absoluteTolerance = 1e-08,
        .uniformCrank = false,
+       .modes = false,
        .source = 11},  // in kSourcePositions
   };
   return list;

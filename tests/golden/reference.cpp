@@ -1188,6 +1188,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .relativeTolerance = 1e-07,
        .absoluteTolerance = 1e-09,
        .uniformCrank = false,
+       .modes = false,
        .source = 12},  // in kSourcePositions
       // analysis Sweep
       {.name = "Sweep",
@@ -1202,6 +1203,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .relativeTolerance = 1e-06,
        .absoluteTolerance = 1e-08,
        .uniformCrank = false,
+       .modes = false,
        .source = 13},  // in kSourcePositions
   };
   return list;

@@ -447,6 +447,7 @@ const std::vector<rt::AnalysisSpec>& Drive::analyses() {
        .relativeTolerance = 1e-07,
        .absoluteTolerance = 1e-08,
        .uniformCrank = false,
+       .modes = false,
        .source = 5},  // in kSourcePositions
   };
   return list;

@@ -35,12 +35,12 @@ std::vector<std::string> everyDrive() {
 }
 
 // Central differences, Richardson-extrapolated from steps h and h/2,
-// h_k = 1e-5 max(1, |y_k|): truncation O(h^4) (the clutches' c psi^1.5
-// near psi = 0 has large third derivatives, against which plain central
-// differences at 1e-6 are off by 5e-7), rounding about eps |f| / h. An
-// entry agrees within 1e-6 of the largest entry of its row (the row's
-// scale: the same equation's other partials); the worst over all drives is
-// 2.7e-9 of it (a clutch's).
+// h_k = 1e-5 max(1, |y_k|): truncation O(h^4), rounding about
+// eps |f| / h = 2e-11 |f| (plain central differences at 1e-6 are off by
+// 5e-7 of a row on the clutches, whose c psi^1.5 near psi = 0 has large
+// third derivatives). An entry agrees within 1e-7 of the largest entry of
+// its row (the row's scale: the same equation's other partials); the worst
+// over all drives is 2.7e-9 of it (a clutch's), the rest below 1e-9.
 Eigen::MatrixXd centralDifferences(interp::InterpretedModel& model, double t,
                                    const interp::InterpretedModel::State& y) {
   const int n = model.stateSize();
@@ -67,7 +67,7 @@ void expectAgree(const Eigen::MatrixXd& exact, const Eigen::MatrixXd& numeric,
   for (Eigen::Index i = 0; i < exact.rows(); ++i) {
     const double scale = std::max(exact.row(i).cwiseAbs().maxCoeff(), 1e-300);
     for (Eigen::Index k = 0; k < exact.cols(); ++k)
-      EXPECT_NEAR(exact(i, k), numeric(i, k), 1e-6 * scale)
+      EXPECT_NEAR(exact(i, k), numeric(i, k), 1e-7 * scale)
           << what << ": d(dy/dt)[" << i << "]/dy[" << k << "]";
   }
 }

@@ -64,7 +64,7 @@ TEST(Modes, ATwoPulleyDriveHasTheClosedFormFrequencyAndDamping) {
   const design::OperatingPointModes& p = modes.points[0];
   ASSERT_TRUE(p.solved) << p.problem;
   ASSERT_EQ(p.free.modes.size(), 1u);
-  EXPECT_NEAR(p.free.modes[0].frequency, d.omega() / (2 * kPi), 1e-12 * d.omega());
+  EXPECT_NEAR(p.free.modes[0].frequency, d.omega() / (2 * kPi), 1e-12 * d.omega() / (2 * kPi));
   EXPECT_NEAR(p.free.modes[0].dampingRatio, d.zeta(), 1e-12);
   ASSERT_EQ(p.free.modes[0].shape.size(), 1u);
   EXPECT_EQ(p.free.modes[0].shape[0].element, "Alternator");
@@ -106,7 +106,7 @@ TEST(Modes, AThreeInertiaChainHasTheClosedFormFrequencies) {
   ASSERT_EQ(chain.size(), 3u);
   for (int i = 0; i < 3; ++i) {
     const double omega = 2 * std::sqrt(k / j) * std::sin((2 * (i + 1) - 1) * kPi / 14);
-    EXPECT_NEAR(chain[static_cast<std::size_t>(i)], omega / (2 * kPi), 1e-10 * omega)
+    EXPECT_NEAR(chain[static_cast<std::size_t>(i)], omega / (2 * kPi), 1e-10 * omega / (2 * kPi))
         << "mode " << i + 1;
   }
   // The first mode: all three rotors in phase, the free end's the largest.
@@ -144,7 +144,7 @@ TEST(Modes, AStuckArmLeavesItsPulleyTheFixedCentreFrequency) {
   TwoPulley d;
   d.r = 0.03;
   d.j = 5e-5;
-  EXPECT_NEAR(p.stuck.modes[0].frequency, d.omega() / (2 * kPi), 1e-12 * d.omega());
+  EXPECT_NEAR(p.stuck.modes[0].frequency, d.omega() / (2 * kPi), 1e-12 * d.omega() / (2 * kPi));
   EXPECT_NEAR(p.stuck.modes[0].dampingRatio, d.zeta(), 1e-12);
   for (const auto& s : p.stuck.modes[0].shape) EXPECT_NE(s.coordinate, "arm angle");
 }

@@ -4,6 +4,7 @@
 // against it.
 #pragma once
 
+#include <array>
 #include <concepts>
 #include <string>
 #include <string_view>
@@ -47,8 +48,16 @@ struct AnalysisSpec {
   double relativeTolerance = 1e-6;
   double absoluteTolerance = 1e-8;
   bool uniformCrank = false;  // the crank turns uniformly (`excitation = none`)
+  // Its linear modes are written beside the summary (`modes = true`): by
+  // beltc run and sim, from the interpreter's linearisation (docs/modes.md);
+  // the program lists their files in the results directory's manifest.
+  bool modes = false;
   int source = -1;  // its entry in the model's sources() (sources.hpp), for messages
 };
+
+// The files of the linear modes of the analyses with `modes` (docs/modes.md).
+inline constexpr std::array<std::string_view, 3> kModesFiles = {"modes.csv", "campbell.csv",
+                                                                 "modes.json"};
 
 // How an output quantity is summarised per operating point (summary.csv).
 enum class Statistic {
