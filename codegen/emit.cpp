@@ -1,5 +1,7 @@
 #include "codegen/emit.hpp"
 
+#include <algorithm>
+
 #include "beltc/runtime/format.hpp"
 #include "codegen/cpp_writer.hpp"
 #include "codegen/emitter.hpp"
@@ -39,6 +41,22 @@ std::string quoted(const std::string& s) {
     q += c;
   }
   return q + "\"";
+}
+
+// A text as adjacent literals, broken after a space where the next word
+// would take a line starting at column `indent` past the width (C++ joins
+// them into one).
+std::string quotedWithin(const std::string& s, int indent) {
+  const std::size_t room = static_cast<std::size_t>(std::max(kWidth - indent - 3, 20));
+  std::string out;
+  std::size_t start = 0;
+  while (s.size() - start > room) {
+    std::size_t cut = s.rfind(' ', start + room - 1);
+    if (cut == std::string::npos || cut < start) break;
+    out += quoted(s.substr(start, cut + 1 - start)) + "\n" + std::string(indent, ' ');
+    start = cut + 1;
+  }
+  return out + quoted(s.substr(start));
 }
 
 std::string commentText(const std::string& s) {
@@ -298,10 +316,14 @@ void Emitter::columnsFunction(const std::vector<rt::OutputColumn>& columnList) {
     }
     const std::string column = "{" + quoted(c.name) + ", " + quoted(c.unit) + ", " +
                                literal(c.scale) + ", rt::Statistic::" + statistic;
-    if (c.whenZeroThroughout.empty())
+    const int indent = w_.column() + 1;
+    if (c.whenZeroThroughout.empty() && c.whenBelowOne.empty())
       w_.line(column + "},");
+    else if (c.whenBelowOne.empty())
+      w_.line(column + ",\n" + spaces(indent) + quotedWithin(c.whenZeroThroughout, indent) + "},");
     else
-      w_.line(column + ",\n" + spaces(w_.column() + 1) + quoted(c.whenZeroThroughout) + "},");
+      w_.line(column + ",\n" + spaces(indent) + quotedWithin(c.whenZeroThroughout, indent) +
+              ",\n" + spaces(indent) + quotedWithin(c.whenBelowOne, indent) + "},");
   }
   w_.close("};");
   w_.line("return columns;");

@@ -138,8 +138,10 @@ Guard& DrivePart::guard(std::string name, NodeId value, NodeId label, Location s
 }
 
 void DrivePart::output(std::string name, std::string unit, double scale, rt::Statistic statistic,
-                       NodeId value, std::string whenZero) {
-  b_.output(p_.outputs, {std::move(name), std::move(unit), scale, statistic, std::move(whenZero)},
+                       NodeId value, std::string whenZero, std::string whenBelowOne) {
+  b_.output(p_.outputs,
+            {std::move(name), std::move(unit), scale, statistic, std::move(whenZero),
+             std::move(whenBelowOne)},
             value);
 }
 

@@ -134,7 +134,7 @@ class DrivePart {
   Guard& guard(std::string name, NodeId value, NodeId label, Location source);
   // The next output column.
   void output(std::string name, std::string unit, double scale, rt::Statistic statistic,
-              NodeId value, std::string whenZero = {});
+              NodeId value, std::string whenZero = {}, std::string whenBelowOne = {});
 
   DriveContext& c_;
   const ir::Model& m_;

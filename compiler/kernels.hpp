@@ -314,6 +314,8 @@ enum class Form : std::uint8_t {
   X(HubLoad, rt::hubLoad, Call, "rt::hubLoad")                                          \
   X(HubLoadDirection, rt::hubLoadDirection, Call, "rt::hubLoadDirection")               \
   X(HubShare, rt::hubShare<T>, Call, "rt::hubShare")                                    \
+  X(SlipMargin, rt::slipMargin, Call, "rt::slipMargin")                                 \
+  X(CurrentWrap, rt::currentWrap, Call, "rt::currentWrap")                              \
   X(CentrifugalEnergy, rt::centrifugalEnergy, Call, "rt::centrifugalEnergy")            \
   X(Rotated, rt::rotated<T>, Call, "rt::rotated")                                       \
   X(ArmPositionOf, ops::armPosition<T>, Call, "rt::armPosition")                        \

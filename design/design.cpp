@@ -88,7 +88,7 @@ void layOut(const ir::Model& m, const Eigen::VectorXd& y, const Outputs& out,
     d.friction = pulley.side == ir::Side::Back ? m.belt.backFriction : m.belt.friction;
     if (d.friction > 0) {
       d.capstanLimit = rt::capstanLimit(d.friction, d.wrap);
-      d.slipMargin = *d.capstanLimit / d.requiredRatio;
+      d.slipMargin = rt::slipMargin(arriving, leaving, p.centrifugal, d.friction, d.wrap);
       const double passable = rt::passableEffectiveTension(slack, p.centrifugal, *d.capstanLimit);
       d.torqueMargin = d.effectiveTension > 0 ? passable / d.effectiveTension
                                               : std::numeric_limits<double>::infinity();

@@ -132,6 +132,21 @@ void PulleyEquations::outputHubLoads(SlotId centrifugal) {
     output(p.name + ".hub_load_direction", "deg", kDegrees, rt::Statistic::MinMeanMax,
            call(Kernel::HubLoadDirection,
                 {force(in), inX, inY, force(out), outX, outY, ref(centrifugal), ref(nominal)}));
+    // Eq. (13): the capstan limit e^(mu beta) over the tension ratio the
+    // pulley needs, at its current wrap; with the belt's friction
+    // coefficient (on a back-side pulley, its back's).
+    const double friction = p.side == ir::Side::Back ? m_.belt.backFriction : m_.belt.friction;
+    if (friction > 0)
+      output(p.name + ".slip_margin", "1", 1.0, rt::Statistic::MinMax,
+             call(Kernel::SlipMargin,
+                  {force(in), force(out), ref(centrifugal), num(friction),
+                   call(Kernel::CurrentWrap, {inX, inY, outX, outY,
+                                              b_.number(p.rotationSense, Type::Integer),
+                                              num(p.wrapAngle)})}),
+             {},
+             "pulley " + p.name +
+                 " would slip: its slip margin falls below 1 (to {least}; belt slip is not "
+                 "modelled yet: the run takes the belt as holding)");
   }
 }
 

@@ -26,6 +26,12 @@ std::vector<std::string> runWarnings(const std::vector<OutputColumn>& columns,
     const ColumnStatistics& s = statistics[i];
     if (!columns[i].whenZeroThroughout.empty() && s.samples > 0 && s.min == 0 && s.max == 0)
       warnings.push_back(columns[i].whenZeroThroughout);
+    if (!columns[i].whenBelowOne.empty() && s.samples > 0 && s.min < 1) {
+      std::string w = columns[i].whenBelowOne;
+      if (const std::size_t at = w.find("{least}"); at != std::string::npos)
+        w.replace(at, 7, formatShort(s.min, 3));
+      warnings.push_back(std::move(w));
+    }
   }
   return warnings;
 }

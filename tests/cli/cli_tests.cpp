@@ -530,9 +530,17 @@ TEST(Results, DoubtfulOperatingPointsCarryWarnings) {
   const auto rows = testing::readCsv((work / "out" / "summary.csv").string());
   ASSERT_EQ(rows.size(), 4u);
   ASSERT_EQ(rows[0].back(), "warnings");
-  const std::string unloaded =
-      "the hub of Crank is unloaded throughout the recording; the hub of Alternator is unloaded "
-      "throughout the recording";
+  // Flung off its pulleys, the belt carries no more than m'v^2: unloaded
+  // hubs, and no grip (slip margins of 0).
+  const auto slips = [](const std::string& pulley) {
+    return "pulley " + pulley +
+           " would slip: its slip margin falls below 1 (to 0; belt slip is not modelled yet: the "
+           "run takes the belt as holding)";
+  };
+  const std::string unloaded = "the hub of Crank is unloaded throughout the recording; " +
+                               slips("Crank") +
+                               "; the hub of Alternator is unloaded throughout the recording; " +
+                               slips("Alternator");
   EXPECT_EQ(rows[1].size(), rows[0].size() - 1);  // 800 rpm: no warning, an empty last cell
   EXPECT_EQ(rows[2].back(), unloaded);
   EXPECT_EQ(rows[3].back(),

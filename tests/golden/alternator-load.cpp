@@ -190,14 +190,19 @@ class Drive {
     kOutput_AC__Crank_force,
     kOutput_Crank_hub_load,
     kOutput_Crank_hub_load_direction,
+    kOutput_Crank_slip_margin,
     kOutput_WaterPump_hub_load,
     kOutput_WaterPump_hub_load_direction,
+    kOutput_WaterPump_slip_margin,
     kOutput_Alternator_hub_load,
     kOutput_Alternator_hub_load_direction,
+    kOutput_Alternator_slip_margin,
     kOutput_Idler_hub_load,
     kOutput_Idler_hub_load_direction,
+    kOutput_Idler_slip_margin,
     kOutput_AC_hub_load,
     kOutput_AC_hub_load_direction,
+    kOutput_AC_slip_margin,
     kOutput_OAP_speed_difference,
     kOutput_OAP_torque,
     kOutput_OAP_windup,
@@ -459,6 +464,18 @@ class Drive {
         kDirectionY_Crank__WaterPump,
         centrifugal_,
         kHubDirection_Crank);
+    out[kOutput_Crank_slip_margin] = rt::slipMargin(
+        rt::spanForce(mode_AC__Crank, k.tension_AC__Crank),
+        rt::spanForce(mode_Crank__WaterPump, k.tension_Crank__WaterPump),
+        centrifugal_,
+        0.8,
+        rt::currentWrap(
+            kDirectionX_AC__Crank,
+            kDirectionY_AC__Crank,
+            kDirectionX_Crank__WaterPump,
+            kDirectionY_Crank__WaterPump,
+            -1,
+            1.4866328382047822));
     out[kOutput_WaterPump_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Crank__WaterPump, k.tension_Crank__WaterPump),
         kDirectionX_Crank__WaterPump,
@@ -476,6 +493,18 @@ class Drive {
         kDirectionY_WaterPump__Alternator,
         centrifugal_,
         kHubDirection_WaterPump);
+    out[kOutput_WaterPump_slip_margin] = rt::slipMargin(
+        rt::spanForce(mode_Crank__WaterPump, k.tension_Crank__WaterPump),
+        rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
+        centrifugal_,
+        0.8,
+        rt::currentWrap(
+            kDirectionX_Crank__WaterPump,
+            kDirectionY_Crank__WaterPump,
+            kDirectionX_WaterPump__Alternator,
+            kDirectionY_WaterPump__Alternator,
+            -1,
+            0.9162822191234511));
     out[kOutput_Alternator_hub_load] = rt::hubLoad(
         rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
         kDirectionX_WaterPump__Alternator,
@@ -493,6 +522,18 @@ class Drive {
         kDirectionY_Alternator__Idler,
         centrifugal_,
         kHubDirection_Alternator);
+    out[kOutput_Alternator_slip_margin] = rt::slipMargin(
+        rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
+        rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
+        centrifugal_,
+        0.8,
+        rt::currentWrap(
+            kDirectionX_WaterPump__Alternator,
+            kDirectionY_WaterPump__Alternator,
+            kDirectionX_Alternator__Idler,
+            kDirectionY_Alternator__Idler,
+            -1,
+            1.988040433207027));
     out[kOutput_Idler_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
         kDirectionX_Alternator__Idler,
@@ -510,6 +551,18 @@ class Drive {
         kDirectionY_Idler__AC,
         centrifugal_,
         kHubDirection_Idler);
+    out[kOutput_Idler_slip_margin] = rt::slipMargin(
+        rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
+        rt::spanForce(mode_Idler__AC, k.tension_Idler__AC),
+        centrifugal_,
+        0.273616114660535,
+        rt::currentWrap(
+            kDirectionX_Alternator__Idler,
+            kDirectionY_Alternator__Idler,
+            kDirectionX_Idler__AC,
+            kDirectionY_Idler__AC,
+            1,
+            0.445066492147822));
     out[kOutput_AC_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Idler__AC, k.tension_Idler__AC),
         kDirectionX_Idler__AC,
@@ -527,6 +580,18 @@ class Drive {
         kDirectionY_AC__Crank,
         centrifugal_,
         kHubDirection_AC);
+    out[kOutput_AC_slip_margin] = rt::slipMargin(
+        rt::spanForce(mode_Idler__AC, k.tension_Idler__AC),
+        rt::spanForce(mode_AC__Crank, k.tension_AC__Crank),
+        centrifugal_,
+        0.8,
+        rt::currentWrap(
+            kDirectionX_Idler__AC,
+            kDirectionY_Idler__AC,
+            kDirectionX_AC__Crank,
+            kDirectionY_AC__Crank,
+            -1,
+            2.3372963087921477));
     out[kOutput_OAP_speed_difference] = k.relativeRate_OAP;
     out[kOutput_OAP_torque] = k.torque_OAP;
     out[kOutput_OAP_windup] = rt::engagedWindUp(clutchMode_OAP, k.windUp_OAP);
@@ -768,18 +833,38 @@ const std::vector<rt::OutputColumn>& Drive::outputColumns() const {
       {"Crank.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Crank is unloaded throughout the recording"},
       {"Crank.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
+      {"Crank.slip_margin", "1", 1.0, rt::Statistic::MinMax,
+       "",
+       "pulley Crank would slip: its slip margin falls below 1 (to {least}; belt slip is not "
+       "modelled yet: the run takes the belt as holding)"},
       {"WaterPump.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of WaterPump is unloaded throughout the recording"},
       {"WaterPump.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
+      {"WaterPump.slip_margin", "1", 1.0, rt::Statistic::MinMax,
+       "",
+       "pulley WaterPump would slip: its slip margin falls below 1 (to {least}; belt slip is not "
+       "modelled yet: the run takes the belt as holding)"},
       {"Alternator.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Alternator is unloaded throughout the recording"},
       {"Alternator.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
+      {"Alternator.slip_margin", "1", 1.0, rt::Statistic::MinMax,
+       "",
+       "pulley Alternator would slip: its slip margin falls below 1 (to {least}; belt slip is not "
+       "modelled yet: the run takes the belt as holding)"},
       {"Idler.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Idler is unloaded throughout the recording"},
       {"Idler.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
+      {"Idler.slip_margin", "1", 1.0, rt::Statistic::MinMax,
+       "",
+       "pulley Idler would slip: its slip margin falls below 1 (to {least}; belt slip is not "
+       "modelled yet: the run takes the belt as holding)"},
       {"AC.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of AC is unloaded throughout the recording"},
       {"AC.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
+      {"AC.slip_margin", "1", 1.0, rt::Statistic::MinMax,
+       "",
+       "pulley AC would slip: its slip margin falls below 1 (to {least}; belt slip is not "
+       "modelled yet: the run takes the belt as holding)"},
       {"OAP.speed_difference", "rpm", 9.549296585513721, rt::Statistic::MinMeanMax},
       {"OAP.torque", "N*m", 1.0, rt::Statistic::MinMax},
       {"OAP.windup", "deg", 57.29577951308232, rt::Statistic::MinMax},

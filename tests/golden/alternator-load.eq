@@ -1,4 +1,4 @@
-equations of drive AlternatorLoad (10 states, 5 coordinates, 7 guards, 26 outputs)
+equations of drive AlternatorLoad (10 states, 5 coordinates, 7 guards, 31 outputs)
 
 slots (storage, type, unit, what)
   time t: double, s: time
@@ -194,18 +194,23 @@ outputs
   out 11 AC->Crank.force [N] = SpanForce(mode_AC__Crank, tension_AC__Crank)
   out 12 Crank.hub_load [N] = HubLoad(SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, SpanForce(mode_Crank__WaterPump, tension_Crank__WaterPump), kDirectionX_Crank__WaterPump, kDirectionY_Crank__WaterPump, centrifugal_)
   out 13 Crank.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, SpanForce(mode_Crank__WaterPump, tension_Crank__WaterPump), kDirectionX_Crank__WaterPump, kDirectionY_Crank__WaterPump, centrifugal_, kHubDirection_Crank)
-  out 14 WaterPump.hub_load [N] = HubLoad(SpanForce(mode_Crank__WaterPump, tension_Crank__WaterPump), kDirectionX_Crank__WaterPump, kDirectionY_Crank__WaterPump, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, centrifugal_)
-  out 15 WaterPump.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Crank__WaterPump, tension_Crank__WaterPump), kDirectionX_Crank__WaterPump, kDirectionY_Crank__WaterPump, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, centrifugal_, kHubDirection_WaterPump)
-  out 16 Alternator.hub_load [N] = HubLoad(SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, centrifugal_)
-  out 17 Alternator.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, centrifugal_, kHubDirection_Alternator)
-  out 18 Idler.hub_load [N] = HubLoad(SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, centrifugal_)
-  out 19 Idler.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, centrifugal_, kHubDirection_Idler)
-  out 20 AC.hub_load [N] = HubLoad(SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, centrifugal_)
-  out 21 AC.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, centrifugal_, kHubDirection_AC)
-  out 22 OAP.speed_difference [rpm] = relativeRate_OAP
-  out 23 OAP.torque [N*m] = torque_OAP
-  out 24 OAP.windup [deg] = EngagedWindUp(clutchMode_OAP, windUp_OAP)
-  out 25 OAP.engaged [1] = EngagedFraction(clutchMode_OAP)
+  out 14 Crank.slip_margin [1] = SlipMargin(SpanForce(mode_AC__Crank, tension_AC__Crank), SpanForce(mode_Crank__WaterPump, tension_Crank__WaterPump), centrifugal_, 0.8, CurrentWrap(kDirectionX_AC__Crank, kDirectionY_AC__Crank, kDirectionX_Crank__WaterPump, kDirectionY_Crank__WaterPump, -1, 1.4866328382047822))
+  out 15 WaterPump.hub_load [N] = HubLoad(SpanForce(mode_Crank__WaterPump, tension_Crank__WaterPump), kDirectionX_Crank__WaterPump, kDirectionY_Crank__WaterPump, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, centrifugal_)
+  out 16 WaterPump.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Crank__WaterPump, tension_Crank__WaterPump), kDirectionX_Crank__WaterPump, kDirectionY_Crank__WaterPump, SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, centrifugal_, kHubDirection_WaterPump)
+  out 17 WaterPump.slip_margin [1] = SlipMargin(SpanForce(mode_Crank__WaterPump, tension_Crank__WaterPump), SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), centrifugal_, 0.8, CurrentWrap(kDirectionX_Crank__WaterPump, kDirectionY_Crank__WaterPump, kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, -1, 0.9162822191234511))
+  out 18 Alternator.hub_load [N] = HubLoad(SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, centrifugal_)
+  out 19 Alternator.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, centrifugal_, kHubDirection_Alternator)
+  out 20 Alternator.slip_margin [1] = SlipMargin(SpanForce(mode_WaterPump__Alternator, tension_WaterPump__Alternator), SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), centrifugal_, 0.8, CurrentWrap(kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, -1, 1.988040433207027))
+  out 21 Idler.hub_load [N] = HubLoad(SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, centrifugal_)
+  out 22 Idler.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, centrifugal_, kHubDirection_Idler)
+  out 23 Idler.slip_margin [1] = SlipMargin(SpanForce(mode_Alternator__Idler, tension_Alternator__Idler), SpanForce(mode_Idler__AC, tension_Idler__AC), centrifugal_, 0.273616114660535, CurrentWrap(kDirectionX_Alternator__Idler, kDirectionY_Alternator__Idler, kDirectionX_Idler__AC, kDirectionY_Idler__AC, 1, 0.445066492147822))
+  out 24 AC.hub_load [N] = HubLoad(SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, centrifugal_)
+  out 25 AC.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Idler__AC, tension_Idler__AC), kDirectionX_Idler__AC, kDirectionY_Idler__AC, SpanForce(mode_AC__Crank, tension_AC__Crank), kDirectionX_AC__Crank, kDirectionY_AC__Crank, centrifugal_, kHubDirection_AC)
+  out 26 AC.slip_margin [1] = SlipMargin(SpanForce(mode_Idler__AC, tension_Idler__AC), SpanForce(mode_AC__Crank, tension_AC__Crank), centrifugal_, 0.8, CurrentWrap(kDirectionX_Idler__AC, kDirectionY_Idler__AC, kDirectionX_AC__Crank, kDirectionY_AC__Crank, -1, 2.3372963087921477))
+  out 27 OAP.speed_difference [rpm] = relativeRate_OAP
+  out 28 OAP.torque [N*m] = torque_OAP
+  out 29 OAP.windup [deg] = EngagedWindUp(clutchMode_OAP, windUp_OAP)
+  out 30 OAP.engaged [1] = EngagedFraction(clutchMode_OAP)
 
 energy (returns e)
   compute the kinematics

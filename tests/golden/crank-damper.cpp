@@ -289,18 +289,25 @@ class Drive {
     kOutput_AC__Crank_force,
     kOutput_Crank_hub_load,
     kOutput_Crank_hub_load_direction,
+    kOutput_Crank_slip_margin,
     kOutput_TensionerPulley_hub_load,
     kOutput_TensionerPulley_hub_load_direction,
+    kOutput_TensionerPulley_slip_margin,
     kOutput_WaterPump_hub_load,
     kOutput_WaterPump_hub_load_direction,
+    kOutput_WaterPump_slip_margin,
     kOutput_Alternator_hub_load,
     kOutput_Alternator_hub_load_direction,
+    kOutput_Alternator_slip_margin,
     kOutput_Idler_hub_load,
     kOutput_Idler_hub_load_direction,
+    kOutput_Idler_slip_margin,
     kOutput_SteeringPump_hub_load,
     kOutput_SteeringPump_hub_load_direction,
+    kOutput_SteeringPump_slip_margin,
     kOutput_AC_hub_load,
     kOutput_AC_hub_load_direction,
+    kOutput_AC_slip_margin,
     kOutput_Tensioner_angle,
     kOutput_Tensioner_displacement,
     kOutput_Tensioner_belt_torque,
@@ -733,6 +740,18 @@ class Drive {
         k.partials_Crank__TensionerPulley.unit.y,
         centrifugal_,
         kHubDirection_Crank);
+    out[kOutput_Crank_slip_margin] = rt::slipMargin(
+        rt::spanForce(mode_AC__Crank, k.tension_AC__Crank),
+        rt::spanForce(mode_Crank__TensionerPulley, k.tension_Crank__TensionerPulley),
+        centrifugal_,
+        0.8,
+        rt::currentWrap(
+            kDirectionX_AC__Crank,
+            kDirectionY_AC__Crank,
+            k.partials_Crank__TensionerPulley.unit.x,
+            k.partials_Crank__TensionerPulley.unit.y,
+            -1,
+            2.5174241072007133));
     out[kOutput_TensionerPulley_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Crank__TensionerPulley, k.tension_Crank__TensionerPulley),
         k.partials_Crank__TensionerPulley.unit.x,
@@ -750,6 +769,18 @@ class Drive {
         k.partials_TensionerPulley__WaterPump.unit.y,
         centrifugal_,
         kHubDirection_TensionerPulley);
+    out[kOutput_TensionerPulley_slip_margin] = rt::slipMargin(
+        rt::spanForce(mode_Crank__TensionerPulley, k.tension_Crank__TensionerPulley),
+        rt::spanForce(mode_TensionerPulley__WaterPump, k.tension_TensionerPulley__WaterPump),
+        centrifugal_,
+        0.273616114660535,
+        rt::currentWrap(
+            k.partials_Crank__TensionerPulley.unit.x,
+            k.partials_Crank__TensionerPulley.unit.y,
+            k.partials_TensionerPulley__WaterPump.unit.x,
+            k.partials_TensionerPulley__WaterPump.unit.y,
+            1,
+            1.7099206681697834));
     out[kOutput_WaterPump_hub_load] = rt::hubLoad(
         rt::spanForce(mode_TensionerPulley__WaterPump, k.tension_TensionerPulley__WaterPump),
         k.partials_TensionerPulley__WaterPump.unit.x,
@@ -767,6 +798,18 @@ class Drive {
         kDirectionY_WaterPump__Alternator,
         centrifugal_,
         kHubDirection_WaterPump);
+    out[kOutput_WaterPump_slip_margin] = rt::slipMargin(
+        rt::spanForce(mode_TensionerPulley__WaterPump, k.tension_TensionerPulley__WaterPump),
+        rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
+        centrifugal_,
+        0.8,
+        rt::currentWrap(
+            k.partials_TensionerPulley__WaterPump.unit.x,
+            k.partials_TensionerPulley__WaterPump.unit.y,
+            kDirectionX_WaterPump__Alternator,
+            kDirectionY_WaterPump__Alternator,
+            -1,
+            1.595411618297304));
     out[kOutput_Alternator_hub_load] = rt::hubLoad(
         rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
         kDirectionX_WaterPump__Alternator,
@@ -784,6 +827,18 @@ class Drive {
         kDirectionY_Alternator__Idler,
         centrifugal_,
         kHubDirection_Alternator);
+    out[kOutput_Alternator_slip_margin] = rt::slipMargin(
+        rt::spanForce(mode_WaterPump__Alternator, k.tension_WaterPump__Alternator),
+        rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
+        centrifugal_,
+        0.8,
+        rt::currentWrap(
+            kDirectionX_WaterPump__Alternator,
+            kDirectionY_WaterPump__Alternator,
+            kDirectionX_Alternator__Idler,
+            kDirectionY_Alternator__Idler,
+            -1,
+            1.988040433207027));
     out[kOutput_Idler_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
         kDirectionX_Alternator__Idler,
@@ -801,6 +856,18 @@ class Drive {
         kDirectionY_Idler__SteeringPump,
         centrifugal_,
         kHubDirection_Idler);
+    out[kOutput_Idler_slip_margin] = rt::slipMargin(
+        rt::spanForce(mode_Alternator__Idler, k.tension_Alternator__Idler),
+        rt::spanForce(mode_Idler__SteeringPump, k.tension_Idler__SteeringPump),
+        centrifugal_,
+        0.273616114660535,
+        rt::currentWrap(
+            kDirectionX_Alternator__Idler,
+            kDirectionY_Alternator__Idler,
+            kDirectionX_Idler__SteeringPump,
+            kDirectionY_Idler__SteeringPump,
+            1,
+            1.5398067388325307));
     out[kOutput_SteeringPump_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Idler__SteeringPump, k.tension_Idler__SteeringPump),
         kDirectionX_Idler__SteeringPump,
@@ -818,6 +885,18 @@ class Drive {
         kDirectionY_SteeringPump__AC,
         centrifugal_,
         kHubDirection_SteeringPump);
+    out[kOutput_SteeringPump_slip_margin] = rt::slipMargin(
+        rt::spanForce(mode_Idler__SteeringPump, k.tension_Idler__SteeringPump),
+        rt::spanForce(mode_SteeringPump__AC, k.tension_SteeringPump__AC),
+        centrifugal_,
+        0.8,
+        rt::currentWrap(
+            kDirectionX_Idler__SteeringPump,
+            kDirectionY_Idler__SteeringPump,
+            kDirectionX_SteeringPump__AC,
+            kDirectionY_SteeringPump__AC,
+            -1,
+            1.7994101311128774));
     out[kOutput_AC_hub_load] = rt::hubLoad(
         rt::spanForce(mode_SteeringPump__AC, k.tension_SteeringPump__AC),
         kDirectionX_SteeringPump__AC,
@@ -835,6 +914,18 @@ class Drive {
         kDirectionY_AC__Crank,
         centrifugal_,
         kHubDirection_AC);
+    out[kOutput_AC_slip_margin] = rt::slipMargin(
+        rt::spanForce(mode_SteeringPump__AC, k.tension_SteeringPump__AC),
+        rt::spanForce(mode_AC__Crank, k.tension_AC__Crank),
+        centrifugal_,
+        0.8,
+        rt::currentWrap(
+            kDirectionX_SteeringPump__AC,
+            kDirectionY_SteeringPump__AC,
+            kDirectionX_AC__Crank,
+            kDirectionY_AC__Crank,
+            -1,
+            1.632626424363979));
     out[kOutput_Tensioner_angle] = k.angle_Tensioner;
     out[kOutput_Tensioner_displacement] = rt::armDisplacement(
         kArmLength_Tensioner, kIntoBelt_Tensioner, k.angle_Tensioner, kNominalAngle_Tensioner);
@@ -1287,24 +1378,52 @@ const std::vector<rt::OutputColumn>& Drive::outputColumns() const {
       {"Crank.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Crank is unloaded throughout the recording"},
       {"Crank.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
+      {"Crank.slip_margin", "1", 1.0, rt::Statistic::MinMax,
+       "",
+       "pulley Crank would slip: its slip margin falls below 1 (to {least}; belt slip is not "
+       "modelled yet: the run takes the belt as holding)"},
       {"TensionerPulley.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of TensionerPulley is unloaded throughout the recording"},
       {"TensionerPulley.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
+      {"TensionerPulley.slip_margin", "1", 1.0, rt::Statistic::MinMax,
+       "",
+       "pulley TensionerPulley would slip: its slip margin falls below 1 (to {least}; belt slip "
+       "is not modelled yet: the run takes the belt as holding)"},
       {"WaterPump.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of WaterPump is unloaded throughout the recording"},
       {"WaterPump.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
+      {"WaterPump.slip_margin", "1", 1.0, rt::Statistic::MinMax,
+       "",
+       "pulley WaterPump would slip: its slip margin falls below 1 (to {least}; belt slip is not "
+       "modelled yet: the run takes the belt as holding)"},
       {"Alternator.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Alternator is unloaded throughout the recording"},
       {"Alternator.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
+      {"Alternator.slip_margin", "1", 1.0, rt::Statistic::MinMax,
+       "",
+       "pulley Alternator would slip: its slip margin falls below 1 (to {least}; belt slip is not "
+       "modelled yet: the run takes the belt as holding)"},
       {"Idler.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Idler is unloaded throughout the recording"},
       {"Idler.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
+      {"Idler.slip_margin", "1", 1.0, rt::Statistic::MinMax,
+       "",
+       "pulley Idler would slip: its slip margin falls below 1 (to {least}; belt slip is not "
+       "modelled yet: the run takes the belt as holding)"},
       {"SteeringPump.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of SteeringPump is unloaded throughout the recording"},
       {"SteeringPump.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
+      {"SteeringPump.slip_margin", "1", 1.0, rt::Statistic::MinMax,
+       "",
+       "pulley SteeringPump would slip: its slip margin falls below 1 (to {least}; belt slip is "
+       "not modelled yet: the run takes the belt as holding)"},
       {"AC.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of AC is unloaded throughout the recording"},
       {"AC.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
+      {"AC.slip_margin", "1", 1.0, rt::Statistic::MinMax,
+       "",
+       "pulley AC would slip: its slip margin falls below 1 (to {least}; belt slip is not "
+       "modelled yet: the run takes the belt as holding)"},
       {"Tensioner.angle", "deg", 57.29577951308232, rt::Statistic::MeanAmplitude},
       {"Tensioner.displacement", "mm", 1000.0, rt::Statistic::Amplitude},
       {"Tensioner.belt_torque", "N*m", 1.0, rt::Statistic::MinMax},

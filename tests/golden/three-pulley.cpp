@@ -133,10 +133,13 @@ class Drive {
     kOutput_Compressor__Crank_force,
     kOutput_Crank_hub_load,
     kOutput_Crank_hub_load_direction,
+    kOutput_Crank_slip_margin,
     kOutput_Compressor_hub_load,
     kOutput_Compressor_hub_load_direction,
+    kOutput_Compressor_slip_margin,
     kOutput_Idler_hub_load,
     kOutput_Idler_hub_load_direction,
+    kOutput_Idler_slip_margin,
   };
 
   Drive() {}
@@ -279,6 +282,18 @@ class Drive {
         kDirectionY_Crank__Idler,
         centrifugal_,
         kHubDirection_Crank);
+    out[kOutput_Crank_slip_margin] = rt::slipMargin(
+        rt::spanForce(mode_Compressor__Crank, k.tension_Compressor__Crank),
+        rt::spanForce(mode_Crank__Idler, k.tension_Crank__Idler),
+        centrifugal_,
+        0.8,
+        rt::currentWrap(
+            kDirectionX_Compressor__Crank,
+            kDirectionY_Compressor__Crank,
+            kDirectionX_Crank__Idler,
+            kDirectionY_Crank__Idler,
+            -1,
+            3.3682262922267303));
     out[kOutput_Compressor_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Idler__Compressor, k.tension_Idler__Compressor),
         kDirectionX_Idler__Compressor,
@@ -296,6 +311,18 @@ class Drive {
         kDirectionY_Compressor__Crank,
         centrifugal_,
         kHubDirection_Compressor);
+    out[kOutput_Compressor_slip_margin] = rt::slipMargin(
+        rt::spanForce(mode_Idler__Compressor, k.tension_Idler__Compressor),
+        rt::spanForce(mode_Compressor__Crank, k.tension_Compressor__Crank),
+        centrifugal_,
+        0.8,
+        rt::currentWrap(
+            kDirectionX_Idler__Compressor,
+            kDirectionY_Idler__Compressor,
+            kDirectionX_Compressor__Crank,
+            kDirectionY_Compressor__Crank,
+            -1,
+            3.1562702175692143));
     out[kOutput_Idler_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Crank__Idler, k.tension_Crank__Idler),
         kDirectionX_Crank__Idler,
@@ -313,6 +340,18 @@ class Drive {
         kDirectionY_Idler__Compressor,
         centrifugal_,
         kHubDirection_Idler);
+    out[kOutput_Idler_slip_margin] = rt::slipMargin(
+        rt::spanForce(mode_Crank__Idler, k.tension_Crank__Idler),
+        rt::spanForce(mode_Idler__Compressor, k.tension_Idler__Compressor),
+        centrifugal_,
+        0.273616114660535,
+        rt::currentWrap(
+            kDirectionX_Crank__Idler,
+            kDirectionY_Crank__Idler,
+            kDirectionX_Idler__Compressor,
+            kDirectionY_Idler__Compressor,
+            1,
+            0.24131120261635858));
   }
 
   // Energy of the deviation motion, and the power taken and not stored.
@@ -473,12 +512,24 @@ const std::vector<rt::OutputColumn>& Drive::outputColumns() const {
       {"Crank.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Crank is unloaded throughout the recording"},
       {"Crank.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
+      {"Crank.slip_margin", "1", 1.0, rt::Statistic::MinMax,
+       "",
+       "pulley Crank would slip: its slip margin falls below 1 (to {least}; belt slip is not "
+       "modelled yet: the run takes the belt as holding)"},
       {"Compressor.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Compressor is unloaded throughout the recording"},
       {"Compressor.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
+      {"Compressor.slip_margin", "1", 1.0, rt::Statistic::MinMax,
+       "",
+       "pulley Compressor would slip: its slip margin falls below 1 (to {least}; belt slip is not "
+       "modelled yet: the run takes the belt as holding)"},
       {"Idler.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Idler is unloaded throughout the recording"},
       {"Idler.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
+      {"Idler.slip_margin", "1", 1.0, rt::Statistic::MinMax,
+       "",
+       "pulley Idler would slip: its slip margin falls below 1 (to {least}; belt slip is not "
+       "modelled yet: the run takes the belt as holding)"},
   };
   return columns;
 }

@@ -1,4 +1,4 @@
-equations of drive ThreePulley (4 states, 2 coordinates, 3 guards, 13 outputs)
+equations of drive ThreePulley (4 states, 2 coordinates, 3 guards, 16 outputs)
 
 slots (storage, type, unit, what)
   time t: double, s: time
@@ -114,10 +114,13 @@ outputs
   out 6 Compressor->Crank.force [N] = SpanForce(mode_Compressor__Crank, tension_Compressor__Crank)
   out 7 Crank.hub_load [N] = HubLoad(SpanForce(mode_Compressor__Crank, tension_Compressor__Crank), kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank, SpanForce(mode_Crank__Idler, tension_Crank__Idler), kDirectionX_Crank__Idler, kDirectionY_Crank__Idler, centrifugal_)
   out 8 Crank.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Compressor__Crank, tension_Compressor__Crank), kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank, SpanForce(mode_Crank__Idler, tension_Crank__Idler), kDirectionX_Crank__Idler, kDirectionY_Crank__Idler, centrifugal_, kHubDirection_Crank)
-  out 9 Compressor.hub_load [N] = HubLoad(SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, SpanForce(mode_Compressor__Crank, tension_Compressor__Crank), kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank, centrifugal_)
-  out 10 Compressor.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, SpanForce(mode_Compressor__Crank, tension_Compressor__Crank), kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank, centrifugal_, kHubDirection_Compressor)
-  out 11 Idler.hub_load [N] = HubLoad(SpanForce(mode_Crank__Idler, tension_Crank__Idler), kDirectionX_Crank__Idler, kDirectionY_Crank__Idler, SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, centrifugal_)
-  out 12 Idler.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Crank__Idler, tension_Crank__Idler), kDirectionX_Crank__Idler, kDirectionY_Crank__Idler, SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, centrifugal_, kHubDirection_Idler)
+  out 9 Crank.slip_margin [1] = SlipMargin(SpanForce(mode_Compressor__Crank, tension_Compressor__Crank), SpanForce(mode_Crank__Idler, tension_Crank__Idler), centrifugal_, 0.8, CurrentWrap(kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank, kDirectionX_Crank__Idler, kDirectionY_Crank__Idler, -1, 3.3682262922267303))
+  out 10 Compressor.hub_load [N] = HubLoad(SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, SpanForce(mode_Compressor__Crank, tension_Compressor__Crank), kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank, centrifugal_)
+  out 11 Compressor.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, SpanForce(mode_Compressor__Crank, tension_Compressor__Crank), kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank, centrifugal_, kHubDirection_Compressor)
+  out 12 Compressor.slip_margin [1] = SlipMargin(SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), SpanForce(mode_Compressor__Crank, tension_Compressor__Crank), centrifugal_, 0.8, CurrentWrap(kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, kDirectionX_Compressor__Crank, kDirectionY_Compressor__Crank, -1, 3.1562702175692143))
+  out 13 Idler.hub_load [N] = HubLoad(SpanForce(mode_Crank__Idler, tension_Crank__Idler), kDirectionX_Crank__Idler, kDirectionY_Crank__Idler, SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, centrifugal_)
+  out 14 Idler.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Crank__Idler, tension_Crank__Idler), kDirectionX_Crank__Idler, kDirectionY_Crank__Idler, SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, centrifugal_, kHubDirection_Idler)
+  out 15 Idler.slip_margin [1] = SlipMargin(SpanForce(mode_Crank__Idler, tension_Crank__Idler), SpanForce(mode_Idler__Compressor, tension_Idler__Compressor), centrifugal_, 0.273616114660535, CurrentWrap(kDirectionX_Crank__Idler, kDirectionY_Crank__Idler, kDirectionX_Idler__Compressor, kDirectionY_Idler__Compressor, 1, 0.24131120261635858))
 
 energy (returns e)
   compute the kinematics

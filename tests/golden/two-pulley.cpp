@@ -97,8 +97,10 @@ class Drive {
     kOutput_Alternator__Crank_force,
     kOutput_Crank_hub_load,
     kOutput_Crank_hub_load_direction,
+    kOutput_Crank_slip_margin,
     kOutput_Alternator_hub_load,
     kOutput_Alternator_hub_load_direction,
+    kOutput_Alternator_slip_margin,
   };
 
   Drive() {}
@@ -212,6 +214,18 @@ class Drive {
         kDirectionY_Crank__Alternator,
         centrifugal_,
         kHubDirection_Crank);
+    out[kOutput_Crank_slip_margin] = rt::slipMargin(
+        rt::spanForce(mode_Alternator__Crank, k.tension_Alternator__Crank),
+        rt::spanForce(mode_Crank__Alternator, k.tension_Crank__Alternator),
+        centrifugal_,
+        0.8,
+        rt::currentWrap(
+            kDirectionX_Alternator__Crank,
+            kDirectionY_Alternator__Crank,
+            kDirectionX_Crank__Alternator,
+            kDirectionY_Crank__Alternator,
+            -1,
+            3.404852218670812));
     out[kOutput_Alternator_hub_load] = rt::hubLoad(
         rt::spanForce(mode_Crank__Alternator, k.tension_Crank__Alternator),
         kDirectionX_Crank__Alternator,
@@ -229,6 +243,18 @@ class Drive {
         kDirectionY_Alternator__Crank,
         centrifugal_,
         kHubDirection_Alternator);
+    out[kOutput_Alternator_slip_margin] = rt::slipMargin(
+        rt::spanForce(mode_Crank__Alternator, k.tension_Crank__Alternator),
+        rt::spanForce(mode_Alternator__Crank, k.tension_Alternator__Crank),
+        centrifugal_,
+        0.8,
+        rt::currentWrap(
+            kDirectionX_Crank__Alternator,
+            kDirectionY_Crank__Alternator,
+            kDirectionX_Alternator__Crank,
+            kDirectionY_Alternator__Crank,
+            -1,
+            2.878333088508774));
   }
 
   // Energy of the deviation motion, and the power taken and not stored.
@@ -363,9 +389,17 @@ const std::vector<rt::OutputColumn>& Drive::outputColumns() const {
       {"Crank.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Crank is unloaded throughout the recording"},
       {"Crank.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
+      {"Crank.slip_margin", "1", 1.0, rt::Statistic::MinMax,
+       "",
+       "pulley Crank would slip: its slip margin falls below 1 (to {least}; belt slip is not "
+       "modelled yet: the run takes the belt as holding)"},
       {"Alternator.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Alternator is unloaded throughout the recording"},
       {"Alternator.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
+      {"Alternator.slip_margin", "1", 1.0, rt::Statistic::MinMax,
+       "",
+       "pulley Alternator would slip: its slip margin falls below 1 (to {least}; belt slip is not "
+       "modelled yet: the run takes the belt as holding)"},
   };
   return columns;
 }

@@ -1,4 +1,4 @@
-equations of drive TwoPulley (2 states, 1 coordinates, 2 guards, 9 outputs)
+equations of drive TwoPulley (2 states, 1 coordinates, 2 guards, 11 outputs)
 
 slots (storage, type, unit, what)
   time t: double, s: time
@@ -83,8 +83,10 @@ outputs
   out 4 Alternator->Crank.force [N] = SpanForce(mode_Alternator__Crank, tension_Alternator__Crank)
   out 5 Crank.hub_load [N] = HubLoad(SpanForce(mode_Alternator__Crank, tension_Alternator__Crank), kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank, SpanForce(mode_Crank__Alternator, tension_Crank__Alternator), kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator, centrifugal_)
   out 6 Crank.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Alternator__Crank, tension_Alternator__Crank), kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank, SpanForce(mode_Crank__Alternator, tension_Crank__Alternator), kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator, centrifugal_, kHubDirection_Crank)
-  out 7 Alternator.hub_load [N] = HubLoad(SpanForce(mode_Crank__Alternator, tension_Crank__Alternator), kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator, SpanForce(mode_Alternator__Crank, tension_Alternator__Crank), kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank, centrifugal_)
-  out 8 Alternator.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Crank__Alternator, tension_Crank__Alternator), kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator, SpanForce(mode_Alternator__Crank, tension_Alternator__Crank), kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank, centrifugal_, kHubDirection_Alternator)
+  out 7 Crank.slip_margin [1] = SlipMargin(SpanForce(mode_Alternator__Crank, tension_Alternator__Crank), SpanForce(mode_Crank__Alternator, tension_Crank__Alternator), centrifugal_, 0.8, CurrentWrap(kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank, kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator, -1, 3.404852218670812))
+  out 8 Alternator.hub_load [N] = HubLoad(SpanForce(mode_Crank__Alternator, tension_Crank__Alternator), kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator, SpanForce(mode_Alternator__Crank, tension_Alternator__Crank), kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank, centrifugal_)
+  out 9 Alternator.hub_load_direction [deg] = HubLoadDirection(SpanForce(mode_Crank__Alternator, tension_Crank__Alternator), kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator, SpanForce(mode_Alternator__Crank, tension_Alternator__Crank), kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank, centrifugal_, kHubDirection_Alternator)
+  out 10 Alternator.slip_margin [1] = SlipMargin(SpanForce(mode_Crank__Alternator, tension_Crank__Alternator), SpanForce(mode_Alternator__Crank, tension_Alternator__Crank), centrifugal_, 0.8, CurrentWrap(kDirectionX_Crank__Alternator, kDirectionY_Crank__Alternator, kDirectionX_Alternator__Crank, kDirectionY_Alternator__Crank, -1, 2.878333088508774))
 
 energy (returns e)
   compute the kinematics

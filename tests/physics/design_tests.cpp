@@ -10,9 +10,12 @@
 #include <sstream>
 #include <string>
 
+#include "beltc/runtime/analysis.hpp"
 #include "compiler/layout.hpp"
+#include "compiler/results.hpp"
 #include "design/design.hpp"
 #include "physics_support.hpp"
+#include "test_paths.hpp"
 
 namespace beltc {
 namespace {
@@ -214,6 +217,78 @@ TEST(Design, TheSlipMarginIsTheCapstanLimitOverTheRatioNeeded) {
   // The hub loads: both spans along x, so F_t + F_s - 2 m'v^2.
   for (const design::PulleyDesign& q : p.pulleys)
     EXPECT_NEAR(q.hubLoad, tight + slack - 2 * centrifugal, 1e-9);
+}
+
+// The runs' `<pulley>.slip_margin` output is the same figure: at the static
+// equilibrium of unequal pulleys it equals e^{mu beta} over the tension ratio
+// by hand (beta the open belt's wraps), and on the reference drive, whose
+// tensioner pulley has moved with its arm, the design's (at the wraps of the
+// layout with the arm at its equilibrium angle) within 1e-12.
+TEST(Design, TheRunsSlipMarginIsTheDesignsAtTheEquilibrium) {
+  const double r1 = 0.08, r2 = 0.03, C = 0.3, M = 2, mu = 0.5, rpm = 3000;
+  const ir::Model m = compiledModel(twoPulleys(80, 30, 300, M, 0.1, mu, rpm));
+  interp::InterpretedModel model(m);
+  model.setOperatingPoint(rpm * kPi / 30);
+  interp::InterpretedModel::State y(model.stateSize());
+  std::string message;
+  ASSERT_TRUE(rt::staticEquilibrium(model, y, message)) << message;
+  std::vector<double> out(model.outputColumns().size());
+  model.setStaticMode(true);
+  model.resetModes(0, y);
+  model.outputs(0, y, out.data());
+  model.setStaticMode(false);
+  const double v = r1 * rpm * kPi / 30, centrifugal = 0.1 * v * v;
+  const double f1 = out[testing::column(model, "Crank->Alt.force")];
+  const double f2 = out[testing::column(model, "Alt->Crank.force")];
+  const double tight = std::max(f1, f2), slack = std::min(f1, f2);
+  const double alpha = std::asin((r1 - r2) / C);
+  const double ratio = (tight - centrifugal) / (slack - centrifugal);
+  EXPECT_NEAR(out[testing::column(model, "Crank.slip_margin")],
+              std::exp(mu * (kPi + 2 * alpha)) / ratio, 1e-12);
+  EXPECT_NEAR(out[testing::column(model, "Alt.slip_margin")],
+              std::exp(mu * (kPi - 2 * alpha)) / ratio, 1e-12);
+
+  const ir::Model reference = compiledModel(testing::readExample("reference.belt"));
+  const design::DriveDesign d = design::designOf(reference);
+  interp::InterpretedModel r(reference);
+  const design::OperatingPointDesign& idle = d.points.front();
+  r.setOperatingPoint(idle.crankSpeed);
+  interp::InterpretedModel::State z(r.stateSize());
+  ASSERT_TRUE(rt::staticEquilibrium(r, z, message)) << message;
+  std::vector<double> values(r.outputColumns().size());
+  r.setStaticMode(true);
+  r.resetModes(0, z);
+  r.outputs(0, z, values.data());
+  r.setStaticMode(false);
+  ASSERT_EQ(idle.pulleys.size(), 7u);
+  for (const design::PulleyDesign& q : idle.pulleys) {
+    ASSERT_TRUE(q.slipMargin) << q.name;
+    EXPECT_NEAR(values[testing::column(r, q.name + ".slip_margin")], *q.slipMargin,
+                1e-12 * *q.slipMargin)
+        << q.name;
+  }
+}
+
+// A run whose pulley would slip says so: the alternator of the two-pulley
+// example at 13.8 N*m (design_cli_tests: its slip margin is below 1 at the
+// equilibrium) warns in its operating point; at its 3 N*m it does not.
+TEST(Design, ARunWhosePulleyWouldSlipWarns) {
+  for (const double load : {3.0, 13.8}) {
+    std::string text = testing::readExample("two-pulley.belt");
+    const std::size_t at = text.find("load = ", text.find("pulley Alternator"));
+    text.replace(at, text.find('\n', at) - at, "load = " + std::to_string(load) + " N*m");
+    const ir::Model m = compiledModel(text);
+    interp::InterpretedModel model(m);
+    const std::vector<rt::AnalysisSpec> analyses = runtimeAnalyses(m);
+    const rt::OperatingPointResult r =
+        rt::runOperatingPoint(model, analyses.front(), analyses.front().speeds.front(), nullptr);
+    ASSERT_TRUE(r.ok) << r.message;
+    bool found = false;
+    for (const std::string& w : r.warnings)
+      found = found || w.starts_with("pulley Alternator would slip: its slip margin falls below 1 "
+                                     "(to ");
+    EXPECT_EQ(found, load > 10) << load;
+  }
 }
 
 // Without the belt's friction coefficient: no capstan limit, no margin.

@@ -78,6 +78,9 @@ struct OutputColumn {
   // The warning when the column is 0 over the whole recording (a span that
   // never carries force, a hub the belt never loads); empty for none.
   std::string whenZeroThroughout = {};
+  // The warning when the column falls below 1 in the recording (a pulley's
+  // slip margin), its least value in place of "{least}"; empty for none.
+  std::string whenBelowOne = {};
 };
 
 // The model interface. State is Eigen::Matrix<double, N, 1> (generated) or

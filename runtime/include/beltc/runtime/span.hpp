@@ -175,5 +175,26 @@ inline double passableEffectiveTension(double slack, double centrifugalTension,
                                        double capstanLimit) {
   return hubShare(slack, centrifugalTension) * (capstanLimit - 1);
 }
+// The slip margin: the capstan limit over the tension ratio the pulley needs
+// (1: it is about to slip; 0 where its slack side carries no more than
+// m'v^2), from its two spans' forces.
+inline double slipMargin(double forceArriving, double forceLeaving, double centrifugalTension,
+                         double friction, double wrap) {
+  const double tight = forceArriving > forceLeaving ? forceArriving : forceLeaving;
+  const double slack = forceArriving > forceLeaving ? forceLeaving : forceArriving;
+  return capstanLimit(friction, wrap) / tensionRatioNeeded(tight, slack, centrifugalTension);
+}
+
+// A pulley's current wrap beta: the turn from the arriving span's unit
+// vector of travel to the leaving one's, in the pulley's sense of rotation
+// (+1 counter-clockwise), taken within half a turn of its wrap in the
+// nominal layout (so that it stays continuous where it is near 0 or a whole
+// turn). Moving arms change it.
+inline double currentWrap(double arrivingX, double arrivingY, double leavingX, double leavingY,
+                          int sense, double nominalWrap) {
+  const double turn = std::atan2(arrivingX * leavingY - arrivingY * leavingX,
+                                 arrivingX * leavingX + arrivingY * leavingY);
+  return nominalWrap + std::remainder(sense * turn - nominalWrap, 2 * std::numbers::pi);
+}
 
 }  // namespace beltc::rt
