@@ -167,7 +167,10 @@ template <class T>
 constexpr T strutLengthPerAngle(const rt::BasicStrutGeometry<T>& s) { return s.lengthPerAngle; }
 constexpr double spanLength(const rt::SpanParameters& p) { return p.length; }
 inline double loadMean(const rt::LoadTorque& l) { return l.mean(); }
-inline double loadAt(const rt::LoadTorque& l, double t, double angle) { return l.at(t, angle); }
+template <class T>
+T loadAt(const rt::LoadTorque& l, double t, T angle) {
+  return l.at(t, angle);
+}
 template <class T>
 T loadAtSpeed(const rt::LoadTorque& l, T speed) {
   return l.atSpeed(speed);
@@ -281,7 +284,7 @@ enum class Form : std::uint8_t {
   X(StrutLengthPerAngle, ops::strutLengthPerAngle<T>, Member, "lengthPerAngle")         \
   X(SpanLength, ops::spanLength, Member, "length")                                      \
   X(LoadMean, ops::loadMean, Method, "mean")                                            \
-  X(LoadAt, ops::loadAt, Method, "at")                                                  \
+  X(LoadAt, ops::loadAt<T>, Method, "at")                                               \
   X(LoadAtSpeed, ops::loadAtSpeed<T>, Method, "atSpeed")                                \
   X(MakeSpanReference, ops::spanReference, Aggregate, "rt::SpanReference")              \
   X(MakeFriction, ops::friction, Aggregate, "rt::Friction")                             \
@@ -320,15 +323,15 @@ enum class Form : std::uint8_t {
   X(Rotated, rt::rotated<T>, Call, "rt::rotated")                                       \
   X(ArmPositionOf, ops::armPosition<T>, Call, "rt::armPosition")                        \
   X(ArmBeltTorque, rt::armBeltTorque<T>, Call, "rt::armBeltTorque")                     \
-  X(StopTorque, rt::stopTorque, Call, "rt::stopTorque")                                 \
+  X(StopTorque, rt::stopTorque<T>, Call, "rt::stopTorque")                              \
   X(SpringTorque, rt::springTorque<T>, Call, "rt::springTorque")                        \
   X(StrutGeometryOf, ops::strutGeometry<T>, Call, "rt::strutGeometry")                  \
   X(StrutSpringForce, rt::strutSpringForce<T>, Call, "rt::strutSpringForce")            \
   X(StrutTorque, rt::strutTorque<T>, Call, "rt::strutTorque")                           \
   X(ArmOtherTorque, rt::armOtherTorque<T>, Call, "rt::armOtherTorque")                  \
-  X(FrictionTorque, rt::frictionTorque, Call, "rt::frictionTorque")                     \
-  X(FrictionArmAcceleration, rt::frictionArmAcceleration, Call, "rt::frictionArmAcceleration") \
-  X(HydraulicForceRate, rt::hydraulicForceRate, Call, "rt::hydraulicForceRate")         \
+  X(FrictionTorque, rt::frictionTorque<T>, Call, "rt::frictionTorque")                  \
+  X(FrictionArmAcceleration, rt::frictionArmAcceleration<T>, Call, "rt::frictionArmAcceleration") \
+  X(HydraulicForceRate, rt::hydraulicForceRate<T>, Call, "rt::hydraulicForceRate")      \
   X(FrictionGuard, rt::frictionGuard, Call, "rt::frictionGuard")                        \
   X(FrictionGuardName, rt::frictionGuardName, Call, "rt::frictionGuardName")            \
   X(StopGuard, rt::stopGuard, Call, "rt::stopGuard")                                    \
@@ -366,7 +369,7 @@ enum class Form : std::uint8_t {
   X(SpringCouplingTorque, rt::springCouplingTorque<T>, Call, "rt::springCouplingTorque") \
   X(SpringCouplingEnergy, rt::springCouplingEnergy, Call, "rt::springCouplingEnergy")   \
   X(SpringCouplingDissipation, rt::springCouplingDissipation, Call, "rt::springCouplingDissipation") \
-  X(FrictionCouplingTorque, rt::frictionCouplingTorque, Call, "rt::frictionCouplingTorque") \
+  X(FrictionCouplingTorque, rt::frictionCouplingTorque<T>, Call, "rt::frictionCouplingTorque") \
   X(CouplingStuck, rt::couplingStuck, Call, "rt::couplingStuck")                        \
   X(CouplingGuard, rt::couplingGuard, Call, "rt::couplingGuard")                        \
   X(CouplingGuardName, rt::couplingGuardName, Call, "rt::couplingGuardName")            \
@@ -377,8 +380,8 @@ enum class Form : std::uint8_t {
   X(ClutchWindUp, rt::clutchWindUp<T>, Call, "rt::clutchWindUp")                        \
   X(ClutchTorque, rt::clutchTorque<T>, Call, "rt::clutchTorque")                        \
   X(ClutchHeld, rt::clutchHeld, Call, "rt::clutchHeld")                                 \
-  X(ClutchHeldTorque, rt::clutchHeldTorque, Call, "rt::clutchHeldTorque")               \
-  X(ClutchHeldTorqueByPrescribed, rt::clutchHeldTorqueByPrescribed, Call, "rt::clutchHeldTorqueByPrescribed") \
+  X(ClutchHeldTorque, rt::clutchHeldTorque<T>, Call, "rt::clutchHeldTorque")            \
+  X(ClutchHeldTorqueByPrescribed, rt::clutchHeldTorqueByPrescribed<T>, Call, "rt::clutchHeldTorqueByPrescribed") \
   X(ClutchGuard, rt::clutchGuard, Call, "rt::clutchGuard")                              \
   X(ClutchOverrunGuard, rt::clutchOverrunGuard, Call, "rt::clutchOverrunGuard")         \
   X(ClutchGuardName, rt::clutchGuardName, Call, "rt::clutchGuardName")                  \

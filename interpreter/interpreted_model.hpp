@@ -51,10 +51,8 @@ class InterpretedModel {
   // (evaluator.hpp), at the operating point, static flag and uniform crank
   // set last, in the modes that resetModes gives at (t, y). Throws
   // std::logic_error should a derivative reach a kernel written for double
-  // only. With the static flag on (the linearisation of docs/modes.md)
-  // every kernel it reaches is written for T; with it off, some are not yet
-  // (a load over time or angle, the arms' friction and stops, the valve and
-  // the clutch's held torque), and it throws on a drive that has them.
+  // only (every kernel the right-hand side reaches, static or dynamic, is
+  // written for T: jacobian_tests.cpp checks both on every drive).
   Eigen::MatrixXd jacobian(double t, const State& y);
 
   int guardCount() const { return guardCount_; }

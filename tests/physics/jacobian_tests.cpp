@@ -106,7 +106,16 @@ TEST_P(EveryDrive, TheExactJacobianMatchesCentralDifferences) {
   model.resetModes(0.0, moved);
   expectAgree(model.jacobian(0.0, moved), centralDifferences(model, 0.0, moved),
               name + " away from the equilibrium");
+  // The dynamic model, in the modes a run would have there: the crank
+  // turning (with its excitation), the loads as they vary, friction (stuck
+  // at the equilibrium's rest, sliding away from it), stops, valves and
+  // clutches in their modes.
   model.setStaticMode(false);
+  for (const auto* state : {&y, &moved}) {
+    model.resetModes(0.0123, *state);
+    expectAgree(model.jacobian(0.0123, *state), centralDifferences(model, 0.0123, *state),
+                name + (state == &y ? " in the dynamic model at rest" : " in the dynamic model"));
+  }
   model.resetModes(0.0, y);
 }
 

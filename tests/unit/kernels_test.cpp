@@ -48,14 +48,14 @@ TEST(Tables, PeriodicInterpolationWrapsRound) {
 TEST(Loads, KindsAndMeans) {
   const std::vector<double> k = {0, 1}, v = {2, 4};
   const LoadTorque constant{LoadKind::Constant, 3, {}, {}};
-  EXPECT_EQ(constant.at(5, 1), 3);
+  EXPECT_EQ(constant.at(5, 1.0), 3);
   EXPECT_EQ(constant.mean(), 3);
   const LoadTorque overTime{LoadKind::OverTime, 0, k, v};
-  EXPECT_EQ(overTime.at(0.5, 0), 3);
-  EXPECT_EQ(overTime.at(7, 0), 4);  // held after the table
+  EXPECT_EQ(overTime.at(0.5, 0.0), 3);
+  EXPECT_EQ(overTime.at(7, 0.0), 4);  // held after the table
   EXPECT_EQ(overTime.mean(), 2);    // the value at the start
   const LoadTorque none;
-  EXPECT_EQ(none.at(1, 1), 0);
+  EXPECT_EQ(none.at(1, 1.0), 0);
 }
 
 TEST(Excitation, OrdersByRecurrenceEqualTheDirectSeries) {
@@ -215,8 +215,8 @@ TEST(Tensioner, FrictionModesAndGuards) {
     EXPECT_NEAR(frictionGuard(f, ArmMode::Stuck, 0, into, 0, into * 0.2), 0, 1e-16);
     EXPECT_NEAR(frictionGuard(f, ArmMode::Stuck, 1, into, 0, -into * 0.3), 0, 1e-16);
     // Sliding: the friction opposes the motion; the guard is the rate.
-    EXPECT_EQ(frictionTorque(f, ArmMode::SlidingIn, into, 5), -into * 0.2);
-    EXPECT_EQ(frictionTorque(f, ArmMode::SlidingOut, into, 5), into * 0.3);
+    EXPECT_EQ(frictionTorque(f, ArmMode::SlidingIn, into, 5.0), -into * 0.2);
+    EXPECT_EQ(frictionTorque(f, ArmMode::SlidingOut, into, 5.0), into * 0.3);
     EXPECT_GT(frictionGuard(f, ArmMode::SlidingIn, 0, into, into * 1e-3, 0), 0);
     EXPECT_LT(frictionGuard(f, ArmMode::SlidingIn, 0, into, -into * 1e-3, 0), 0);
     EXPECT_EQ(modeOfRate(f, into, into * 1e-3, 0), ArmMode::SlidingIn);

@@ -42,8 +42,10 @@ constexpr T springCouplingTorque(const SpringCoupling& s, const T& relativeAngle
 // Sliding, M0 + k dtheta + d domega +- M_f. (Stuck: the torque that keeps
 // the bodies together, clutchHeldTorque, and no friction in the static
 // equilibrium, as on the tensioners' arms.)
-constexpr double frictionCouplingTorque(const SpringCoupling& s, CouplingMode mode,
-                                        double relativeAngle, double relativeRate) {
+template <StateScalar T>
+constexpr T frictionCouplingTorque(const SpringCoupling& s, CouplingMode mode,
+                                   const T& relativeAngle,
+                                   const std::type_identity_t<T>& relativeRate) {
   return springCouplingTorque(s, relativeAngle, relativeRate) +
          (mode == CouplingMode::SlidingForward ? s.friction
           : mode == CouplingMode::SlidingBack  ? -s.friction
@@ -193,14 +195,16 @@ constexpr bool clutchHeld(ClutchMode mode) {
 // The torque M on the driven body b (and -M on the driving body a) that
 // gives both the same acceleration, T_a and T_b the other torques on them:
 // (T_a - M) / J_a = (T_b + M) / J_b.
-constexpr double clutchHeldTorque(double drivingInertia, double drivingTorque, double drivenInertia,
-                                  double drivenTorque) {
+template <StateScalar T>
+constexpr T clutchHeldTorque(double drivingInertia, const T& drivingTorque, double drivenInertia,
+                             const std::type_identity_t<T>& drivenTorque) {
   return (drivenInertia * drivingTorque - drivingInertia * drivenTorque) /
          (drivingInertia + drivenInertia);
 }
 // The same for a prescribed driving body of acceleration alpha (the crank).
-constexpr double clutchHeldTorqueByPrescribed(double alpha, double drivenInertia,
-                                              double drivenTorque) {
+template <StateScalar T>
+constexpr T clutchHeldTorqueByPrescribed(const T& alpha, double drivenInertia,
+                                         const std::type_identity_t<T>& drivenTorque) {
   return drivenInertia * alpha - drivenTorque;
 }
 

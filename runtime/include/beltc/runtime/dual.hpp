@@ -69,6 +69,11 @@ inline Dual atan2(const Dual& y, const Dual& x) {
   return {std::atan2(y.value, x.value), (x.value * y.tangent - y.value * x.tangent) / r2};
 }
 
+// fmod(x, p) = x - k p for the whole number k: d fmod = dx.
+inline Dual fmod(const Dual& x, double period) {
+  return {std::fmod(x.value, period), x.tangent};
+}
+
 // d x^e = e x^(e-1) dx, for the exponent a constant; 0 where x = 0 and
 // e > 1 (a clutch's c |psi|^e at psi = 0), not 0 * infinity.
 inline Dual pow(const Dual& x, double exponent) {

@@ -22,20 +22,22 @@ struct LoadTorque {
 
   // The torque at time t for a pulley at absolute angle `angle` (nominal
   // rotation plus deviation; 0 at the start of the simulation).
-  double at(double t, double angle) const {
+  // (T: the state's scalar type, for the angle.)
+  template <StateScalar T>
+  T at(double t, const T& angle) const {
     switch (kind) {
       case LoadKind::None:
-        return 0.0;
+        return T(0.0);
       case LoadKind::Constant:
-        return constant;
+        return T(constant);
       case LoadKind::OverTime:
-        return interpolateClamped(keys, values, t);
+        return T(interpolateClamped(keys, values, t));
       case LoadKind::OverAngle:
         return interpolatePeriodic(keys, values, 2 * std::numbers::pi, angle);
       case LoadKind::OverSpeed:
-        return 0.0;  // depends on the speed: atSpeed
+        return T(0.0);  // depends on the speed: atSpeed
     }
-    return 0.0;
+    return T(0.0);
   }
 
   // A load over speed at the pulley's absolute speed (rad/s), the end values

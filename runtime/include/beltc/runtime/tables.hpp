@@ -34,16 +34,20 @@ inline double interpolateClamped(std::span<const double> keys, std::span<const d
 
 // Piecewise linear and periodic with `period`: keys lie in [0, period), and
 // the segment from the last key wraps round to the first.
-inline double interpolatePeriodic(std::span<const double> keys, std::span<const double> values,
-                                  double period, double x) {
+// (On the state's scalar type T: a load over the pulley's angle; rt::Dual
+// has fmod, its derivative that of x.)
+template <StateScalar T>
+T interpolatePeriodic(std::span<const double> keys, std::span<const double> values, double period,
+                      const T& x) {
+  using std::fmod;
   const std::size_t n = keys.size();
   if (n == 1) return values[0];
-  double phase = std::fmod(x, period);
-  if (phase < 0) phase += period;
+  T phase = fmod(x, period);
+  if (phase < 0) phase = phase + period;
   if (phase < keys[0] || phase >= keys[n - 1]) {
     const double start = keys[n - 1];
     const double width = keys[0] + period - start;
-    const double offset = phase >= start ? phase - start : phase + period - start;
+    const T offset = phase >= start ? phase - start : phase + period - start;
     return values[n - 1] + offset / width * (values[0] - values[n - 1]);
   }
   return interpolateClamped(keys, values, phase);

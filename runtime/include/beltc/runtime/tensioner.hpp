@@ -103,35 +103,42 @@ struct StopParameters {
 };
 
 // Penetration into the stop of a mode and its rate (zero while free).
-struct StopPenetration {
-  double depth, rate;
+template <class T>
+struct BasicStopPenetration {
+  T depth, rate;
 };
-constexpr StopPenetration stopPenetration(const StopParameters& p, StopMode mode, double angle,
-                                          double rate) {
+using StopPenetration = BasicStopPenetration<double>;
+template <StateScalar T>
+constexpr BasicStopPenetration<T> stopPenetration(const StopParameters& p, StopMode mode,
+                                                  const T& angle,
+                                                  const std::type_identity_t<T>& rate) {
   switch (mode) {
     case StopMode::Free:
-      return {0.0, 0.0};
+      return {T(0.0), T(0.0)};
     case StopMode::AtMin:
       return {p.min - angle, -rate};
     case StopMode::AtMax:
       return {angle - p.max, rate};
   }
-  return {0.0, 0.0};
+  return {T(0.0), T(0.0)};
 }
 
 // The magnitude of the contact torque, k d + c d dd/dt, never negative.
-constexpr double stopContact(const StopParameters& p, StopPenetration d) {
-  const double torque = p.stiffness * d.depth + p.damping * d.depth * d.rate;
-  return torque > 0 ? torque : 0.0;
+template <StateScalar T>
+constexpr T stopContact(const StopParameters& p, const BasicStopPenetration<T>& d) {
+  const T torque = p.stiffness * d.depth + p.damping * d.depth * d.rate;
+  return torque > 0 ? torque : T(0.0);
 }
 
-constexpr double stopTorque(const StopParameters& p, StopMode mode, double angle, double rate) {
-  const double contact = stopContact(p, stopPenetration(p, mode, angle, rate));
+template <StateScalar T>
+constexpr T stopTorque(const StopParameters& p, StopMode mode, const T& angle,
+                       const std::type_identity_t<T>& rate) {
+  const T contact = stopContact(p, stopPenetration(p, mode, angle, rate));
   return mode == StopMode::AtMin ? contact : -contact;
 }
 
 constexpr double stopEnergy(const StopParameters& p, StopMode mode, double angle) {
-  const double depth = stopPenetration(p, mode, angle, 0.0).depth;
+  const double depth = stopPenetration<double>(p, mode, angle, 0.0).depth;
   return 0.5 * p.stiffness * depth * depth;
 }
 
@@ -155,7 +162,7 @@ constexpr StopMode switchStop(StopMode mode, int k) {
 // penetration rate, less the rate of its elastic energy.
 constexpr double stopDissipation(const StopParameters& p, StopMode mode, double angle,
                                  double rate) {
-  const StopPenetration d = stopPenetration(p, mode, angle, rate);
+  const StopPenetration d = stopPenetration<double>(p, mode, angle, rate);
   return (stopContact(p, d) - p.stiffness * d.depth) * d.rate;
 }
 
@@ -180,16 +187,17 @@ struct Friction {
 
 // The friction torque (counter-clockwise positive) while sliding; stuck, it
 // is whatever balances `otherTorque`.
-constexpr double frictionTorque(const Friction& f, ArmMode mode, int intoBelt, double otherTorque) {
+template <StateScalar T>
+constexpr T frictionTorque(const Friction& f, ArmMode mode, int intoBelt, const T& otherTorque) {
   switch (mode) {
     case ArmMode::SlidingIn:
-      return -intoBelt * f.unloading;
+      return T(-intoBelt * f.unloading);
     case ArmMode::SlidingOut:
-      return intoBelt * f.loading;
+      return T(intoBelt * f.loading);
     case ArmMode::Stuck:
       return -otherTorque;
   }
-  return 0.0;
+  return T(0.0);
 }
 
 // Guard k (0 or 1) of a mode, >= 0 while it holds. Sliding: the rate keeps
@@ -287,9 +295,11 @@ constexpr double strutSpringEnergy(const StrutParameters& p, double length) {
 
 // The rate of the hydraulic force F_h, eqs (11)-(12): a damper d in series
 // with a stiffness c, contracted at -dx/dt: dF_h/dt = c (-dx/dt - F_h / d).
-constexpr double hydraulicForceRate(const StrutParameters& p, ValveMode mode, double force,
-                                    double lengthRate) {
-  return mode == ValveMode::Closed ? p.oilStiffness * (-lengthRate - force / p.oilDamping) : 0.0;
+template <StateScalar T>
+constexpr T hydraulicForceRate(const StrutParameters& p, ValveMode mode, const T& force,
+                               const std::type_identity_t<T>& lengthRate) {
+  return mode == ValveMode::Closed ? p.oilStiffness * (-lengthRate - force / p.oilDamping)
+                                   : T(0.0);
 }
 
 // The contraction speed at which the open valve's ball seats, m/s: a valve
@@ -393,9 +403,10 @@ constexpr T strutTorque(const T& springForce, const std::type_identity_t<T>& hyd
 }
 
 // J d2(angle)/dt2 = other torques + friction; a stuck arm stays where it is.
-constexpr double frictionArmAcceleration(ArmMode mode, double inertia, double otherTorque,
-                                         double friction) {
-  return mode == ArmMode::Stuck ? 0.0 : (otherTorque + friction) / inertia;
+template <StateScalar T>
+constexpr T frictionArmAcceleration(ArmMode mode, double inertia, const T& otherTorque,
+                                    const std::type_identity_t<T>& friction) {
+  return mode == ArmMode::Stuck ? T(0.0) : (otherTorque + friction) / inertia;
 }
 
 // --------------------------------------------------------------- contact
