@@ -176,6 +176,42 @@ OperatingPointModes modesAt(const ir::Model& m, interp::InterpretedModel& model,
   return p;
 }
 
+}  // namespace
+
+std::vector<int> matchModes(const std::vector<Mode>& modes, const std::vector<Mode>& next) {
+  const auto mac = [](const Mode& a, const Mode& b) {
+    double ab = 0, aa = 0, bb = 0;
+    for (std::size_t i = 0; i < a.shape.size() && i < b.shape.size(); ++i) {
+      ab += a.shape[i].amplitude * b.shape[i].amplitude;
+      aa += a.shape[i].amplitude * a.shape[i].amplitude;
+      bb += b.shape[i].amplitude * b.shape[i].amplitude;
+    }
+    return aa > 0 && bb > 0 ? ab * ab / (aa * bb) : 0.0;
+  };
+  struct Pair {
+    double mac;
+    int from, to;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t i = 0; i < modes.size(); ++i)
+    for (std::size_t j = 0; j < next.size(); ++j)
+      pairs.push_back({mac(modes[i], next[j]), static_cast<int>(i), static_cast<int>(j)});
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [](const Pair& x, const Pair& y) { return x.mac > y.mac; });
+  std::vector<int> match(modes.size(), -1);
+  std::vector<bool> taken(next.size(), false);
+  for (const Pair& p : pairs) {
+    if (p.mac < 0.8) break;
+    if (match[static_cast<std::size_t>(p.from)] >= 0 || taken[static_cast<std::size_t>(p.to)])
+      continue;
+    match[static_cast<std::size_t>(p.from)] = p.to;
+    taken[static_cast<std::size_t>(p.to)] = true;
+  }
+  return match;
+}
+
+namespace {
+
 // Where order k meets the modes of one set over one analysis's points
 // (sorted by speed).
 void resonancesOf(const std::vector<const OperatingPointModes*>& points, bool stuck, double order,
@@ -185,16 +221,20 @@ void resonancesOf(const std::vector<const OperatingPointModes*>& points, bool st
   };
   std::size_t count = 0;
   for (const auto* p : points) count = std::max(count, modesOf(p).size());
+  std::vector<std::vector<int>> matches;  // per interval: mode k below is mode matches[k] above
+  for (std::size_t i = 0; i + 1 < points.size(); ++i)
+    matches.push_back(matchModes(modesOf(points[i]), modesOf(points[i + 1])));
   for (std::size_t k = 0; k < count; ++k) {
     const auto excitation = [&](double crankSpeed) { return order * crankSpeed / kTwoPi; };
     for (std::size_t i = 0; i + 1 < points.size(); ++i) {
       const std::vector<Mode>& a = modesOf(points[i]);
       const std::vector<Mode>& b = modesOf(points[i + 1]);
-      // Mode k is the same mode on both sides only if both have as many
-      // (a mode that turns overdamped renumbers those above it).
-      if (k >= a.size() || a.size() != b.size()) continue;
+      // The same mode on both sides: followed by its shape (modes that
+      // cross, or one that turns overdamped, renumber the others).
+      if (k >= a.size() || matches[i][k] < 0) continue;
+      const Mode& above = b[static_cast<std::size_t>(matches[i][k])];
       const double n0 = points[i]->crankSpeed, n1 = points[i + 1]->crankSpeed;
-      const double g0 = a[k].frequency - excitation(n0), g1 = b[k].frequency - excitation(n1);
+      const double g0 = a[k].frequency - excitation(n0), g1 = above.frequency - excitation(n1);
       if (!(g0 > 0 && g1 <= 0) && !(g0 < 0 && g1 >= 0)) continue;
       const double s = g0 / (g0 - g1);
       const double speed = n0 + s * (n1 - n0);

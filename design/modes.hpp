@@ -49,8 +49,9 @@ struct OperatingPointModes {
 };
 
 // Where engine order k of the excitation meets a mode, k n / 60 = f(n),
-// between two operating points of an analysis (f linear in between): within
-// the speeds it covers, none for an analysis of one speed.
+// between two operating points of an analysis (f linear in between, the
+// mode followed from one to the next by its shape: matchModes): within the
+// speeds it covers, none for an analysis of one speed.
 struct Resonance {
   std::string analysis;
   std::string set;  // "free" or "stuck"
@@ -67,6 +68,13 @@ struct DriveModes {
   std::vector<OperatingPointModes> points;
   std::vector<Resonance> resonances;
 };
+
+// Which mode of `next` (the modes at the next operating point) each of
+// `modes` is, by its shape: the modal assurance criterion
+// MAC = (a . b)^2 / (|a|^2 |b|^2) of the two shapes, the pairs with the
+// largest first, each mode taken once; -1 where no mode left has a MAC of
+// 0.8 or more with it.
+std::vector<int> matchModes(const std::vector<Mode>& modes, const std::vector<Mode>& next);
 
 // The modes at every operating point of the model's analyses (a drive with
 // a belt: not a rig-only model), or of those `include` takes.

@@ -199,5 +199,22 @@ TEST(Modes, ASineSweepPeaksWhereTheEngineOrderMeetsTheMode) {
   EXPECT_NEAR(peak / resonance, 1.0, 5e-4);
 }
 
+// Modes followed from one operating point to the next by their shapes: two
+// that cross in frequency keep their identities, and a shape like none of
+// the next point's (MAC 0.5 < 0.8) has no match.
+TEST(Modes, ModesAreFollowedByTheirShapesAcrossOperatingPoints) {
+  const auto mode = [](double f, double a, double b) {
+    return design::Mode{f, 0.01, {{"A", "rotation", a}, {"B", "rotation", b}}};
+  };
+  const std::vector<design::Mode> below = {mode(10, 1, 0), mode(20, 0, 1)};
+  // Above, the first has risen past the second: they swap places.
+  EXPECT_EQ(design::matchModes(below, {mode(15, 0, 1), mode(22, 1, 0.1)}),
+            (std::vector<int>{1, 0}));
+  EXPECT_EQ(design::matchModes(below, {mode(12, 1, 0.05), mode(21, 0.05, 1)}),
+            (std::vector<int>{0, 1}));
+  EXPECT_EQ(design::matchModes(below, {mode(12, 1, 1)}), (std::vector<int>{-1, -1}));
+  EXPECT_EQ(design::matchModes(below, {mode(12, 1, 0)}), (std::vector<int>{0, -1}));
+}
+
 }  // namespace
 }  // namespace beltc::testing
