@@ -316,14 +316,15 @@ void Emitter::columnsFunction(const std::vector<rt::OutputColumn>& columnList) {
     }
     const std::string column = "{" + quoted(c.name) + ", " + quoted(c.unit) + ", " +
                                literal(c.scale) + ", rt::Statistic::" + statistic;
+    // The warnings, each on lines of its own (the first also as a place
+    // holder before the second).
     const int indent = w_.column() + 1;
-    if (c.whenZeroThroughout.empty() && c.whenBelowOne.empty())
-      w_.line(column + "},");
-    else if (c.whenBelowOne.empty())
-      w_.line(column + ",\n" + spaces(indent) + quotedWithin(c.whenZeroThroughout, indent) + "},");
-    else
-      w_.line(column + ",\n" + spaces(indent) + quotedWithin(c.whenZeroThroughout, indent) +
-              ",\n" + spaces(indent) + quotedWithin(c.whenBelowOne, indent) + "},");
+    std::string text = column;
+    if (!c.whenZeroThroughout.empty() || !c.whenBelowOne.empty())
+      text += ",\n" + spaces(indent) + quotedWithin(c.whenZeroThroughout, indent);
+    if (!c.whenBelowOne.empty())
+      text += ",\n" + spaces(indent) + quotedWithin(c.whenBelowOne, indent);
+    w_.line(text + "},");
   }
   w_.close("};");
   w_.line("return columns;");

@@ -12,6 +12,7 @@
 #include "beltc/runtime/span.hpp"
 #include "beltc/runtime/tensioner.hpp"
 #include "compiler/layout.hpp"
+#include "design/equilibrium.hpp"
 #include "interpreter/interpreted_model.hpp"
 
 namespace beltc::design {
@@ -138,21 +139,17 @@ OperatingPointDesign designAt(const ir::Model& m, interp::InterpretedModel& mode
   p.uniformCrank = analysis.uniformCrank;
   p.beltSpeed = m.pulleys[static_cast<std::size_t>(m.crank)].radius * crankSpeed;
   p.centrifugal = m.belt.massPerLength * p.beltSpeed * p.beltSpeed;
-  model.setOperatingPoint(crankSpeed);
-  model.setUniformCrank(analysis.uniformCrank);
-  Eigen::VectorXd y(model.stateSize());
-  std::string message;
-  const bool feasible = rt::staticEquilibrium(model, y, message, &p.solved);
-  if (!feasible) p.problems.push_back(message);
+  const Equilibrium e = equilibriumAt(model, analysis, crankSpeed);
+  p.solved = e.solved;
+  if (!e.feasible) p.problems.push_back(e.message);
   if (!p.solved) return p;
   // The outputs as the equilibrium has them: the crank held, the rates zero.
-  model.setStaticMode(true);
-  model.resetModes(0.0, y);
-  std::vector<double> values(model.outputColumns().size());
-  model.outputs(0.0, y, values.data());
-  model.setStaticMode(false);
-  model.resetModes(0.0, y);
-  layOut(m, y, Outputs(model.outputColumns(), values), p);
+  const std::vector<double> values = inStaticModel(model, e.y, [&] {
+    std::vector<double> v(model.outputColumns().size());
+    model.outputs(0.0, e.y, v.data());
+    return v;
+  });
+  layOut(m, e.y, Outputs(model.outputColumns(), values), p);
   return p;
 }
 

@@ -7,8 +7,7 @@
 #include <complex>
 #include <numbers>
 
-#include "beltc/runtime/analysis.hpp"
-#include "interpreter/interpreted_model.hpp"
+#include "design/equilibrium.hpp"
 
 namespace beltc::design {
 
@@ -126,29 +125,24 @@ OperatingPointModes modesAt(const ir::Model& m, interp::InterpretedModel& model,
   OperatingPointModes p;
   p.analysis = analysis.name;
   p.crankSpeed = crankSpeed;
-  model.setOperatingPoint(crankSpeed);
-  model.setUniformCrank(analysis.uniformCrank);
-  Eigen::VectorXd y(model.stateSize());
-  std::string message;
+  const Equilibrium e = equilibriumAt(model, analysis, crankSpeed);
   // An equilibrium the drive cannot take (an arm beyond its stop, a pulley
   // in another) is none to linearise about.
-  const bool feasible = rt::staticEquilibrium(model, y, message, &p.solved);
-  p.problem = message;
-  p.solved = p.solved && feasible;
+  p.problem = e.message;
+  p.solved = e.solved && e.feasible;
   if (!p.solved) return p;
   // Linearised as the static equilibrium is found (analysis.hpp): mean
   // loads, arms without friction or stops, check valves open, clutches
-  // engaged.
-  model.setStaticMode(true);
-  model.resetModes(0.0, y);
-  const Eigen::MatrixXd j = model.jacobian(0.0, y);
-  // A slack span carries nothing, and nothing changes that to first order:
-  // the modes are those of the drive without it.
-  if (const std::string slack = rt::slackSpans(model, y); !slack.empty())
+  // engaged. A slack span carries nothing, and nothing changes that to
+  // first order: the modes are those of the drive without it.
+  std::string slack;
+  const Eigen::MatrixXd j = inStaticModel(model, e.y, [&] {
+    slack = rt::slackSpans(model, e.y);
+    return model.jacobian(0.0, e.y);
+  });
+  if (!slack.empty())
     p.problem += (p.problem.empty() ? "" : "; ") +
                  ("slack at the equilibrium: " + slack + " (not in the modes)");
-  model.setStaticMode(false);
-  model.resetModes(0.0, y);
   if (!j.allFinite()) {
     p.solved = false;
     p.problem = "the linearised equations have a derivative that is not finite at the equilibrium";

@@ -11,6 +11,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "compiler/ir.hpp"
@@ -87,5 +88,8 @@ std::string modesTable(const DriveModes& modes);
 std::string modesCsv(const DriveModes& modes);
 std::string campbellCsv(const DriveModes& modes);
 std::string modesJson(const DriveModes& modes, std::string_view version);
+// The three files by name (rt::kModesFiles) with their texts.
+std::vector<std::pair<std::string, std::string>> modesFiles(const DriveModes& modes,
+                                                            std::string_view version);
 
 }  // namespace beltc::design

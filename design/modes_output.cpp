@@ -8,6 +8,7 @@
 #include <string>
 
 #include "beltc/runtime/format.hpp"
+#include "beltc/runtime/model.hpp"
 #include "beltc/runtime/output.hpp"
 #include "design/modes.hpp"
 #include "design/text.hpp"
@@ -86,35 +87,47 @@ std::string modesTable(const DriveModes& d) {
   return text;
 }
 
-std::string modesCsv(const DriveModes& d) {
-  std::string text =
-      "analysis,speed [rpm],set,mode,frequency [Hz],damping ratio,element,coordinate,amplitude\n";
+namespace {
+
+// f(cells, mode) for every mode, cells its campbell.csv row: analysis,
+// speed, set, number, frequency, damping ratio.
+template <class F>
+void forEachMode(const DriveModes& d, F f) {
   for (const OperatingPointModes& p : d.points)
     for (const bool stuck : {false, true}) {
       const std::vector<Mode>& modes = stuck ? p.stuck.modes : p.free.modes;
       for (std::size_t k = 0; k < modes.size(); ++k)
-        for (const ModeShareOfBody& s : modes[k].shape)
-          text += rt::csvEscape(p.analysis) + "," + rpm(p.crankSpeed) + "," +
-                  (stuck ? "stuck" : "free") + "," + std::to_string(k + 1) + "," +
-                  rt::roundTrip(modes[k].frequency) + "," + rt::roundTrip(modes[k].dampingRatio) +
-                  "," + rt::csvEscape(s.element) + "," + rt::csvEscape(s.coordinate) + "," +
-                  rt::roundTrip(s.amplitude) + "\n";
+        f(rt::csvEscape(p.analysis) + "," + rpm(p.crankSpeed) + "," + (stuck ? "stuck" : "free") +
+              "," + std::to_string(k + 1) + "," + rt::roundTrip(modes[k].frequency) + "," +
+              rt::roundTrip(modes[k].dampingRatio),
+          modes[k]);
     }
+}
+
+}  // namespace
+
+std::string modesCsv(const DriveModes& d) {
+  std::string text =
+      "analysis,speed [rpm],set,mode,frequency [Hz],damping ratio,element,coordinate,amplitude\n";
+  forEachMode(d, [&](const std::string& cells, const Mode& mode) {
+    for (const ModeShareOfBody& s : mode.shape)
+      text += cells + "," + rt::csvEscape(s.element) + "," + rt::csvEscape(s.coordinate) + "," +
+              rt::roundTrip(s.amplitude) + "\n";
+  });
   return text;
 }
 
 std::string campbellCsv(const DriveModes& d) {
   std::string text = "analysis,speed [rpm],set,mode,frequency [Hz],damping ratio\n";
-  for (const OperatingPointModes& p : d.points)
-    for (const bool stuck : {false, true}) {
-      const std::vector<Mode>& modes = stuck ? p.stuck.modes : p.free.modes;
-      for (std::size_t k = 0; k < modes.size(); ++k)
-        text += rt::csvEscape(p.analysis) + "," + rpm(p.crankSpeed) + "," +
-                (stuck ? "stuck" : "free") + "," + std::to_string(k + 1) + "," +
-                rt::roundTrip(modes[k].frequency) + "," + rt::roundTrip(modes[k].dampingRatio) +
-                "\n";
-    }
+  forEachMode(d, [&](const std::string& cells, const Mode&) { text += cells + "\n"; });
   return text;
+}
+
+std::vector<std::pair<std::string, std::string>> modesFiles(const DriveModes& d,
+                                                            std::string_view version) {
+  return {{std::string(rt::kModesFiles[0]), modesCsv(d)},
+          {std::string(rt::kModesFiles[1]), campbellCsv(d)},
+          {std::string(rt::kModesFiles[2]), modesJson(d, version)}};
 }
 
 std::string modesJson(const DriveModes& d, std::string_view version) {

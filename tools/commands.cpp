@@ -191,9 +191,7 @@ int writeRunModes(const ir::Model& m, const rt::RunOptions& options, int status)
   if (std::none_of(m.analyses.begin(), m.analyses.end(), selected)) return status;
   const design::DriveModes d = design::modesOf(m, selected);
   if (!writeFiles(options.outputDirectory,
-                  {{std::string(rt::kModesFiles[0]), design::modesCsv(d)},
-                   {std::string(rt::kModesFiles[1]), design::campbellCsv(d)},
-                   {std::string(rt::kModesFiles[2]), design::modesJson(d, kBeltcVersion)}}))
+                  design::modesFiles(d, kBeltcVersion)))
     return 1;
   if (!options.quiet)
     std::cout << "linear modes in " << options.outputDirectory
@@ -289,9 +287,7 @@ int modesCommand(const std::string& file, const std::string& outputDirectory) {
   std::cout << design::modesTable(d);
   if (!outputDirectory.empty() &&
       !writeFiles(outputDirectory,
-                  {{std::string(rt::kModesFiles[0]), design::modesCsv(d)},
-                   {std::string(rt::kModesFiles[1]), design::campbellCsv(d)},
-                   {std::string(rt::kModesFiles[2]), design::modesJson(d, kBeltcVersion)}}))
+                  design::modesFiles(d, kBeltcVersion)))
     return 1;
   const bool all = std::all_of(d.points.begin(), d.points.end(),
                                [](const design::OperatingPointModes& p) { return p.solved; });
