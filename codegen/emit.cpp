@@ -320,10 +320,12 @@ void Emitter::columnsFunction(const std::vector<rt::OutputColumn>& columnList) {
     // holder before the second).
     const int indent = w_.column() + 1;
     std::string text = column;
-    if (!c.whenZeroThroughout.empty() || !c.whenBelowOne.empty())
-      text += ",\n" + spaces(indent) + quotedWithin(c.whenZeroThroughout, indent);
-    if (!c.whenBelowOne.empty())
-      text += ",\n" + spaces(indent) + quotedWithin(c.whenBelowOne, indent);
+    const std::string* warnings[] = {&c.whenZeroThroughout, &c.whenBelowOne, &c.whenNotZero};
+    std::size_t given = 0;
+    for (std::size_t k = 0; k < std::size(warnings); ++k)
+      if (!warnings[k]->empty()) given = k + 1;
+    for (std::size_t k = 0; k < given; ++k)
+      text += ",\n" + spaces(indent) + quotedWithin(*warnings[k], indent);
     w_.line(text + "},");
   }
   w_.close("};");

@@ -267,7 +267,7 @@ void ProgramPrinter::block(CppWriter& w, const eq::Block& b) const {
 }
 
 std::string ProgramPrinter::listSize(eq::SlotId slot) const {
-  for (const eq::Block* b : {&p_.constants, &p_.operatingPoint})
+  for (const eq::Block* b : {&p_.constants, &p_.operatingPoint, &p_.kinematics})
     for (const eq::Statement& s : b->statements)
       if (s.target == slot && s.kind == eq::Statement::Kind::Set)
         return std::to_string(p_.node(s.value).args.size());
@@ -424,14 +424,15 @@ void ProgramPrinter::driveClass(CppWriter& w, const std::function<void(CppWriter
       declares =
           declares || st.kind == eq::Statement::Kind::Compute ||
           (st.kind == eq::Statement::Kind::Set && p_.slot(st.target).storage == eq::Storage::Local);
-    const std::string label = "case " + g.name + ":" + (g.halts ? "  // the simulation ends" : "");
+    const std::string label = "case " + g.name + ":";
+    const std::string halts = g.halts ? "  // the simulation ends" : "";
     if (declares) {
-      w.open(label + " {");
+      w.open(label + " {" + halts);
       block(w, g.onSwitch);
       w.line("break;");
       w.close();
     } else {
-      w.line(label);
+      w.line(label + halts);
       w.indent();
       block(w, g.onSwitch);
       w.line("break;");
@@ -481,7 +482,8 @@ void ProgramPrinter::driveClass(CppWriter& w, const std::function<void(CppWriter
   w.open("struct Kinematics {");
   for (const eq::Slot& s : p_.slots)
     if (s.storage == eq::Storage::Kinematic)
-      w.line(typeName(s.type, 0) + " " + s.name + ";" + (s.unit.empty() ? "" : "  // " + s.unit));
+      w.line(typeName(s.type, std::stoul(listSize(static_cast<eq::SlotId>(&s - p_.slots.data())))) +
+             " " + s.name + ";" + (s.unit.empty() ? "" : "  // " + s.unit));
   w.close("};");
   w.line();
   w.open("Kinematics kinematics([[maybe_unused]] double t, const State& y) const {");

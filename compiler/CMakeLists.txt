@@ -20,11 +20,13 @@ add_library(beltc_compiler STATIC
   elements/excitation.cpp
   elements/analysis.cpp
   elements/rig.cpp
+  elements/slip.cpp
   elements/tensioner_equations.cpp
   elements/excitation_equations.cpp
   elements/pulley_equations.cpp
   elements/span_equations.cpp
   elements/rotor_equations.cpp
+  elements/slip_equations.cpp
   elements/documentation.cpp
   timeseries.cpp
   lower.cpp

@@ -73,6 +73,8 @@ constexpr std::array kCatalogue = {
     CodeInfo{"E803", Error, "a rotor reached by more than one chain"},
     CodeInfo{"E804", Error, "a clutch or a coupling with friction drives a prescribed body"},
     CodeInfo{"E805", Error, "a body between two couplings with a Coulomb term"},
+    CodeInfo{"E900", Error, "a pulley that slips without a friction coefficient"},
+    CodeInfo{"E901", Error, "belt slip without belt damping"},
 };
 }  // namespace
 

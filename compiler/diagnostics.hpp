@@ -87,6 +87,9 @@ enum class Code {
   RotorReachedTwice,     // E803
   DrivenBodyPrescribed,  // E804
   TwoDraggingClutches,   // E805
+  // belt slip
+  SlipWithoutFriction,  // E900
+  SlipWithoutDamping,   // E901
 };
 
 struct CodeInfo {

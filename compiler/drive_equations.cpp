@@ -138,10 +138,11 @@ Guard& DrivePart::guard(std::string name, NodeId value, NodeId label, Location s
 }
 
 void DrivePart::output(std::string name, std::string unit, double scale, rt::Statistic statistic,
-                       NodeId value, std::string whenZero, std::string whenBelowOne) {
+                       NodeId value, std::string whenZero, std::string whenBelowOne,
+                       std::string whenNotZero) {
   b_.output(p_.outputs,
             {std::move(name), std::move(unit), scale, statistic, std::move(whenZero),
-             std::move(whenBelowOne)},
+             std::move(whenBelowOne), std::move(whenNotZero)},
             value);
 }
 
@@ -165,10 +166,12 @@ namespace {
 class DriveEquations : public DrivePart {
  public:
   DriveEquations(DriveContext& c, PulleyEquations& pulleys, SpanEquations& spans,
-                 ExcitationEquations& excitation, TensionerEquations& arms, RotorEquations& rotors)
+                 SlipEquations& slip, ExcitationEquations& excitation, TensionerEquations& arms,
+                 RotorEquations& rotors)
       : DrivePart(c),
         pulleyPart_(pulleys),
         spanPart_(spans),
+        slipPart_(slip),
         excitationPart_(excitation),
         tensionerPart_(arms),
         rotorPart_(rotors) {}
@@ -212,9 +215,12 @@ class DriveEquations : public DrivePart {
                                           [](const ir::Analysis& a) { return a.uniformCrank; }))
       p_.uniformCrank = b_.slot("uniform_", Type::Flag, Storage::Parameter, "",
                                 "an analysis without excitation: the crank turns uniformly");
-    if (tensionerPart_.halts())
+    if (tensionerPart_.halts() || slipPart_.any())
       p_.halt = b_.slot("halt_", Type::Text, Storage::Mode, "",
-                        "set by a contact or clearance guard: the run ends there");
+                        !slipPart_.any() ? "set by a contact or clearance guard: the run ends there"
+                        : !tensionerPart_.halts()
+                            ? "set where the belt lifts off a slipping pulley: the run ends there"
+                            : "set by a contact, clearance or lift-off guard: the run ends there");
   }
 
   // Where the drive file declares each element, for run-time messages: each
@@ -250,6 +256,7 @@ class DriveEquations : public DrivePart {
     for (std::size_t i = 0; i < m_.pulleys.size(); ++i)
       clearanceFrom.push_back(tensionerPart_.guardsSpanLeaving(static_cast<int>(i)));
     pulleyPart_.constants(std::move(clearanceFrom));
+    slipPart_.constants();
     tensionerPart_.constants();
     rotorPart_.constants();
     excitationPart_.constants(cycleAngle_);
@@ -259,12 +266,14 @@ class DriveEquations : public DrivePart {
     pulleyPart_.states();
     tensionerPart_.states();
     rotorPart_.states();
+    slipPart_.states();
   }
 
   void modes() {
     spanPart_.modes();
     tensionerPart_.modes();
     rotorPart_.modes();
+    slipPart_.modes();
   }
 
   // ------------------------------------------------------ operating point
@@ -294,6 +303,7 @@ class DriveEquations : public DrivePart {
     pulleyPart_.kinematics();
     tensionerPart_.kinematics();
     spanPart_.kinematics();
+    slipPart_.kinematics();
     tensionerPart_.torques();
     rotorPart_.kinematics();
   }
@@ -306,6 +316,7 @@ class DriveEquations : public DrivePart {
     pulleyPart_.rhs(r);
     tensionerPart_.rhs(r);
     rotorPart_.rhs(r);
+    slipPart_.rhs(r);
   }
 
   // -------------------------------------------------------------- guards
@@ -314,6 +325,7 @@ class DriveEquations : public DrivePart {
     spanPart_.guards();
     tensionerPart_.guards();
     rotorPart_.guards();
+    slipPart_.guards();
   }
 
   // The modes from the state: stops from the angles, then the spans from
@@ -322,6 +334,7 @@ class DriveEquations : public DrivePart {
     Block& r = p_.reset;
     if (p_.halt >= 0) b_.set(r, p_.halt, b_.text(""));
     tensionerPart_.resetStops(r);
+    slipPart_.reset(r);
     b_.compute(r);
     spanPart_.reset(r);
     tensionerPart_.resetModes(r);
@@ -341,6 +354,7 @@ class DriveEquations : public DrivePart {
     pulleyPart_.outputHubLoads(c_.centrifugal);
     tensionerPart_.outputs();
     rotorPart_.outputs();
+    slipPart_.outputs();
   }
 
   // --------------------------------------------------- energy and power
@@ -363,10 +377,12 @@ class DriveEquations : public DrivePart {
     spanPart_.dissipation(d, sum);
     tensionerPart_.dissipation(d, sum);
     rotorPart_.dissipation(d, sum);
+    slipPart_.dissipation(d, sum);
   }
 
   PulleyEquations& pulleyPart_;
   SpanEquations& spanPart_;
+  SlipEquations& slipPart_;
   ExcitationEquations& excitationPart_;
   TensionerEquations& tensionerPart_;
   RotorEquations& rotorPart_;
@@ -379,10 +395,11 @@ Program buildEquations(const ir::Model& model) {
   DriveContext context(model);
   PulleyEquations pulleys(context);
   SpanEquations spans(context);
+  SlipEquations slip(context);
   ExcitationEquations excitation(context);
   TensionerEquations arms(context);
   RotorEquations rotors(context);
-  return DriveEquations(context, pulleys, spans, excitation, arms, rotors).build();
+  return DriveEquations(context, pulleys, spans, slip, excitation, arms, rotors).build();
 }
 
 }  // namespace beltc::eq

@@ -44,6 +44,9 @@ struct BodySlots {
 struct PulleySlots : BodySlots {
   SlotId radius = -1, signedRadius = -1, center = -1;
   SlotId u = -1, du = -1;
+  // The belt's slip on it, if it can slip (set by the slip part): u is then
+  // r * rotation + slip.
+  SlotId slip = -1;
   // On an arm: the arm's position (rt::ArmPosition) and angle rate, which
   // move the pulley's centre (set by the tensioner's part).
   SlotId armPosition = -1, armRate = -1;
@@ -134,7 +137,8 @@ class DrivePart {
   Guard& guard(std::string name, NodeId value, NodeId label, Location source);
   // The next output column.
   void output(std::string name, std::string unit, double scale, rt::Statistic statistic,
-              NodeId value, std::string whenZero = {}, std::string whenBelowOne = {});
+              NodeId value, std::string whenZero = {}, std::string whenBelowOne = {},
+              std::string whenNotZero = {});
 
   DriveContext& c_;
   const ir::Model& m_;

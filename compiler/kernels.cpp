@@ -15,7 +15,7 @@ const char* spelling(Type type) {
 
 bool isList(Type type) {
   return type == Type::RealList || type == Type::HarmonicList || type == Type::PulleyDiscList ||
-         type == Type::SourcePositionList;
+         type == Type::SourcePositionList || type == Type::SlipLinkList;
 }
 
 const std::vector<std::string>& enumerators(Type type) {
@@ -31,6 +31,8 @@ const std::vector<std::string>& enumerators(Type type) {
   static const std::vector<std::string> coupling = {"rt::CouplingMode::Stuck",
                                                     "rt::CouplingMode::SlidingForward",
                                                     "rt::CouplingMode::SlidingBack"};
+  static const std::vector<std::string> slip = {"rt::SlipMode::Stuck", "rt::SlipMode::Forward",
+                                                "rt::SlipMode::Back"};
   static const std::vector<std::string> load = {"rt::LoadKind::None", "rt::LoadKind::Constant",
                                                 "rt::LoadKind::OverTime", "rt::LoadKind::OverAngle",
                                                 "rt::LoadKind::OverSpeed"};
@@ -47,6 +49,8 @@ const std::vector<std::string>& enumerators(Type type) {
       return clutch;
     case Type::CouplingMode:
       return coupling;
+    case Type::SlipMode:
+      return slip;
     case Type::LoadKind:
       return load;
     default:

@@ -22,6 +22,7 @@
 #include "beltc/runtime/excitation.hpp"
 #include "beltc/runtime/geometry.hpp"
 #include "beltc/runtime/loads.hpp"
+#include "beltc/runtime/slip.hpp"
 #include "beltc/runtime/sources.hpp"
 #include "beltc/runtime/span.hpp"
 #include "beltc/runtime/tables.hpp"
@@ -60,6 +61,9 @@ namespace beltc::eq {
   X(ValveMode, rt::ValveMode, "rt::ValveMode")                                    \
   X(ClutchMode, rt::ClutchMode, "rt::ClutchMode")                                 \
   X(CouplingMode, rt::CouplingMode, "rt::CouplingMode")                           \
+  X(SlipMode, rt::SlipMode, "rt::SlipMode")                                       \
+  X(SlipLink, rt::SlipLink, "rt::SlipLink")                                       \
+  X(SlipLinkList, std::vector<rt::SlipLink>, "rt::SlipLink")                      \
   X(SpringCoupling, rt::SpringCoupling, "rt::SpringCoupling")                     \
   X(ClutchParameters, rt::ClutchParameters, "rt::ClutchParameters")               \
   X(SourcePosition, rt::SourcePosition, "rt::SourcePosition")                     \
@@ -106,6 +110,10 @@ struct TypeOf<std::span<const rt::HarmonicCoefficients>> {
 template <>
 struct TypeOf<std::span<const rt::PulleyDisc>> {
   static constexpr Type value = Type::PulleyDiscList;
+};
+template <>
+struct TypeOf<std::span<const rt::SlipLink>> {
+  static constexpr Type value = Type::SlipLinkList;
 };
 template <>
 struct TypeOf<std::span<const rt::SourcePosition>> {
@@ -166,6 +174,7 @@ constexpr T strutLength(const rt::BasicStrutGeometry<T>& s) { return s.length; }
 template <class T>
 constexpr T strutLengthPerAngle(const rt::BasicStrutGeometry<T>& s) { return s.lengthPerAngle; }
 constexpr double spanLength(const rt::SpanParameters& p) { return p.length; }
+constexpr double spanDampingPerLength(const rt::SpanParameters& p) { return p.dampingPerLength; }
 inline double loadMean(const rt::LoadTorque& l) { return l.mean(); }
 template <class T>
 T loadAt(const rt::LoadTorque& l, double t, T angle) {
@@ -205,6 +214,11 @@ inline rt::PeriodicSpline periodicSpline(std::span<const double> knots,
 }
 constexpr rt::PulleyDisc pulleyDisc(std::string_view name, rt::Point center, double radius) {
   return {name, center, radius};
+}
+template <class T>
+constexpr rt::BasicSlipLink<T> slipLink(rt::SlipMode mode, T capstan, T tension,
+                                        rt::SpanMode span, double dampingPerLength) {
+  return {mode, capstan, tension, span, dampingPerLength};
 }
 constexpr rt::SourcePosition sourcePosition(std::string_view element, int lineDelta, int column) {
   return {element, lineDelta, column};
@@ -283,6 +297,7 @@ enum class Form : std::uint8_t {
   X(StrutLength, ops::strutLength<T>, Member, "length")                                 \
   X(StrutLengthPerAngle, ops::strutLengthPerAngle<T>, Member, "lengthPerAngle")         \
   X(SpanLength, ops::spanLength, Member, "length")                                      \
+  X(SpanDampingPerLength, ops::spanDampingPerLength, Member, "dampingPerLength")        \
   X(LoadMean, ops::loadMean, Method, "mean")                                            \
   X(LoadAt, ops::loadAt<T>, Method, "at")                                               \
   X(LoadAtSpeed, ops::loadAtSpeed<T>, Method, "atSpeed")                                \
@@ -318,7 +333,7 @@ enum class Form : std::uint8_t {
   X(HubLoadDirection, rt::hubLoadDirection, Call, "rt::hubLoadDirection")               \
   X(HubShare, rt::hubShare<T>, Call, "rt::hubShare")                                    \
   X(SlipMargin, rt::slipMargin, Call, "rt::slipMargin")                                 \
-  X(CurrentWrap, rt::currentWrap, Call, "rt::currentWrap")                              \
+  X(CurrentWrap, rt::currentWrap<T>, Call, "rt::currentWrap")                           \
   X(CentrifugalEnergy, rt::centrifugalEnergy, Call, "rt::centrifugalEnergy")            \
   X(Rotated, rt::rotated<T>, Call, "rt::rotated")                                       \
   X(ArmPositionOf, ops::armPosition<T>, Call, "rt::armPosition")                        \
@@ -393,6 +408,18 @@ enum class Form : std::uint8_t {
   X(EngagedWindUp, rt::engagedWindUp, Call, "rt::engagedWindUp")                        \
   X(ClutchEnergy, rt::clutchEnergy, Call, "rt::clutchEnergy")                           \
   X(ClutchDissipation, rt::clutchDissipation, Call, "rt::clutchDissipation")            \
+  X(CapstanLimit, rt::capstanLimit<T>, Call, "rt::capstanLimit")                        \
+  X(MakeSlipLink, ops::slipLink<T>, Aggregate, "rt::SlipLink")                          \
+  X(SlipRate, rt::slipRate<T>, Call, "rt::slipRate")                                    \
+  X(Slips, rt::slips, Call, "rt::slips")                                                \
+  X(SlipGuard, rt::slipGuard, Call, "rt::slipGuard")                                    \
+  X(SlipGuardName, rt::slipGuardName, Call, "rt::slipGuardName")                        \
+  X(SlipModeAfterSwitch, rt::slipModeAfterSwitch, Call, "rt::slipModeAfterSwitch")      \
+  X(SlipHaltGuard, rt::slipHaltGuard<T>, Call, "rt::slipHaltGuard")                     \
+  X(SlipHaltGuardName, rt::slipHaltGuardName, Call, "rt::slipHaltGuardName")            \
+  X(SlipHaltMessage, rt::slipHaltMessage, Call, "rt::slipHaltMessage")                  \
+  X(SlippingFraction, rt::slippingIndicator, Call, "rt::slippingIndicator")             \
+  X(SlipDissipation, rt::slipDissipation, Call, "rt::slipDissipation")                  \
   X(ArmInfeasibilityWithoutStops, ops::armInfeasibilityWithoutStops, Call, "rt::armInfeasibility")
 
 enum class Kernel : std::uint16_t {

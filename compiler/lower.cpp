@@ -421,6 +421,8 @@ class Lowering {
     int z = 0;
     for (ir::Tensioner& t : m_.tensioners)
       if (t.hydraulic()) t.internalState = 2 * q + z++;
+    for (ir::Pulley& p : m_.pulleys)
+      if (p.slip == ir::Pulley::Slip::Capstan) p.slipState = 2 * q + z++;
     m_.internalStateCount = z;
     for (const ir::Pulley& p : m_.pulleys)
       if (p.coordinate >= 0) m_.stateLayout.push_back({p.coordinate, p.name, "rotation", "rad"});
@@ -439,6 +441,8 @@ class Lowering {
     for (const ir::Tensioner& t : m_.tensioners)
       if (t.internalState >= 0)
         m_.stateLayout.push_back({t.internalState, t.name, "damper force", "N"});
+    for (const ir::Pulley& p : m_.pulleys)
+      if (p.slipState >= 0) m_.stateLayout.push_back({p.slipState, p.name, "belt slip", "m"});
   }
 
   // The engine cycle the analyses record: two crank turns for a four-stroke

@@ -188,16 +188,24 @@ void copyValue(BasicFrame<S>& f, const BasicInstruction<S>& ins) {
 }
 
 // A list's items (operand 0: how many) into the list; its capacity stays.
-// (Lists are of constants: on rt::Dual an item with a derivative is an error.)
+// A list kept on S (OnScalar: its items depend on the state) takes them as
+// they are; the others are of constants: on rt::Dual an item with a
+// derivative is an error.
 template <class S, class T>
 void buildList(BasicFrame<S>& f, const BasicInstruction<S>& ins) {
   const int* operands = f.operands(ins.first);
-  std::vector<T>& list = f.template at<std::vector<T>>(ins.result);
+  using List = OnScalar<S, std::vector<T>>;
+  List& list = f.template at<List>(ins.result);
   list.clear();
   for (int i = 1; i <= operands[0]; ++i) {
-    bool varying = false;
-    list.push_back(operandAs<T>(f.template at<OnScalar<S, T>>(operands[i]), varying));
-    if (varying) throw std::logic_error("the derivative of the equations reaches a list");
+    const OnScalar<S, T>& item = f.template at<OnScalar<S, T>>(operands[i]);
+    if constexpr (std::is_same_v<typename List::value_type, OnScalar<S, T>>) {
+      list.push_back(item);
+    } else {
+      bool varying = false;
+      list.push_back(operandAs<T>(item, varying));
+      if (varying) throw std::logic_error("the derivative of the equations reaches a list");
+    }
   }
 }
 

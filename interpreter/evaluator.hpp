@@ -80,6 +80,15 @@ template <class S>
 struct OnScalar<S, rt::StrutGeometry> {
   using type = rt::BasicStrutGeometry<S>;
 };
+template <class S>
+struct OnScalar<S, rt::SlipLink> {
+  using type = rt::BasicSlipLink<S>;
+};
+// A list whose items depend on the state: the route of the slip rates.
+template <class S>
+struct OnScalar<S, std::vector<rt::SlipLink>> {
+  using type = std::vector<rt::BasicSlipLink<S>>;
+};
 }  // namespace detail
 
 template <class S, class X>
@@ -180,6 +189,27 @@ class BasicEvaluator {
   std::string haltReason();
   // Where the drive file declares its elements (a constant of the program).
   const rt::SourceTable& sources();
+  // The modes (every Mode slot) of another evaluator of the same program,
+  // on its scalar type: a linearisation in the modes a run has now (a
+  // pulley's slip, which the state does not tell).
+  template <class O>
+  void takeModesOf(BasicEvaluator<O>& other) {
+    for (std::size_t s = 0; s < program_.slots.size(); ++s) {
+      const eq::Slot& slot = program_.slots[s];
+      if (slot.storage != eq::Storage::Mode) continue;
+      const int to = slotIndex_[s], from = other.slotIndex_[s];
+      switch (slot.type) {
+#define BELTC_EQ_TAKE_MODE(id, storage, spelling)                                      \
+  case eq::Type::id:                                                                   \
+    if constexpr (std::is_constructible_v<OnScalar<S, storage>, OnScalar<O, storage>>) \
+      frame_.template at<OnScalar<S, storage>>(to) =                                   \
+          OnScalar<S, storage>(other.frame_.template at<OnScalar<O, storage>>(from));  \
+    break;
+        BELTC_EQ_TYPES(BELTC_EQ_TAKE_MODE)
+#undef BELTC_EQ_TAKE_MODE
+      }
+    }
+  }
 
  private:
   struct Tape {
@@ -189,7 +219,11 @@ class BasicEvaluator {
   // static flag is known when a tape is chosen, so that neither has to test
   // it (a selection on it compiles to its one branch).
   using Tapes = std::array<Tape, 2>;
-  const Tape& chosen(const Tapes& tapes) const { return tapes[staticMode_ ? 1 : 0]; }
+  template <class>
+  friend class BasicEvaluator;
+  const Tape& chosen(const Tapes& tapes) const {
+    return tapes[staticMode_ ? 1 : 0];
+  }
   // Runs a tape; returns the index of a non-empty Text it returned, or -1.
   int run(const Tape& tape);
   void load(double t, const S* y);
@@ -200,7 +234,9 @@ class BasicEvaluator {
   // The arena index holding the node's value, computed by instructions
   // appended to the tape (into `destination` when given).
   int compile(eq::NodeId node, Tape& tape, int destination = -1);
-  int slotIndex(eq::SlotId slot) const { return slotIndex_[static_cast<std::size_t>(slot)]; }
+  int slotIndex(eq::SlotId slot) const {
+    return slotIndex_[static_cast<std::size_t>(slot)];
+  }
   // Where a literal of this value is (each value stored once).
   int literalIndex(const eq::Node& literal);
   int allocate(eq::Type type);

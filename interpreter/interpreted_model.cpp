@@ -25,7 +25,7 @@ Eigen::MatrixXd InterpretedModel::jacobian(double t, const State& y) {
   const std::size_t n = static_cast<std::size_t>(stateSize_);
   std::vector<rt::Dual> state(n), rate(n);
   for (std::size_t i = 0; i < n; ++i) state[i] = y[static_cast<Eigen::Index>(i)];
-  tangent.resetModes(t, state.data());
+  tangent.takeModesOf(*evaluator_);
   Eigen::MatrixXd j(stateSize_, stateSize_);
   for (std::size_t k = 0; k < n; ++k) {
     state[k].tangent = 1;

@@ -49,7 +49,8 @@ class InterpretedModel {
   // The Jacobian d(dy/dt)/dy of the right-hand side at (t, y), exact: the
   // same tapes evaluated on rt::Dual, one seed per state entry
   // (evaluator.hpp), at the operating point, static flag and uniform crank
-  // set last, in the modes that resetModes gives at (t, y). Throws
+  // set last, in the modes the model has now (resetModes or the last
+  // switch; for a run, a pulley's slip is one the state does not tell). Throws
   // std::logic_error should a derivative reach a kernel written for double
   // only (every kernel the right-hand side reaches, static or dynamic, is
   // written for T: jacobian_tests.cpp checks both on every drive).

@@ -73,24 +73,25 @@ const ElementSchema& schema() {
            .fallback = "required with `effective_length`; else none",
            .meaning = "how far the pitch line (the cord) lies outside the effective line on an "
                       "inner pulley (about 0.8 to 1 mm for PK belts)"},
-          {.key = "friction",
-           .sign = Bound::Sign::Positive,
-           .least = 0.05,
-           .most = 5,
-           .range = "a belt's friction coefficient",
-           .fallback = "none (no slip margins)",
-           .example = "friction = 0.8",
-           .meaning = "effective friction coefficient μ between belt and pulley, the wedge of "
-                      "a ribbed belt included: the capstan limit e^{μβ} of the slip margins "
-                      "(`beltc design`)"},
-          {.key = "back_friction",
-           .sign = Bound::Sign::Positive,
-           .least = 0.05,
-           .most = 5,
-           .range = "a belt's friction coefficient",
-           .fallback = "`friction` × sin 20° (no wedge)",
-           .example = "back_friction = 0.3",
-           .meaning = "friction coefficient of the belt's flat back, on back-side pulleys"},
+          frictionCoefficientProperty(
+              {.key = "friction",
+               .fallback = "none (no slip margins)",
+               .example = "friction = 0.8",
+               .meaning = "effective friction coefficient μ between belt and pulley, the wedge of "
+                          "a ribbed belt included: the capstan limit e^{μβ} of the slip margins "
+                          "(`beltc design`) and of belt slip (`slip`)"}),
+          frictionCoefficientProperty(
+              {.key = "back_friction",
+               .fallback = "`friction` × sin 20° (no wedge)",
+               .example = "back_friction = 0.3",
+               .meaning = "friction coefficient of the belt's flat back, on back-side pulleys"}),
+          {.key = "slip",
+           .shape = ValueShape::Keyword,
+           .fallback = "`none`",
+           .meaning = "whether the pulleys slip on the belt: `capstan`, gross slip where the "
+                      "tension ratio reaches the capstan limit (physics.md §6; needs `friction` "
+                      "and `DA` > 0); `none`, the belt holds; a pulley's own `slip` overrides it",
+           .keywords = {"none", "capstan"}},
           {.key = "direction",
            .shape = ValueShape::Keyword,
            .fallback = "the sense the route closes in; clockwise where it closes both ways "
@@ -174,6 +175,10 @@ void check(const ast::Declaration& d, CheckContext& c) {
                            "a friction coefficient of " + rt::formatShort(belt.friction, 3) +
                                " is beyond any belt's (a ribbed belt's effective μ, wedge "
                                "included, is about 0.5 to 1)");
+  }
+  if (const auto slip = r.keyword("slip")) {
+    belt.slip = *slip == 1;
+    belt.slipLocation = r.find("slip")->keyLocation;
   }
   if (const auto direction = r.keyword("direction")) {
     belt.direction = *direction == 0 ? -1 : +1;

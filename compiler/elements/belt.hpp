@@ -31,6 +31,10 @@ struct Belt {
   // `back_friction`, or the wedge taken out of `friction`, mu sin 20 deg (the
   // 40 deg groove of a ribbed belt); 0 when neither is given.
   double backFriction = 0;
+  // Whether its pulleys slip by the capstan law unless one says otherwise
+  // (`slip = capstan`; physics.md §6).
+  bool slip = false;
+  Location slipLocation;
   // The belt's sense of travel as given (`direction`): +1 counter-clockwise,
   // -1 clockwise, 0 not given (the lowering takes the sense the route
   // closes in, clockwise where both do).

@@ -80,6 +80,9 @@ std::vector<PropertySchema> toleranceProperties(const char* relative, const char
 // A moment of inertia (a pulley's, an arm's): `p` with the unit, sign and
 // range they share.
 PropertySchema inertiaProperty(PropertySchema p);
+// A friction coefficient between belt and pulley (the belt's, its back's,
+// a pulley's own): `p` with the sign and range they share.
+PropertySchema frictionCoefficientProperty(PropertySchema p);
 
 // The blocks and properties of a declaration.
 std::vector<const ast::Property*> propertiesOf(const ast::Declaration& d);
@@ -143,6 +146,12 @@ bool drivenBy(PropertyReader& r, CheckContext& c, const ast::Declaration& d,
               const std::string& body, const std::string& inertia,
               std::function<void(int)> setExcitation);
 }  // namespace pulley
+namespace slip {
+// Which pulleys slip (their `slip`, or the belt's) and at which friction
+// coefficient (the pulley's `friction`, or the belt's for its side), and
+// what slip needs: a coefficient, and the belt's damping (slip.cpp).
+void resolved(CheckContext& c);
+}  // namespace slip
 namespace rotor {
 const ElementSchema& schema();
 void check(const ast::Declaration& d, CheckContext& c);

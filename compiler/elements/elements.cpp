@@ -8,7 +8,7 @@ namespace beltc::elements {
 
 const std::vector<DeclarationKind>& declarationKinds() {
   static const std::vector<DeclarationKind> kinds = {
-      {"belt", belt::check, nullptr, {{"belt", &belt::schema(), ""}}},
+      {"belt", belt::check, slip::resolved, {{"belt", &belt::schema(), ""}}},
       {"pulley", pulley::check, pulley::resolved, {{"pulley", &pulley::schema(), ""}}},
       {"rotor", rotor::check, rotor::resolved, {{"rotor", &rotor::schema(), ""}}},
       {"coupling", coupling::checkSpring, nullptr, {{"coupling", &coupling::springSchema(), ""}}},
@@ -65,6 +65,14 @@ PropertySchema inertiaProperty(PropertySchema p) {
   p.least = 1e-7;
   p.most = 1e3;
   p.range = "the inertia of a pulley, a rotor or an arm";
+  return p;
+}
+
+PropertySchema frictionCoefficientProperty(PropertySchema p) {
+  p.sign = Bound::Sign::Positive;
+  p.least = 0.05;
+  p.most = 5;
+  p.range = "a belt's friction coefficient";
   return p;
 }
 

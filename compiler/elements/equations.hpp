@@ -65,6 +65,44 @@ class SpanEquations : public DrivePart {
   NodeId plusCenterVelocity(NodeId sum, SlotId partials, const ir::Pulley& p, bool leaving);
 };
 
+// Belt slip by the capstan law (physics.md §6, eq. 13): each slip-capable
+// pulley's slip state, its stuck or sliding mode and the guards that switch
+// it, the slip rates that hold eq. (13) at equality (one kernel over the
+// route, the neighbours' coupling solved exactly), the spans' forces with
+// them, outputs and the power the sliding takes
+// (compiler/elements/slip_equations.cpp).
+class SlipEquations : public DrivePart {
+ public:
+  explicit SlipEquations(DriveContext& c) : DrivePart(c) {}
+
+  // Whether any pulley can slip (then a guard of theirs can end a run).
+  bool any() const;
+  void constants();
+  // Before the pulleys' kinematics (the belt displacement includes the slip).
+  void states();
+  void modes();
+  // After the spans' kinematics: the slip rates, then the spans next to a
+  // slip-capable pulley take them into their stretch rate and tension.
+  void kinematics();
+  void rhs(Block& r);
+  void guards();
+  // The modes stuck: before the reset's Compute.
+  void reset(Block& r);
+  void outputs();
+  void dissipation(Block& d, SlotId sum);
+
+ private:
+  struct SlipSlots {
+    SlotId friction = -1, capstan = -1, mode = -1, rate = -1;
+  };
+  static bool slips(const ir::Pulley& p) { return p.slipState >= 0; }
+  SlipSlots& of(const ir::Pulley& p) { return slips_[index(p)]; }
+  NodeId capstan(const ir::Pulley& p);
+
+  std::vector<SlipSlots> slips_;
+  SlotId ring_ = -1;
+};
+
 // The crank's excitation (physics.md §8): engine orders or a measured cycle,
 // and the crank's motion from it (compiler/elements/excitation_equations.cpp).
 class ExcitationEquations : public DrivePart {

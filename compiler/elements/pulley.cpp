@@ -56,6 +56,18 @@ const ElementSchema& schema() {
            .meaning = "`inner`: inside the belt loop, on the ribbed side; `back`: the belt's "
                       "back runs on it",
            .keywords = {"inner", "back"}},
+          {.key = "slip",
+           .shape = ValueShape::Keyword,
+           .fallback = "the belt's `slip`",
+           .meaning = "`capstan`: the belt slips on this pulley where its tension ratio reaches "
+                      "the capstan limit e^{μβ} (physics.md §6); `none`: it holds",
+           .keywords = {"none", "capstan"}},
+          frictionCoefficientProperty(
+              {.key = "friction",
+               .fallback = "the belt's `friction` (`back_friction` on a back-side pulley)",
+               .example = "friction = 0.6",
+               .meaning = "the friction coefficient μ between the belt and this pulley, for its "
+                          "slip margin and its slip"}),
           drivenProperty("the crank"),
           inertiaProperty({.key = "inertia",
                            .fallback = "required unless driven",
@@ -255,6 +267,14 @@ void check(const ast::Declaration& d, CheckContext& c) {
   }
   readSize(d, r, c.diagnostics, p);
   if (const auto side = r.keyword("side")) p.side = *side == 0 ? ir::Side::Inner : ir::Side::Back;
+  if (const auto slip = r.keyword("slip")) {
+    p.slip = *slip == 1 ? ir::Pulley::Slip::Capstan : ir::Pulley::Slip::None;
+    p.slipLocation = r.find("slip")->keyLocation;
+  }
+  if (r.has("friction")) {
+    p.friction = r.quantity("friction").value_or(0);
+    p.frictionLocation = r.find("friction")->value->location;
+  }
   p.prescribed = drivenBy(r, c, d, "the crank", "2e-4 kg*m^2",
                           [&c, index](int e) { c.model.pulleys[index].excitation = e; });
   if (!p.prescribed) {

@@ -55,8 +55,17 @@ struct Pulley {
   LoadTorque load;
   int tensioner = -1;     // the arm it turns on (index into Model::tensioners), -1: fixed centre
   std::string lockedArm;  // the tensioner whose locked arm holds it at its nominal position
+  // Its own friction coefficient with the belt (`friction`), 0: the belt's.
+  double friction = 0;
+  Location frictionLocation;
+  // Belt slip by the capstan law (physics.md §6; `slip`, or the belt's):
+  // resolved by slip::resolved, with the coefficient it slips at.
+  enum class Slip { Unset, None, Capstan } slip = Slip::Unset;
+  Location slipLocation;
+  double slipFriction = 0;
   // Lowering:
   int coordinate = -1;     // index of the rotation deviation in the state, -1 if prescribed
+  int slipState = -1;      // index of the belt's slip on it in the state, -1 if it cannot slip
   int routePosition = -1;  // position in Model::route
   Location routeLocation;  // where the route names it
   int rotationSense = 0;   // +1 counter-clockwise, -1 clockwise (nominal rotation)

@@ -83,8 +83,14 @@ void PulleyEquations::kinematics() {
     PulleySlots& s = slots(p);
     const NodeId angle = p.prescribed ? call(Kernel::CrankAngle, {ref(c_.crank)}) : ref(s.angle);
     const NodeId rate = p.prescribed ? call(Kernel::CrankRate, {ref(c_.crank)}) : ref(s.rate);
-    s.u = b_.kinematic("u_" + p.name, call(Kernel::Multiply, {ref(s.radius), angle}), "m",
-                       "belt displacement at " + p.name + ": u = r * rotation deviation");
+    if (s.slip < 0)
+      s.u = b_.kinematic("u_" + p.name, call(Kernel::Multiply, {ref(s.radius), angle}), "m",
+                         "belt displacement at " + p.name + ": u = r * rotation deviation");
+    else
+      s.u = b_.kinematic(
+          "u_" + p.name,
+          call(Kernel::Add, {call(Kernel::Multiply, {ref(s.radius), angle}), ref(s.slip)}), "m",
+          "belt displacement at " + p.name + ": u = r * rotation deviation + the belt's slip");
     s.du = b_.kinematic("du_" + p.name, call(Kernel::Multiply, {ref(s.radius), rate}), "m/s");
   }
 }
@@ -135,18 +141,22 @@ void PulleyEquations::outputHubLoads(SlotId centrifugal) {
     // Eq. (13): the capstan limit e^(mu beta) over the tension ratio the
     // pulley needs, at its current wrap; with the belt's friction
     // coefficient (on a back-side pulley, its back's).
-    const double friction = p.side == ir::Side::Back ? m_.belt.backFriction : m_.belt.friction;
-    if (friction > 0)
+    // (Its own coefficient, or the belt's for its side: slip::resolved.) A
+    // pulley that can slip says so when it does (slip_equations.cpp); one
+    // that cannot would slip where its margin falls below 1.
+    if (p.slipFriction > 0)
       output(p.name + ".slip_margin", "1", 1.0, rt::Statistic::MinMax,
              call(Kernel::SlipMargin,
-                  {force(in), force(out), ref(centrifugal), num(friction),
+                  {force(in), force(out), ref(centrifugal), num(p.slipFriction),
                    call(Kernel::CurrentWrap, {inX, inY, outX, outY,
                                               b_.number(p.rotationSense, Type::Integer),
                                               num(p.wrapAngle)})}),
              {},
-             "pulley " + p.name +
-                 " would slip: its slip margin falls below 1 (to {least}; belt slip is not "
-                 "modelled yet: the run takes the belt as holding)");
+             p.slipState >= 0
+                 ? std::string()
+                 : "pulley " + p.name +
+                       " would slip: its slip margin falls below 1 (to {least}; the run takes the "
+                       "belt as holding: the pulley has no `slip = capstan`)");
   }
 }
 

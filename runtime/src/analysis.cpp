@@ -32,6 +32,12 @@ std::vector<std::string> runWarnings(const std::vector<OutputColumn>& columns,
         w.replace(at, 7, formatShort(s.min, 3));
       warnings.push_back(std::move(w));
     }
+    if (!columns[i].whenNotZero.empty() && s.samples > 0 && (s.min != 0 || s.max != 0)) {
+      std::string w = columns[i].whenNotZero;
+      if (const std::size_t at = w.find("{fraction}"); at != std::string::npos)
+        w.replace(at, 10, formatShort(100 * s.mean(), 3) + " %");
+      warnings.push_back(std::move(w));
+    }
   }
   return warnings;
 }

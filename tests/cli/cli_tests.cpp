@@ -534,8 +534,8 @@ TEST(Results, DoubtfulOperatingPointsCarryWarnings) {
   // hubs, and no grip (slip margins of 0).
   const auto slips = [](const std::string& pulley) {
     return "pulley " + pulley +
-           " would slip: its slip margin falls below 1 (to 0; belt slip is not modelled yet: the "
-           "run takes the belt as holding)";
+           " would slip: its slip margin falls below 1 (to 0; the run takes the belt as holding: "
+           "the pulley has no `slip = capstan`)";
   };
   const std::string unloaded = "the hub of Crank is unloaded throughout the recording; " +
                                slips("Crank") +

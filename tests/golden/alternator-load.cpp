@@ -835,36 +835,36 @@ const std::vector<rt::OutputColumn>& Drive::outputColumns() const {
       {"Crank.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"Crank.slip_margin", "1", 1.0, rt::Statistic::MinMax,
        "",
-       "pulley Crank would slip: its slip margin falls below 1 (to {least}; belt slip is not "
-       "modelled yet: the run takes the belt as holding)"},
+       "pulley Crank would slip: its slip margin falls below 1 (to {least}; the run takes the "
+       "belt as holding: the pulley has no `slip = capstan`)"},
       {"WaterPump.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of WaterPump is unloaded throughout the recording"},
       {"WaterPump.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"WaterPump.slip_margin", "1", 1.0, rt::Statistic::MinMax,
        "",
-       "pulley WaterPump would slip: its slip margin falls below 1 (to {least}; belt slip is not "
-       "modelled yet: the run takes the belt as holding)"},
+       "pulley WaterPump would slip: its slip margin falls below 1 (to {least}; the run takes the "
+       "belt as holding: the pulley has no `slip = capstan`)"},
       {"Alternator.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Alternator is unloaded throughout the recording"},
       {"Alternator.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"Alternator.slip_margin", "1", 1.0, rt::Statistic::MinMax,
        "",
-       "pulley Alternator would slip: its slip margin falls below 1 (to {least}; belt slip is not "
-       "modelled yet: the run takes the belt as holding)"},
+       "pulley Alternator would slip: its slip margin falls below 1 (to {least}; the run takes "
+       "the belt as holding: the pulley has no `slip = capstan`)"},
       {"Idler.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Idler is unloaded throughout the recording"},
       {"Idler.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"Idler.slip_margin", "1", 1.0, rt::Statistic::MinMax,
        "",
-       "pulley Idler would slip: its slip margin falls below 1 (to {least}; belt slip is not "
-       "modelled yet: the run takes the belt as holding)"},
+       "pulley Idler would slip: its slip margin falls below 1 (to {least}; the run takes the "
+       "belt as holding: the pulley has no `slip = capstan`)"},
       {"AC.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of AC is unloaded throughout the recording"},
       {"AC.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"AC.slip_margin", "1", 1.0, rt::Statistic::MinMax,
        "",
-       "pulley AC would slip: its slip margin falls below 1 (to {least}; belt slip is not "
-       "modelled yet: the run takes the belt as holding)"},
+       "pulley AC would slip: its slip margin falls below 1 (to {least}; the run takes the belt "
+       "as holding: the pulley has no `slip = capstan`)"},
       {"OAP.speed_difference", "rpm", 9.549296585513721, rt::Statistic::MinMeanMax},
       {"OAP.torque", "N*m", 1.0, rt::Statistic::MinMax},
       {"OAP.windup", "deg", 57.29577951308232, rt::Statistic::MinMax},

@@ -514,22 +514,22 @@ const std::vector<rt::OutputColumn>& Drive::outputColumns() const {
       {"Crank.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"Crank.slip_margin", "1", 1.0, rt::Statistic::MinMax,
        "",
-       "pulley Crank would slip: its slip margin falls below 1 (to {least}; belt slip is not "
-       "modelled yet: the run takes the belt as holding)"},
+       "pulley Crank would slip: its slip margin falls below 1 (to {least}; the run takes the "
+       "belt as holding: the pulley has no `slip = capstan`)"},
       {"Compressor.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Compressor is unloaded throughout the recording"},
       {"Compressor.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"Compressor.slip_margin", "1", 1.0, rt::Statistic::MinMax,
        "",
-       "pulley Compressor would slip: its slip margin falls below 1 (to {least}; belt slip is not "
-       "modelled yet: the run takes the belt as holding)"},
+       "pulley Compressor would slip: its slip margin falls below 1 (to {least}; the run takes "
+       "the belt as holding: the pulley has no `slip = capstan`)"},
       {"Idler.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Idler is unloaded throughout the recording"},
       {"Idler.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"Idler.slip_margin", "1", 1.0, rt::Statistic::MinMax,
        "",
-       "pulley Idler would slip: its slip margin falls below 1 (to {least}; belt slip is not "
-       "modelled yet: the run takes the belt as holding)"},
+       "pulley Idler would slip: its slip margin falls below 1 (to {least}; the run takes the "
+       "belt as holding: the pulley has no `slip = capstan`)"},
   };
   return columns;
 }

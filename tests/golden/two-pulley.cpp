@@ -391,15 +391,15 @@ const std::vector<rt::OutputColumn>& Drive::outputColumns() const {
       {"Crank.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"Crank.slip_margin", "1", 1.0, rt::Statistic::MinMax,
        "",
-       "pulley Crank would slip: its slip margin falls below 1 (to {least}; belt slip is not "
-       "modelled yet: the run takes the belt as holding)"},
+       "pulley Crank would slip: its slip margin falls below 1 (to {least}; the run takes the "
+       "belt as holding: the pulley has no `slip = capstan`)"},
       {"Alternator.hub_load", "N", 1.0, rt::Statistic::MinMax,
        "the hub of Alternator is unloaded throughout the recording"},
       {"Alternator.hub_load_direction", "deg", 57.29577951308232, rt::Statistic::MinMeanMax},
       {"Alternator.slip_margin", "1", 1.0, rt::Statistic::MinMax,
        "",
-       "pulley Alternator would slip: its slip margin falls below 1 (to {least}; belt slip is not "
-       "modelled yet: the run takes the belt as holding)"},
+       "pulley Alternator would slip: its slip margin falls below 1 (to {least}; the run takes "
+       "the belt as holding: the pulley has no `slip = capstan`)"},
   };
   return columns;
 }

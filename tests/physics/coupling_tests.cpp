@@ -41,24 +41,7 @@ std::string crankAndIdler(const std::string& crank, const std::string& rest) {
          rest + "}\n";
 }
 
-// A model that keeps each mode switch: the time, the guards' names before
-// the switch and the state.
-class SwitchLog : public InterpretedModel {
- public:
-  using InterpretedModel::InterpretedModel;
-  struct Switch {
-    double t;
-    std::vector<std::string> names;
-    State y;
-  };
-  void switchModes(const std::vector<int>& fired, double t, State& y) {
-    Switch s{t, {}, y};
-    for (const int g : fired) s.names.push_back(guardName(g));
-    switches.push_back(std::move(s));
-    InterpretedModel::switchModes(fired, t, y);
-  }
-  std::vector<Switch> switches;
-};
+using testing::SwitchLog;
 
 // (a) A one-way clutch from the crank, whose speed is prescribed
 // (w_c = W + A W cos(W t + phi), order 1 of amplitude A, phi = 90 deg), to

@@ -13,6 +13,7 @@
 #include "beltc/runtime/analysis.hpp"
 #include "compiler/frontend.hpp"
 #include "interpreter/interpreted_model.hpp"
+#include "physics_support.hpp"
 #include "test_paths.hpp"
 
 namespace beltc::testing {
@@ -32,44 +33,6 @@ std::vector<std::string> everyDrive() {
     }
   std::sort(files.begin(), files.end());
   return files;
-}
-
-// Central differences, Richardson-extrapolated from steps h and h/2,
-// h_k = 1e-5 max(1, |y_k|): truncation O(h^4), rounding about
-// eps |f| / h = 2e-11 |f| (plain central differences at 1e-6 are off by
-// 5e-7 of a row on the clutches, whose c psi^1.5 near psi = 0 has large
-// third derivatives). An entry agrees within 1e-7 of the largest entry of
-// its row (the row's scale: the same equation's other partials); the worst
-// over all drives is 2.7e-9 of it (a clutch's), the rest below 1e-9.
-Eigen::MatrixXd centralDifferences(interp::InterpretedModel& model, double t,
-                                   const interp::InterpretedModel::State& y) {
-  const int n = model.stateSize();
-  Eigen::MatrixXd j(n, n);
-  interp::InterpretedModel::State plus(n), minus(n), shifted = y;
-  const auto difference = [&](int k, double h) {
-    shifted[k] = y[k] + h;
-    model.rhs(t, shifted, plus);
-    shifted[k] = y[k] - h;
-    model.rhs(t, shifted, minus);
-    shifted[k] = y[k];
-    return Eigen::VectorXd((plus - minus) / (2 * h));
-  };
-  for (int k = 0; k < n; ++k) {
-    const double h = 1e-5 * std::max(1.0, std::abs(y[k]));
-    j.col(k) = (4 * difference(k, h / 2) - difference(k, h)) / 3;
-  }
-  return j;
-}
-
-void expectAgree(const Eigen::MatrixXd& exact, const Eigen::MatrixXd& numeric,
-                 const std::string& what) {
-  ASSERT_EQ(exact.rows(), numeric.rows());
-  for (Eigen::Index i = 0; i < exact.rows(); ++i) {
-    const double scale = std::max(exact.row(i).cwiseAbs().maxCoeff(), 1e-300);
-    for (Eigen::Index k = 0; k < exact.cols(); ++k)
-      EXPECT_NEAR(exact(i, k), numeric(i, k), 1e-7 * scale)
-          << what << ": d(dy/dt)[" << i << "]/dy[" << k << "]";
-  }
 }
 
 class EveryDrive : public ::testing::TestWithParam<std::string> {};

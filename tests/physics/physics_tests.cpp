@@ -447,15 +447,8 @@ TEST(Physics, IntegratorsAgreeOnTheReferenceDrive) {
   spec.record = 2;
   spec.relativeTolerance = 1e-9;
   spec.absoluteTolerance = 1e-11;
-  std::vector<rt::OperatingPointResult> results;
-  for (const rt::IntegratorKind kind :
-       {rt::IntegratorKind::DormandPrince, rt::IntegratorKind::BulirschStoer,
-        rt::IntegratorKind::Cvode}) {
-    spec.integrator = kind;
-    results.push_back(rt::runOperatingPoint(model, spec, spec.speeds[0], nullptr));
-    ASSERT_TRUE(results.back().ok) << results.back().message;
-    EXPECT_GT(results.back().simulation.events, 50);
-  }
+  const std::vector<rt::OperatingPointResult> results = testing::withEachIntegrator(model, spec);
+  for (const rt::OperatingPointResult& r : results) EXPECT_GT(r.simulation.events, 50);
   const auto& columns = model.outputColumns();
   double worst = 0;
   for (std::size_t c = 0; c < columns.size(); ++c) {

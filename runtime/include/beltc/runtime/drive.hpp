@@ -8,6 +8,7 @@
 #include "beltc/runtime/geometry.hpp"
 #include "beltc/runtime/loads.hpp"
 #include "beltc/runtime/program.hpp"
+#include "beltc/runtime/slip.hpp"
 #include "beltc/runtime/sources.hpp"
 #include "beltc/runtime/span.hpp"
 #include "beltc/runtime/tables.hpp"

@@ -74,6 +74,16 @@ inline Dual fmod(const Dual& x, double period) {
   return {std::fmod(x.value, period), x.tangent};
 }
 
+// remainder(x, p) = x - k p for the whole number k nearest x / p: d = dx.
+inline Dual remainder(const Dual& x, double period) {
+  return {std::remainder(x.value, period), x.tangent};
+}
+
+inline Dual exp(const Dual& x) {
+  const double e = std::exp(x.value);
+  return {e, e * x.tangent};
+}
+
 // d x^e = e x^(e-1) dx, for the exponent a constant; 0 where x = 0 and
 // e > 1 (a clutch's c |psi|^e at psi = 0), not 0 * infinity.
 inline Dual pow(const Dual& x, double exponent) {

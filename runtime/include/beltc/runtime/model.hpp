@@ -81,6 +81,9 @@ struct OutputColumn {
   // The warning when the column falls below 1 in the recording (a pulley's
   // slip margin), its least value in place of "{least}"; empty for none.
   std::string whenBelowOne = {};
+  // The warning when the column is not 0 throughout (a pulley that slips),
+  // the time it is not, in %, in place of "{fraction}"; empty for none.
+  std::string whenNotZero = {};
 };
 
 // The model interface. State is Eigen::Matrix<double, N, 1> (generated) or

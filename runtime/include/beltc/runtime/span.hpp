@@ -168,8 +168,10 @@ inline double tensionRatioNeeded(double tight, double slack, double centrifugalT
              ? hubShare(tight, centrifugalTension) / hubShare(slack, centrifugalTension)
              : std::numeric_limits<double>::infinity();
 }
-inline double capstanLimit(double friction, double wrap) {
-  return std::exp(friction * wrap);
+template <StateScalar T>
+T capstanLimit(double friction, const T& wrap) {
+  using std::exp;
+  return exp(friction * wrap);
 }
 inline double passableEffectiveTension(double slack, double centrifugalTension,
                                        double capstanLimit) {
@@ -190,11 +192,14 @@ inline double slipMargin(double forceArriving, double forceLeaving, double centr
 // (+1 counter-clockwise), taken within half a turn of its wrap in the
 // nominal layout (so that it stays continuous where it is near 0 or a whole
 // turn). Moving arms change it.
-inline double currentWrap(double arrivingX, double arrivingY, double leavingX, double leavingY,
-                          int sense, double nominalWrap) {
-  const double turn = std::atan2(arrivingX * leavingY - arrivingY * leavingX,
-                                 arrivingX * leavingX + arrivingY * leavingY);
-  return nominalWrap + std::remainder(sense * turn - nominalWrap, 2 * std::numbers::pi);
+template <StateScalar T>
+T currentWrap(const T& arrivingX, const std::type_identity_t<T>& arrivingY,
+              const std::type_identity_t<T>& leavingX, const std::type_identity_t<T>& leavingY,
+              int sense, double nominalWrap) {
+  using std::atan2, std::remainder;
+  const T turn = atan2(arrivingX * leavingY - arrivingY * leavingX,
+                       arrivingX * leavingX + arrivingY * leavingY);
+  return nominalWrap + remainder(sense * turn - nominalWrap, 2 * std::numbers::pi);
 }
 
 }  // namespace beltc::rt

@@ -1,0 +1,54 @@
+// Belt slip by the capstan law (physics.md §6): which pulleys slip and at
+// which friction coefficient, and what slip needs. Its equations:
+// slip_equations.cpp; its kernels: runtime/slip.hpp.
+#include <cmath>
+#include <numbers>
+
+#include "beltc/runtime/format.hpp"
+#include "compiler/elements/element.hpp"
+
+namespace beltc::elements::slip {
+
+void resolved(CheckContext& c) {
+  ir::Model& m = c.model;
+  const ir::Belt& belt = m.belt;
+  bool beltReported = false;  // the belt's `slip` without what it needs: said once
+  for (ir::Pulley& p : m.pulleys) {
+    // Above 2 a coefficient is no belt's (as for the belt's own, belt.cpp).
+    if (p.friction > 2)
+      c.diagnostics.report(Code::ImplausibleFriction, p.frictionLocation,
+                           "a friction coefficient of " + rt::formatShort(p.friction, 3) +
+                               " is beyond any belt's (a ribbed belt's effective μ, wedge "
+                               "included, is about 0.5 to 1)");
+    const bool own = p.slip != ir::Pulley::Slip::Unset;
+    if (!own) {
+      p.slip = belt.slip ? ir::Pulley::Slip::Capstan : ir::Pulley::Slip::None;
+      p.slipLocation = belt.slipLocation;
+    }
+    const double beltFriction = p.side == ir::Side::Back ? belt.backFriction : belt.friction;
+    p.slipFriction = p.friction > 0 ? p.friction : beltFriction;
+    if (p.slip != ir::Pulley::Slip::Capstan) continue;
+    const std::string where = own ? "its own `slip`" : "the belt's `slip = capstan`";
+    if (!own && beltReported) continue;
+    if (!(p.slipFriction > 0)) {
+      c.diagnostics.report(Code::SlipWithoutFriction, p.slipLocation,
+                           "pulley `" + p.name + "` slips by the capstan law (" + where +
+                               ") but has no friction coefficient: give the belt's `friction` "
+                               "(e.g. `friction = 0.8`) or the pulley's own");
+      beltReported = beltReported || !own;
+      continue;
+    }
+    // Eq. (6): with DA = 0 no span force depends on the slip rate, so eq.
+    // (13) at equality cannot give it (docs/model.md, "Belt slip").
+    if (!(belt.damping > 0) && belt.location.valid()) {
+      c.diagnostics.report(Code::SlipWithoutDamping, p.slipLocation,
+                           "pulley `" + p.name + "` slips by the capstan law (" + where +
+                               "), which needs the belt's damping `DA` > 0: the slip rate is "
+                               "what keeps the tension ratio at the limit through the spans' "
+                               "damping, and with DA = 0 no span force depends on it");
+      beltReported = beltReported || !own;
+    }
+  }
+}
+
+}  // namespace beltc::elements::slip

@@ -1,0 +1,317 @@
+// Belt slip by the capstan law (physics.md §6, eq. 13; docs/model.md, "Belt
+// slip") against closed forms: where a slowly rising load makes the belt
+// slip (with and without the centrifugal term), the torque it passes while
+// slipping, the energy balance with the sliding's dissipation, two
+// neighbouring pulleys slipping together, the three integrators, and the
+// run-time kernel on hand-made routes.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "beltc/runtime/analysis.hpp"
+#include "beltc/runtime/slip.hpp"
+#include "compiler/results.hpp"
+#include "interpreter/interpreted_model.hpp"
+#include "physics_support.hpp"
+
+namespace beltc {
+namespace {
+
+using interp::InterpretedModel;
+using testing::compiledModel;
+constexpr double kPi = std::numbers::pi;
+
+using testing::SwitchLog;
+
+// The crank (R = 80 mm, uniform) and an alternator (r = 27.5 mm, 400 mm
+// above it) whose load rises linearly in time; the belt slips on the
+// alternator only.
+std::string twoPulleys(double mass, double friction, const std::string& load) {
+  return "drive Slip {\n"
+         "  belt B { EA = 120 kN  DA = 15 N*s  mass = " +
+         std::to_string(mass) + " kg/m  tension = 300 N  friction = " + std::to_string(friction) +
+         " }\n"
+         "  pulley Crank { center = (0, 0) mm  radius = 80 mm  driven }\n"
+         "  pulley Alt { center = (0, 400) mm  radius = 27.5 mm  inertia = 2.8e-3 kg*m^2\n"
+         "    slip = capstan  load = " +
+         load +
+         " }\n"
+         "  route Crank -> Alt\n"
+         "  analysis A { speed = 800 rpm }\n"
+         "}\n";
+}
+
+struct Recording {
+  std::vector<double> times;
+  std::vector<std::vector<double>> outputs;
+  InterpretedModel::State last;  // the state at the last sample
+  rt::SimulationResult result;
+};
+
+template <class Model>
+Recording simulate(Model& model, double end, double every,
+                   InterpretedModel::State y = InterpretedModel::State(), double rtol = 1e-10) {
+  Recording run;
+  if (y.size() == 0) y = InterpretedModel::State::Zero(model.stateSize());
+  rt::DormandPrince54<Model> integrator(model, rt::Tolerances{rtol, 1e-13});
+  model.resetModes(0, y);
+  std::vector<double> out(model.outputColumns().size());
+  run.result = rt::simulate(integrator, model, 0.0, y, end,
+                            rt::OutputGrid{0, every, static_cast<long>(end / every) + 1},
+                            [&](double t, const InterpretedModel::State& state) {
+                              model.outputs(t, state, out.data());
+                              run.times.push_back(t);
+                              run.outputs.push_back(out);
+                              run.last = state;
+                            });
+  return run;
+}
+
+// (a) Two pulleys on fixed centres have spans of equal length l_0, and the
+// stretches add up to zero round the loop, so F_t + F_s = 2 F_0 at all times
+// (the damping terms cancel too). The belt sticks while F_t - m'v^2 <= (F_s -
+// m'v^2) e^(mu beta); with F_t - F_s the torque the alternator takes over r,
+// it slips at M = 2 r (F_0 - m'v^2) (e - 1) / (e + 1), e = e^(mu beta), beta
+// = pi - 2 asin((R - r) / d) its wrap. Under a load rising at L' that is
+// reached at t = (M - L_0) / L'; the belt's torque is the load plus J times
+// the pulley's acceleration, which the slow ramp keeps small (below).
+void slipsWhereTheCapstanLawSays(double mass) {
+  const double L0 = 2, rate = 40;  // N*m, N*m/s
+  const double r = 0.0275, R = 0.08, d = 0.4, mu = 0.5, F0 = 300;
+  const ir::Model ir =
+      compiledModel(twoPulleys(mass, mu, "table(time) { 0 s: 2 N*m  0.4 s: 18 N*m }"));
+  SwitchLog model(ir);
+  const double W = 800 * kPi / 30;
+  model.setOperatingPoint(W);
+  const double v = R * W, c = mass * v * v;
+  const double beta = kPi - 2 * std::asin((R - r) / d);
+  const double e = std::exp(mu * beta);
+  const double slipTorque = 2 * r * (F0 - c) * (e - 1) / (e + 1);
+  const double predicted = (slipTorque - L0) / rate;
+  // From the ramp's own motion, so that no start transient rings on: the
+  // two spans' stiffness and damping on the rotation, k = 2 EA r^2 / l_0 and
+  // b = 2 DA r^2 / l_0, take the load with theta = -(L(t) / k - b L' / k^2).
+  const double l0 = ir.spans[0].length, k = 2 * 120e3 * r * r / l0, b = 2 * 15 * r * r / l0;
+  InterpretedModel::State y = InterpretedModel::State::Zero(model.stateSize());
+  y[0] = -(L0 / k - b * rate / (k * k));
+  y[ir.coordinateCount] = -rate / k;
+  const Recording run = simulate(model, 0.4, 1e-4, y);
+  ASSERT_TRUE(run.result.ok) << run.result.message;
+  ASSERT_FALSE(model.switches.empty());
+  const SwitchLog::Switch& onset = model.switches.front();
+  EXPECT_EQ(onset.names.front(), "pulley Alt slipping");
+  // The load at the located instant against the closed form: started on
+  // the ramp's motion, the pulley does not accelerate (J dw/dt = 0), so the
+  // belt's torque is the load; the instant is located to 1e-12 s, 4e-10 of
+  // the torque at L' = 40 N*m/s: 1e-8 is a margin of 25.
+  const double loadThen = L0 + rate * onset.t;
+  EXPECT_NEAR(loadThen, slipTorque, 1e-8 * slipTorque)
+      << "m' = " << mass << ": slips at " << onset.t << " s, predicted " << predicted << " s";
+  std::cout << "m' = " << mass << " kg/m: slips at " << onset.t << " s under " << loadThen
+            << " N*m; the capstan law says " << slipTorque << " N*m at " << predicted << " s\n";
+}
+
+TEST(Slip, ARisingLoadSlipsWhereTheCapstanLawSaysWithoutBeltMass) {
+  slipsWhereTheCapstanLawSays(0);
+}
+
+TEST(Slip, ARisingLoadSlipsWhereTheCapstanLawSaysWithTheCentrifugalTerm) {
+  slipsWhereTheCapstanLawSays(0.1);
+}
+
+// (b) While the belt slides on the alternator, eq. (13) holds with equality:
+// F_t - m'v^2 = (F_s - m'v^2) e^(mu beta), so the torque the belt passes is
+// r (F_t - F_s) = r (F_s - m'v^2)(e - 1), the passable effective tension
+// times r, whatever the load; and the slip power is (F_t - F_s) ds/dt > 0.
+TEST(Slip, WhileSlippingTheBeltPassesTheCapstanLimitsTorque) {
+  const ir::Model ir =
+      compiledModel(twoPulleys(0.1, 0.5, "table(time) { 0 s: 2 N*m  40 ms: 18 N*m }"));
+  InterpretedModel model(ir);
+  const double W = 800 * kPi / 30;
+  model.setOperatingPoint(W);
+  const double R = 0.08, r = 0.0275, v = R * W, c = 0.1 * v * v;
+  const double e = std::exp(0.5 * ir.pulleys[1].wrapAngle);
+  const Recording run = simulate(model, 0.08, 1e-4);
+  ASSERT_TRUE(run.result.ok) << run.result.message;
+  const std::size_t tight = testing::column(model, "Alt->Crank.force");
+  const std::size_t slack = testing::column(model, "Crank->Alt.force");
+  const std::size_t slipping = testing::column(model, "Alt.slipping");
+  const std::size_t slip = testing::column(model, "Alt.slip");
+  const std::size_t power = testing::column(model, "Alt.slip_power");
+  int samples = 0;
+  double worst = 0;
+  for (const std::vector<double>& out : run.outputs) {
+    if (out[slipping] != 1) continue;
+    ++samples;
+    const double passed = r * (out[tight] - out[slack]);
+    const double limit = r * rt::passableEffectiveTension(out[slack], c, e);
+    worst = std::max(worst, std::abs(passed - limit) / limit);
+    EXPECT_GT(out[slip], 0);
+    EXPECT_GT(out[power], 0);
+  }
+  EXPECT_GT(samples, 100);
+  // Eq. (13) is solved in closed form (rt::slipRate): rounding only.
+  EXPECT_LT(worst, 1e-12);
+  std::cout << samples << " samples slipping; the torque passed is the capstan limit's to " << worst
+            << "\n";
+}
+
+// (c) The energy balance, E(0) - E(t) = the integral of the power the span
+// damping and the sliding take, (F_t - F_s) ds/dt: no load, the crank at
+// constant speed, the alternator started 5 m/s ahead of the belt, which
+// slips on it until the damping and the friction have taken up the
+// difference (physics_support.hpp: 1e-6 is the trapezoidal rule's margin).
+TEST(Slip, TheSlidingDissipatesWhatTheEnergyBalanceLacks) {
+  const ir::Model ir = compiledModel(twoPulleys(0.1, 0.3, "0 N*m"));
+  SwitchLog model(ir);
+  model.setOperatingPoint(800 * kPi / 30);
+  InterpretedModel::State y = InterpretedModel::State::Zero(model.stateSize());
+  y[ir.coordinateCount + ir.pulleys[1].coordinate] = 5 / 0.0275;
+  const testing::EnergyBalance b = testing::integrateEnergyBalance(model, y);
+  ASSERT_TRUE(b.result.ok) << b.result.message;
+  int slips = 0;
+  for (const SwitchLog::Switch& s : model.switches)
+    for (const std::string& name : s.names) slips += name.starts_with("pulley Alt slipping");
+  EXPECT_GE(slips, 1);
+  EXPECT_LT(b.worst, 1e-6);
+  std::cout << slips << " slips; dissipated " << b.dissipated << " J of " << b.initial
+            << " J; balance to " << b.worst << "\n";
+}
+
+// (d) Two neighbouring pulleys, A and B, sharing the span A->B, both slip
+// under loads rising together: while both slide, eq. (13) holds with
+// equality at each (rt::slipRate solves the chain together, exactly).
+TEST(Slip, TwoNeighboursSlipTogetherEachAtItsLimit) {
+  const ir::Model ir = compiledModel(
+      "drive Two {\n"
+      "  belt Belt { EA = 120 kN  DA = 15 N*s  mass = 0.1 kg/m  tension = 400 N  friction = 0.4\n"
+      "    slip = capstan }\n"
+      "  pulley Crank { center = (0, 0) mm  radius = 80 mm  driven  slip = none }\n"
+      "  pulley A { center = (-150, 350) mm  radius = 30 mm  inertia = 2e-3 kg*m^2\n"
+      "    load = table(time) { 0 s: 1 N*m  60 ms: 14 N*m } }\n"
+      "  pulley B { center = (150, 350) mm  radius = 35 mm  inertia = 2e-3 kg*m^2\n"
+      "    load = table(time) { 0 s: 1 N*m  60 ms: 14 N*m } }\n"
+      "  route Crank -> A -> B\n"
+      "  analysis Run { speed = 800 rpm }\n"
+      "}\n");
+  InterpretedModel model(ir);
+  const double W = 800 * kPi / 30, v = 0.08 * W, c = 0.1 * v * v;
+  model.setOperatingPoint(W);
+  const Recording run = simulate(model, 0.06, 1e-4);
+  ASSERT_TRUE(run.result.ok) << run.result.message;
+  const std::array<std::size_t, 3> force = {testing::column(model, "B->Crank.force"),
+                                            testing::column(model, "Crank->A.force"),
+                                            testing::column(model, "A->B.force")};
+  const std::size_t slipsA = testing::column(model, "A.slipping");
+  const std::size_t slipsB = testing::column(model, "B.slipping");
+  const double eA = std::exp(0.4 * ir.pulleys[1].wrapAngle);
+  const double eB = std::exp(0.4 * ir.pulleys[2].wrapAngle);
+  int together = 0;
+  double worst = 0;
+  for (const std::vector<double>& out : run.outputs) {
+    if (out[slipsA] != 1 || out[slipsB] != 1) continue;
+    ++together;
+    // Driven pulleys: each one's leaving span is its tight one.
+    const double inA = out[force[1]] - c, outA = out[force[2]] - c;
+    const double inB = out[force[2]] - c, outB = out[force[0]] - c;
+    worst = std::max({worst, std::abs(outA - eA * inA) / outA, std::abs(outB - eB * inB) / outB});
+  }
+  EXPECT_GT(together, 20);
+  EXPECT_LT(worst, 1e-12);
+  std::cout << together << " samples with both slipping; eq. (13) at both to " << worst << "\n";
+  // The exact Jacobian while both slide (the route's slip rates on
+  // rt::Dual) against central differences, as jacobian_tests.cpp checks it.
+  // While both slide the spans' forces do not depend on A's and B's
+  // rotations (the chain's stretches add up to the same), so their rows are
+  // 0 but for rounding: the differences' is eps |f| / h = 2e-11 |f|, and
+  // 1e-7 of the row's rate |f| is the floor of its scale.
+  ASSERT_EQ(run.outputs.back()[slipsA], 1);
+  ASSERT_EQ(run.outputs.back()[slipsB], 1);
+  const double t = run.times.back();
+  const Eigen::MatrixXd exact = model.jacobian(t, run.last);
+  const Eigen::MatrixXd numeric = testing::centralDifferences(model, t, run.last);
+  InterpretedModel::State rates(model.stateSize());
+  model.rhs(t, run.last, rates);
+  for (Eigen::Index i = 0; i < exact.rows(); ++i) {
+    const double scale = std::max(exact.row(i).cwiseAbs().maxCoeff(), std::abs(rates[i]));
+    for (Eigen::Index k = 0; k < exact.cols(); ++k)
+      EXPECT_NEAR(exact(i, k), numeric(i, k), 1e-7 * scale) << "row " << i << ", column " << k;
+  }
+  // The slip rates' rows are not 0: they carry the chain's solution.
+  EXPECT_NE(exact(4, 0), 0);
+}
+
+// The kernel on hand-made routes: a chain of two sliding pulleys between
+// stuck ones gives the slip rates that make eq. (13) hold at both, with the
+// spans' forces F0 + D (ds_b - ds_a); a stuck pulley's rate is 0. (The
+// modes are as given, not as the rates' signs would switch them.)
+TEST(Slip, TheSlipRateOfAChainHoldsEquationThirteenAtEachPulley) {
+  const double c = 5;
+  const std::array<rt::SlipLink, 4> ring = {{
+      {rt::SlipMode::Stuck, 3.0, 700, rt::SpanMode::Taut, 30},    // 0, span 0->1
+      {rt::SlipMode::Forward, 2.5, 650, rt::SpanMode::Taut, 40},  // 1, span 1->2
+      {rt::SlipMode::Back, 3.5, 300, rt::SpanMode::Taut, 50},     // 2, span 2->3
+      {rt::SlipMode::Stuck, 2.0, 200, rt::SpanMode::Taut, 60},    // 3, span 3->0
+  }};
+  std::array<double, 4> rate{};
+  for (int j = 0; j < 4; ++j) rate[j] = rt::slipRate(ring, c, j);
+  EXPECT_EQ(rate[0], 0);
+  EXPECT_EQ(rate[3], 0);
+  std::array<double, 4> f{};
+  for (int k = 0; k < 4; ++k)
+    f[k] = ring[k].tension + ring[k].dampingPerLength * (rate[(k + 1) % 4] - rate[k]);
+  // Pulley 1 forward: its leaving span 1 tight; pulley 2 back: its arriving
+  // span 1 tight.
+  EXPECT_NEAR(f[1] - c, 2.5 * (f[0] - c), 1e-10 * f[1]);
+  EXPECT_NEAR(f[1] - c, 3.5 * (f[2] - c), 1e-10 * f[1]);
+  // Every pulley sliding: no stuck end, the belt's position undetermined;
+  // the halt guard ends the run there.
+  std::array<rt::SlipLink, 4> sliding = ring;
+  for (rt::SlipLink& l : sliding) l.mode = rt::SlipMode::Forward;
+  EXPECT_EQ(rt::slipRate(sliding, c, 1), 0);
+  EXPECT_LT(rt::slipHaltGuard(sliding, c, 1, f[0], f[1]), 0);
+  EXPECT_GT(rt::slipHaltGuard(ring, c, 1, f[0], f[1]), 0);
+}
+
+// (g) The three integrators agree on the slipping drive to their
+// tolerances (a tolerance of 1e-9 per step; the slip's two events).
+TEST(Slip, TheIntegratorsAgreeOnASlippingDrive) {
+  const ir::Model ir = compiledModel(twoPulleys(
+      0.1, 0.5, "table(time) { 0 s: 2 N*m  40 ms: 18 N*m  60 ms: 18 N*m  65 ms: 2 N*m }"));
+  InterpretedModel model(ir);
+  rt::AnalysisSpec spec = runtimeAnalyses(ir)[0];
+  spec.settle = 0;
+  spec.settleInCycles = false;
+  spec.record = 0.1;  // s
+  spec.recordInCycles = false;
+  spec.relativeTolerance = 1e-9;
+  spec.absoluteTolerance = 1e-11;
+  const std::vector<rt::OperatingPointResult> results = testing::withEachIntegrator(model, spec);
+  for (const rt::OperatingPointResult& r : results) EXPECT_EQ(r.simulation.events, 2);
+  const auto& columns = model.outputColumns();
+  const std::size_t fraction = testing::column(model, "Alt.slipping");
+  double worst = 0;
+  for (std::size_t k = 1; k < results.size(); ++k) {
+    for (const std::string name : {"Alt.slip", "Alt.slip_distance", "Alt.speed"}) {
+      const std::size_t i = testing::column(model, name);
+      const auto& a = results[0].statistics[i];
+      const auto& b = results[k].statistics[i];
+      const double scale = std::max(std::abs(a.max), std::abs(a.min));
+      worst =
+          std::max({worst, std::abs(a.max - b.max) / scale, std::abs(a.mean() - b.mean()) / scale});
+    }
+    EXPECT_NEAR(results[0].statistics[fraction].mean(), results[k].statistics[fraction].mean(),
+                2e-3);  // one output sample in 1000 either side of the events
+  }
+  (void)columns;
+  EXPECT_LT(worst, 1e-6);
+  std::cout << "largest relative difference between the integrators: " << worst << "\n";
+}
+
+}  // namespace
+}  // namespace beltc
