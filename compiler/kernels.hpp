@@ -417,9 +417,11 @@ enum class Form : std::uint8_t {
   X(SlipModeAfterSwitch, rt::slipModeAfterSwitch, Call, "rt::slipModeAfterSwitch")      \
   X(SlipHaltGuard, rt::slipHaltGuard<T>, Call, "rt::slipHaltGuard")                     \
   X(SlipHaltGuardName, rt::slipHaltGuardName, Call, "rt::slipHaltGuardName")            \
-  X(SlipHaltMessage, rt::slipHaltMessage, Call, "rt::slipHaltMessage")                  \
+  X(SlipHaltMessage, rt::slipHaltMessage<T>, Call, "rt::slipHaltMessage")               \
   X(SlippingFraction, rt::slippingIndicator, Call, "rt::slippingIndicator")             \
   X(SlipDissipation, rt::slipDissipation, Call, "rt::slipDissipation")                  \
+  X(CreepRate, rt::creepRate<T>, Call, "rt::creepRate")                                 \
+  X(CreepDissipation, rt::creepDissipation, Call, "rt::creepDissipation")               \
   X(ArmInfeasibilityWithoutStops, ops::armInfeasibilityWithoutStops, Call, "rt::armInfeasibility")
 
 enum class Kernel : std::uint16_t {

@@ -422,7 +422,8 @@ class Lowering {
     for (ir::Tensioner& t : m_.tensioners)
       if (t.hydraulic()) t.internalState = 2 * q + z++;
     for (ir::Pulley& p : m_.pulleys)
-      if (p.slip == ir::Pulley::Slip::Capstan) p.slipState = 2 * q + z++;
+      if (p.slip == ir::SlipModel::Capstan || p.slip == ir::SlipModel::Creep)
+        p.slipState = 2 * q + z++;
     m_.internalStateCount = z;
     for (const ir::Pulley& p : m_.pulleys)
       if (p.coordinate >= 0) m_.stateLayout.push_back({p.coordinate, p.name, "rotation", "rad"});

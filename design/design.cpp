@@ -86,7 +86,8 @@ void layOut(const ir::Model& m, const Eigen::VectorXd& y, const Outputs& out,
     d.effectiveTension = tight - slack;
     // Eq. (13), the capstan law (span.hpp).
     d.requiredRatio = rt::tensionRatioNeeded(tight, slack, p.centrifugal);
-    d.friction = pulley.side == ir::Side::Back ? m.belt.backFriction : m.belt.friction;
+    // Its own coefficient, or the belt's for its side (slip::resolved).
+    d.friction = pulley.slipFriction;
     if (d.friction > 0) {
       d.capstanLimit = rt::capstanLimit(d.friction, d.wrap);
       d.slipMargin = rt::slipMargin(arriving, leaving, p.centrifugal, d.friction, d.wrap);

@@ -44,7 +44,7 @@ struct PulleyDesign {
   // one it passes. Both reach 1 together. Without the belt's friction
   // coefficient (on a back-side pulley, the back's), none of the three.
   double requiredRatio = 1;
-  double friction = 0;  // mu on this pulley: the belt's, or its back's on a back-side pulley
+  double friction = 0;  // mu on this pulley: its own, or the belt's (its back's on a back side)
   std::optional<double> capstanLimit, slipMargin, torqueMargin;
 };
 

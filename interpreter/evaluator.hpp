@@ -204,6 +204,8 @@ class BasicEvaluator {
     if constexpr (std::is_constructible_v<OnScalar<S, storage>, OnScalar<O, storage>>) \
       frame_.template at<OnScalar<S, storage>>(to) =                                   \
           OnScalar<S, storage>(other.frame_.template at<OnScalar<O, storage>>(from));  \
+    else                                                                               \
+      throw std::logic_error("equation IR: a mode of a type not taken across");        \
     break;
         BELTC_EQ_TYPES(BELTC_EQ_TAKE_MODE)
 #undef BELTC_EQ_TAKE_MODE

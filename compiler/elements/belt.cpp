@@ -90,8 +90,10 @@ const ElementSchema& schema() {
            .fallback = "`none`",
            .meaning = "whether the pulleys slip on the belt: `capstan`, gross slip where the "
                       "tension ratio reaches the capstan limit (physics.md §6; needs `friction` "
-                      "and `DA` > 0); `none`, the belt holds; a pulley's own `slip` overrides it",
-           .keywords = {"none", "capstan"}},
+                      "and `DA` > 0); `creep`, that and the creep of the extensible belt below "
+                      "it (docs/model.md); `none`, the belt holds; a pulley's own `slip` "
+                      "overrides it",
+           .keywords = {"none", "capstan", "creep"}},
           {.key = "direction",
            .shape = ValueShape::Keyword,
            .fallback = "the sense the route closes in; clockwise where it closes both ways "
@@ -177,7 +179,9 @@ void check(const ast::Declaration& d, CheckContext& c) {
                                "included, is about 0.5 to 1)");
   }
   if (const auto slip = r.keyword("slip")) {
-    belt.slip = *slip == 1;
+    belt.slip = *slip == 0 ? ir::SlipModel::None
+                : *slip == 1 ? ir::SlipModel::Capstan
+                             : ir::SlipModel::Creep;
     belt.slipLocation = r.find("slip")->keyLocation;
   }
   if (const auto direction = r.keyword("direction")) {

@@ -8,6 +8,10 @@
 
 namespace beltc::ir {
 
+// How the belt slips on a pulley (physics.md §6; docs/model.md, "Belt
+// slip"): not at all, gross slip by the capstan law, or that and creep.
+enum class SlipModel { Unset, None, Capstan, Creep };
+
 struct Belt {
   std::string name;
   Location location;
@@ -31,9 +35,8 @@ struct Belt {
   // `back_friction`, or the wedge taken out of `friction`, mu sin 20 deg (the
   // 40 deg groove of a ribbed belt); 0 when neither is given.
   double backFriction = 0;
-  // Whether its pulleys slip by the capstan law unless one says otherwise
-  // (`slip = capstan`; physics.md §6).
-  bool slip = false;
+  // How its pulleys slip unless one says otherwise (`slip`).
+  SlipModel slip = SlipModel::None;
   Location slipLocation;
   // The belt's sense of travel as given (`direction`): +1 counter-clockwise,
   // -1 clockwise, 0 not given (the lowering takes the sense the route

@@ -93,9 +93,17 @@ class SlipEquations : public DrivePart {
 
  private:
   struct SlipSlots {
-    SlotId friction = -1, capstan = -1, mode = -1, rate = -1;
+    SlotId friction = -1, capstan = -1, mode = -1;
+    // Creep (its rate, and that rate where the belt sticks), the sliding
+    // rate from the route, and ds/dt in all.
+    SlotId creep = -1, creeping = -1, slide = -1, rate = -1;
   };
   static bool slips(const ir::Pulley& p) { return p.slipState >= 0; }
+  static bool creeps(const ir::Pulley& p) { return p.slip == ir::SlipModel::Creep; }
+  // The spans next to pulleys of `which` take the pulleys' `rate` slots into
+  // their stretch rate and tension (eqs 3, 6).
+  void withRates(bool (*which)(const ir::Pulley&), SlotId SlipSlots::*rate,
+                 const std::string& prefix, const std::string& what);
   SlipSlots& of(const ir::Pulley& p) { return slips_[index(p)]; }
   NodeId capstan(const ir::Pulley& p);
 

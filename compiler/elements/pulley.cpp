@@ -60,8 +60,10 @@ const ElementSchema& schema() {
            .shape = ValueShape::Keyword,
            .fallback = "the belt's `slip`",
            .meaning = "`capstan`: the belt slips on this pulley where its tension ratio reaches "
-                      "the capstan limit e^{μβ} (physics.md §6); `none`: it holds",
-           .keywords = {"none", "capstan"}},
+                      "the capstan limit e^{μβ} (physics.md §6); `creep`: that, and below it "
+                      "the belt creeps by the strain of its arriving span (docs/model.md); "
+                      "`none`: it holds",
+           .keywords = {"none", "capstan", "creep"}},
           frictionCoefficientProperty(
               {.key = "friction",
                .fallback = "the belt's `friction` (`back_friction` on a back-side pulley)",
@@ -268,7 +270,9 @@ void check(const ast::Declaration& d, CheckContext& c) {
   readSize(d, r, c.diagnostics, p);
   if (const auto side = r.keyword("side")) p.side = *side == 0 ? ir::Side::Inner : ir::Side::Back;
   if (const auto slip = r.keyword("slip")) {
-    p.slip = *slip == 1 ? ir::Pulley::Slip::Capstan : ir::Pulley::Slip::None;
+    p.slip = *slip == 0   ? ir::SlipModel::None
+             : *slip == 1 ? ir::SlipModel::Capstan
+                          : ir::SlipModel::Creep;
     p.slipLocation = r.find("slip")->keyLocation;
   }
   if (r.has("friction")) {

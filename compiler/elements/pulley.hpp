@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "compiler/elements/belt.hpp"
 #include "compiler/ir_values.hpp"
 #include "compiler/source.hpp"
 
@@ -60,7 +61,7 @@ struct Pulley {
   Location frictionLocation;
   // Belt slip by the capstan law (physics.md §6; `slip`, or the belt's):
   // resolved by slip::resolved, with the coefficient it slips at.
-  enum class Slip { Unset, None, Capstan } slip = Slip::Unset;
+  SlipModel slip = SlipModel::Unset;
   Location slipLocation;
   double slipFriction = 0;
   // Lowering:

@@ -69,10 +69,46 @@ NodeId SlipEquations::capstan(const ir::Pulley& p) {
             {inX, inY, outX, outY, b_.number(p.rotationSense, Type::Integer), num(p.wrapAngle)})});
 }
 
+void SlipEquations::withRates(bool (*which)(const ir::Pulley&), SlotId SlipSlots::*rate,
+                              const std::string& prefix, const std::string& what) {
+  for (std::size_t k = 0; k < m_.spans.size(); ++k) {
+    const ir::Span& s = m_.spans[k];
+    const bool from = which(pulley(s.from)), to = which(pulley(s.to));
+    if (!from && !to) continue;
+    SpanSlots& sp = spans_[k];
+    NodeId stretchRate = ref(sp.stretchRate);
+    if (to) stretchRate = call(Kernel::Add, {stretchRate, ref(of(pulley(s.to)).*rate)});
+    if (from) stretchRate = call(Kernel::Subtract, {stretchRate, ref(of(pulley(s.from)).*rate)});
+    const std::string id = spanId(s);
+    sp.stretchRate = b_.kinematic(prefix + "StretchRate_" + id, stretchRate, "m/s",
+                                  s.name + ": its stretch rate and tension " + what);
+    sp.tension = b_.kinematic(
+        prefix + "Tension_" + id,
+        call(Kernel::SpanTension, {ref(sp.parameters), ref(sp.stretch), ref(sp.stretchRate)}), "N");
+  }
+}
+
 void SlipEquations::kinematics() {
   if (!any()) return;
+  // Creep where the belt sticks: by the strain of the arriving span.
+  for (const ir::Pulley& p : m_.pulleys) {
+    if (!creeps(p)) continue;
+    const std::size_t in = spanIndexOf(p, true);
+    SlipSlots& s = of(p);
+    s.creep = b_.kinematic(
+        "creep_" + p.name,
+        b_.select(
+            isStatic(), num(0.0),
+            call(Kernel::CreepRate, {ref(spans_[in].parameters), ref(spans_[in].stretch),
+                                     call(Kernel::Add, {ref(c_.beltSpeed), ref(slots(p).du)})})),
+        "m/s", "the belt's creep on " + p.name + " by its arriving span's strain");
+    s.creeping = b_.kinematic("creeping_" + p.name,
+                              b_.select(call(Kernel::Slips, {ref(s.mode)}), num(0.0), ref(s.creep)),
+                              "m/s", "its creep while the belt sticks, 0 while it slides");
+  }
+  withRates(&SlipEquations::creeps, &SlipSlots::creeping, "creeping", "with the creep");
   // The route as rt::slipRate takes it: each pulley, and the span that
-  // leaves it, with its tension before the slip rates.
+  // leaves it, with its tension before the sliding rates.
   std::vector<NodeId> links;
   for (std::size_t k = 0; k < m_.spans.size(); ++k) {
     const ir::Pulley& p = pulley(m_.route[k]);
@@ -91,30 +127,21 @@ void SlipEquations::kinematics() {
                        "limit, the span leaving it (eq. 13)");
   for (const ir::Pulley& p : m_.pulleys) {
     if (!slips(p)) continue;
-    of(p).rate = b_.kinematic(
+    SlipSlots& s = of(p);
+    s.slide = b_.kinematic(
         "slipRate_" + p.name,
         b_.select(
             isStatic(), num(0.0),
             call(Kernel::SlipRate, {ref(ring_), ref(c_.centrifugal), integer(p.routePosition)})),
         "m/s", "ds/dt on " + p.name + ": 0 stuck, sliding what keeps eq. (13) at equality");
+    s.rate = creeps(p) ? b_.kinematic("slipAndCreepRate_" + p.name,
+                                      call(Kernel::Add, {ref(s.creeping), ref(s.slide)}), "m/s",
+                                      "ds/dt in all: its creep or its sliding")
+                       : s.slide;
   }
   // The spans next to a slip-capable pulley: eq. (3)'s u_b - u_a with the
-  // slip rates, and eq. (6) with that.
-  for (std::size_t k = 0; k < m_.spans.size(); ++k) {
-    const ir::Span& s = m_.spans[k];
-    const bool from = slips(pulley(s.from)), to = slips(pulley(s.to));
-    if (!from && !to) continue;
-    SpanSlots& sp = spans_[k];
-    NodeId rate = ref(sp.stretchRate);
-    if (to) rate = call(Kernel::Add, {rate, ref(of(pulley(s.to)).rate)});
-    if (from) rate = call(Kernel::Subtract, {rate, ref(of(pulley(s.from)).rate)});
-    const std::string id = spanId(s);
-    sp.stretchRate = b_.kinematic("slippingStretchRate_" + id, rate, "m/s",
-                                  s.name + ": its stretch rate and tension with the slip rates");
-    sp.tension = b_.kinematic(
-        "slippingTension_" + id,
-        call(Kernel::SpanTension, {ref(sp.parameters), ref(sp.stretch), ref(sp.stretchRate)}), "N");
-  }
+  // sliding rates, and eq. (6) with that.
+  withRates(&SlipEquations::slips, &SlipSlots::slide, "slipping", "with the slip rates");
 }
 
 void SlipEquations::rhs(Block& r) {
@@ -131,10 +158,12 @@ void SlipEquations::guards() {
     const NodeId in = force(spanIndexOf(p, true)), out = force(spanIndexOf(p, false));
     // Eq. (13): stuck, the lesser margin of the two ways; sliding, the slip
     // rate. (One guard: the wrap's atan2 once per evaluation.)
-    Guard& slip = guard("kGuard_" + p.name + "_Slip",
-                        call(Kernel::SlipGuard,
-                             {ref(s.mode), in, out, ref(c_.centrifugal), capstan(p), ref(s.rate)}),
-                        call(Kernel::SlipGuardName, {b_.text(p.name), ref(s.mode)}), p.location);
+    Guard& slip = guard(
+        "kGuard_" + p.name + "_Slip",
+        call(Kernel::SlipGuard,
+             {ref(s.mode), in, out, ref(c_.centrifugal), capstan(p),
+              s.creep < 0 ? ref(s.slide) : call(Kernel::Subtract, {ref(s.slide), ref(s.creep)})}),
+        call(Kernel::SlipGuardName, {b_.text(p.name), ref(s.mode)}), p.location);
     b_.compute(slip.onSwitch);
     b_.set(
         slip.onSwitch, s.mode,
@@ -146,8 +175,9 @@ void SlipEquations::guards() {
     g.halts = true;
     b_.compute(g.onSwitch);
     b_.set(g.onSwitch, p_.halt,
-           located(p.location, call(Kernel::SlipHaltMessage, {b_.text(p.name), ref(p_.time), in,
-                                                              out, ref(c_.centrifugal)})));
+           located(p.location, call(Kernel::SlipHaltMessage,
+                                    {ref(ring_), integer(p.routePosition), b_.text(p.name),
+                                     ref(p_.time), in, out, ref(c_.centrifugal)})));
   }
 }
 
@@ -167,8 +197,16 @@ void SlipEquations::outputs() {
     output(p.name + ".slipping", "1", 1.0, rt::Statistic::Fraction,
            call(Kernel::SlippingFraction, {ref(s.mode)}), {}, {},
            "pulley " + p.name + " slips {fraction} of the time");
+    // Sliding, the friction force times the slip speed; creeping, what the
+    // creep arc takes (rt::creepDissipation).
+    const NodeId sliding = call(Kernel::SlipDissipation, {force(in), force(out), ref(s.rate)});
     output(p.name + ".slip_power", "W", 1.0, rt::Statistic::MinMeanMax,
-           call(Kernel::SlipDissipation, {force(in), force(out), ref(s.rate)}));
+           !creeps(p)
+               ? sliding
+               : b_.select(call(Kernel::Slips, {ref(s.mode)}), sliding,
+                           call(Kernel::CreepDissipation,
+                                {ref(spans_[in].parameters), force(in), force(out),
+                                 call(Kernel::Add, {ref(c_.beltSpeed), ref(slots(p).du)})})));
   }
 }
 

@@ -915,6 +915,8 @@ class Drive {
               kSources,
               1,
               rt::slipHaltMessage(
+                  k.slipRing,
+                  0,
                   "Crank",
                   t,
                   rt::spanForce(mode_AC__Crank, k.slippingTension_AC__Crank),
@@ -948,6 +950,8 @@ class Drive {
               kSources,
               3,
               rt::slipHaltMessage(
+                  k.slipRing,
+                  1,
                   "TensionerPulley",
                   t,
                   rt::spanForce(
@@ -983,6 +987,8 @@ class Drive {
               kSources,
               4,
               rt::slipHaltMessage(
+                  k.slipRing,
+                  2,
                   "WaterPump",
                   t,
                   rt::spanForce(
@@ -1009,6 +1015,8 @@ class Drive {
               kSources,
               5,
               rt::slipHaltMessage(
+                  k.slipRing,
+                  3,
                   "Alternator",
                   t,
                   rt::spanForce(
@@ -1033,6 +1041,8 @@ class Drive {
               kSources,
               8,
               rt::slipHaltMessage(
+                  k.slipRing,
+                  4,
                   "Idler",
                   t,
                   rt::spanForce(mode_Alternator__Idler, k.slippingTension_Alternator__Idler),
@@ -1056,6 +1066,8 @@ class Drive {
               kSources,
               9,
               rt::slipHaltMessage(
+                  k.slipRing,
+                  5,
                   "SteeringPump",
                   t,
                   rt::spanForce(mode_Idler__SteeringPump, k.slippingTension_Idler__SteeringPump),
@@ -1079,6 +1091,8 @@ class Drive {
               kSources,
               10,
               rt::slipHaltMessage(
+                  k.slipRing,
+                  6,
                   "AC",
                   t,
                   rt::spanForce(mode_SteeringPump__AC, k.slippingTension_SteeringPump__AC),

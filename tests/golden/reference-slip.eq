@@ -321,7 +321,7 @@ guards
   kGuard_Crank_LiftsOff = SlipHaltGuard(slipRing, centrifugal_, 0, SpanForce(mode_AC__Crank, slippingTension_AC__Crank), SpanForce(mode_Crank__TensionerPulley, slippingTension_Crank__TensionerPulley))  (halts)
     label SlipHaltGuardName("Crank")
     on switch: compute the kinematics
-    on switch: halt_ = Located(kSources, 1, SlipHaltMessage("Crank", t, SpanForce(mode_AC__Crank, slippingTension_AC__Crank), SpanForce(mode_Crank__TensionerPulley, slippingTension_Crank__TensionerPulley), centrifugal_))
+    on switch: halt_ = Located(kSources, 1, SlipHaltMessage(slipRing, 0, "Crank", t, SpanForce(mode_AC__Crank, slippingTension_AC__Crank), SpanForce(mode_Crank__TensionerPulley, slippingTension_Crank__TensionerPulley), centrifugal_))
   kGuard_TensionerPulley_Slip = SlipGuard(slipMode_TensionerPulley, SpanForce(mode_Crank__TensionerPulley, slippingTension_Crank__TensionerPulley), SpanForce(mode_TensionerPulley__WaterPump, slippingTension_TensionerPulley__WaterPump), centrifugal_, CapstanLimit(kSlipFriction_TensionerPulley, CurrentWrap(partials_Crank__TensionerPulley.unit.x, partials_Crank__TensionerPulley.unit.y, partials_TensionerPulley__WaterPump.unit.x, partials_TensionerPulley__WaterPump.unit.y, 1, 1.7099206681697834)), slipRate_TensionerPulley)
     label SlipGuardName("TensionerPulley", slipMode_TensionerPulley)
     on switch: compute the kinematics
@@ -329,7 +329,7 @@ guards
   kGuard_TensionerPulley_LiftsOff = SlipHaltGuard(slipRing, centrifugal_, 1, SpanForce(mode_Crank__TensionerPulley, slippingTension_Crank__TensionerPulley), SpanForce(mode_TensionerPulley__WaterPump, slippingTension_TensionerPulley__WaterPump))  (halts)
     label SlipHaltGuardName("TensionerPulley")
     on switch: compute the kinematics
-    on switch: halt_ = Located(kSources, 3, SlipHaltMessage("TensionerPulley", t, SpanForce(mode_Crank__TensionerPulley, slippingTension_Crank__TensionerPulley), SpanForce(mode_TensionerPulley__WaterPump, slippingTension_TensionerPulley__WaterPump), centrifugal_))
+    on switch: halt_ = Located(kSources, 3, SlipHaltMessage(slipRing, 1, "TensionerPulley", t, SpanForce(mode_Crank__TensionerPulley, slippingTension_Crank__TensionerPulley), SpanForce(mode_TensionerPulley__WaterPump, slippingTension_TensionerPulley__WaterPump), centrifugal_))
   kGuard_WaterPump_Slip = SlipGuard(slipMode_WaterPump, SpanForce(mode_TensionerPulley__WaterPump, slippingTension_TensionerPulley__WaterPump), SpanForce(mode_WaterPump__Alternator, slippingTension_WaterPump__Alternator), centrifugal_, CapstanLimit(kSlipFriction_WaterPump, CurrentWrap(partials_TensionerPulley__WaterPump.unit.x, partials_TensionerPulley__WaterPump.unit.y, kDirectionX_WaterPump__Alternator, kDirectionY_WaterPump__Alternator, -1, 1.595411618297304)), slipRate_WaterPump)
     label SlipGuardName("WaterPump", slipMode_WaterPump)
     on switch: compute the kinematics
@@ -337,7 +337,7 @@ guards
   kGuard_WaterPump_LiftsOff = SlipHaltGuard(slipRing, centrifugal_, 2, SpanForce(mode_TensionerPulley__WaterPump, slippingTension_TensionerPulley__WaterPump), SpanForce(mode_WaterPump__Alternator, slippingTension_WaterPump__Alternator))  (halts)
     label SlipHaltGuardName("WaterPump")
     on switch: compute the kinematics
-    on switch: halt_ = Located(kSources, 4, SlipHaltMessage("WaterPump", t, SpanForce(mode_TensionerPulley__WaterPump, slippingTension_TensionerPulley__WaterPump), SpanForce(mode_WaterPump__Alternator, slippingTension_WaterPump__Alternator), centrifugal_))
+    on switch: halt_ = Located(kSources, 4, SlipHaltMessage(slipRing, 2, "WaterPump", t, SpanForce(mode_TensionerPulley__WaterPump, slippingTension_TensionerPulley__WaterPump), SpanForce(mode_WaterPump__Alternator, slippingTension_WaterPump__Alternator), centrifugal_))
   kGuard_Alternator_Slip = SlipGuard(slipMode_Alternator, SpanForce(mode_WaterPump__Alternator, slippingTension_WaterPump__Alternator), SpanForce(mode_Alternator__Idler, slippingTension_Alternator__Idler), centrifugal_, kCapstan_Alternator, slipRate_Alternator)
     label SlipGuardName("Alternator", slipMode_Alternator)
     on switch: compute the kinematics
@@ -345,7 +345,7 @@ guards
   kGuard_Alternator_LiftsOff = SlipHaltGuard(slipRing, centrifugal_, 3, SpanForce(mode_WaterPump__Alternator, slippingTension_WaterPump__Alternator), SpanForce(mode_Alternator__Idler, slippingTension_Alternator__Idler))  (halts)
     label SlipHaltGuardName("Alternator")
     on switch: compute the kinematics
-    on switch: halt_ = Located(kSources, 5, SlipHaltMessage("Alternator", t, SpanForce(mode_WaterPump__Alternator, slippingTension_WaterPump__Alternator), SpanForce(mode_Alternator__Idler, slippingTension_Alternator__Idler), centrifugal_))
+    on switch: halt_ = Located(kSources, 5, SlipHaltMessage(slipRing, 3, "Alternator", t, SpanForce(mode_WaterPump__Alternator, slippingTension_WaterPump__Alternator), SpanForce(mode_Alternator__Idler, slippingTension_Alternator__Idler), centrifugal_))
   kGuard_Idler_Slip = SlipGuard(slipMode_Idler, SpanForce(mode_Alternator__Idler, slippingTension_Alternator__Idler), SpanForce(mode_Idler__SteeringPump, slippingTension_Idler__SteeringPump), centrifugal_, kCapstan_Idler, slipRate_Idler)
     label SlipGuardName("Idler", slipMode_Idler)
     on switch: compute the kinematics
@@ -353,7 +353,7 @@ guards
   kGuard_Idler_LiftsOff = SlipHaltGuard(slipRing, centrifugal_, 4, SpanForce(mode_Alternator__Idler, slippingTension_Alternator__Idler), SpanForce(mode_Idler__SteeringPump, slippingTension_Idler__SteeringPump))  (halts)
     label SlipHaltGuardName("Idler")
     on switch: compute the kinematics
-    on switch: halt_ = Located(kSources, 8, SlipHaltMessage("Idler", t, SpanForce(mode_Alternator__Idler, slippingTension_Alternator__Idler), SpanForce(mode_Idler__SteeringPump, slippingTension_Idler__SteeringPump), centrifugal_))
+    on switch: halt_ = Located(kSources, 8, SlipHaltMessage(slipRing, 4, "Idler", t, SpanForce(mode_Alternator__Idler, slippingTension_Alternator__Idler), SpanForce(mode_Idler__SteeringPump, slippingTension_Idler__SteeringPump), centrifugal_))
   kGuard_SteeringPump_Slip = SlipGuard(slipMode_SteeringPump, SpanForce(mode_Idler__SteeringPump, slippingTension_Idler__SteeringPump), SpanForce(mode_SteeringPump__AC, slippingTension_SteeringPump__AC), centrifugal_, kCapstan_SteeringPump, slipRate_SteeringPump)
     label SlipGuardName("SteeringPump", slipMode_SteeringPump)
     on switch: compute the kinematics
@@ -361,7 +361,7 @@ guards
   kGuard_SteeringPump_LiftsOff = SlipHaltGuard(slipRing, centrifugal_, 5, SpanForce(mode_Idler__SteeringPump, slippingTension_Idler__SteeringPump), SpanForce(mode_SteeringPump__AC, slippingTension_SteeringPump__AC))  (halts)
     label SlipHaltGuardName("SteeringPump")
     on switch: compute the kinematics
-    on switch: halt_ = Located(kSources, 9, SlipHaltMessage("SteeringPump", t, SpanForce(mode_Idler__SteeringPump, slippingTension_Idler__SteeringPump), SpanForce(mode_SteeringPump__AC, slippingTension_SteeringPump__AC), centrifugal_))
+    on switch: halt_ = Located(kSources, 9, SlipHaltMessage(slipRing, 5, "SteeringPump", t, SpanForce(mode_Idler__SteeringPump, slippingTension_Idler__SteeringPump), SpanForce(mode_SteeringPump__AC, slippingTension_SteeringPump__AC), centrifugal_))
   kGuard_AC_Slip = SlipGuard(slipMode_AC, SpanForce(mode_SteeringPump__AC, slippingTension_SteeringPump__AC), SpanForce(mode_AC__Crank, slippingTension_AC__Crank), centrifugal_, kCapstan_AC, slipRate_AC)
     label SlipGuardName("AC", slipMode_AC)
     on switch: compute the kinematics
@@ -369,7 +369,7 @@ guards
   kGuard_AC_LiftsOff = SlipHaltGuard(slipRing, centrifugal_, 6, SpanForce(mode_SteeringPump__AC, slippingTension_SteeringPump__AC), SpanForce(mode_AC__Crank, slippingTension_AC__Crank))  (halts)
     label SlipHaltGuardName("AC")
     on switch: compute the kinematics
-    on switch: halt_ = Located(kSources, 10, SlipHaltMessage("AC", t, SpanForce(mode_SteeringPump__AC, slippingTension_SteeringPump__AC), SpanForce(mode_AC__Crank, slippingTension_AC__Crank), centrifugal_))
+    on switch: halt_ = Located(kSources, 10, SlipHaltMessage(slipRing, 6, "AC", t, SpanForce(mode_SteeringPump__AC, slippingTension_SteeringPump__AC), SpanForce(mode_AC__Crank, slippingTension_AC__Crank), centrifugal_))
 
 after the switches
   compute the kinematics

@@ -248,6 +248,17 @@ TEST(Design, TheRunsSlipMarginIsTheDesignsAtTheEquilibrium) {
   EXPECT_NEAR(out[testing::column(model, "Alt.slip_margin")],
               std::exp(mu * (kPi - 2 * alpha)) / ratio, 1e-12);
 
+  // A pulley's own coefficient (`friction` on the pulley) is the design's
+  // and the run's alike.
+  std::string own = twoPulleys(80, 30, 300, M, 0.1, mu, rpm);
+  own.replace(own.find("load ="), 6, "friction = 0.3  load =");
+  const ir::Model ownFriction = compiledModel(own);
+  const design::OperatingPointDesign ownPoint = onlyPoint(design::designOf(ownFriction));
+  ASSERT_EQ(ownPoint.pulleys.size(), 2u);
+  EXPECT_EQ(ownPoint.pulleys[1].friction, 0.3);
+  EXPECT_EQ(ownPoint.pulleys[0].friction, mu);
+  EXPECT_NEAR(*ownPoint.pulleys[1].slipMargin, std::exp(0.3 * (kPi - 2 * alpha)) / ratio, 1e-12);
+
   const ir::Model reference = compiledModel(testing::readExample("reference.belt"));
   const design::DriveDesign d = design::designOf(reference);
   interp::InterpretedModel r(reference);

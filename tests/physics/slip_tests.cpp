@@ -8,9 +8,11 @@
 
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <iostream>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "beltc/runtime/analysis.hpp"
@@ -18,6 +20,7 @@
 #include "compiler/results.hpp"
 #include "interpreter/interpreted_model.hpp"
 #include "physics_support.hpp"
+#include "test_paths.hpp"
 
 namespace beltc {
 namespace {
@@ -70,6 +73,24 @@ Recording simulate(Model& model, double end, double every,
                               run.last = state;
                             });
   return run;
+}
+
+// The exact Jacobian in the model's current modes against central
+// differences (jacobian_tests.cpp), each row's scale at least 1e-7 of its
+// rate |f|: where the spans' forces do not depend on a coordinate (the
+// rotations of pulleys sliding together: their chain's stretches add up to
+// the same) the row is 0 but for the differences' rounding, eps |f| / h =
+// 2e-11 |f|.
+void expectExactJacobian(InterpretedModel& model, double t, const InterpretedModel::State& y) {
+  const Eigen::MatrixXd exact = model.jacobian(t, y);
+  const Eigen::MatrixXd numeric = testing::centralDifferences(model, t, y);
+  InterpretedModel::State rates(model.stateSize());
+  model.rhs(t, y, rates);
+  for (Eigen::Index i = 0; i < exact.rows(); ++i) {
+    const double scale = std::max(exact.row(i).cwiseAbs().maxCoeff(), std::abs(rates[i]));
+    for (Eigen::Index k = 0; k < exact.cols(); ++k)
+      EXPECT_NEAR(exact(i, k), numeric(i, k), 1e-7 * scale) << "row " << i << ", column " << k;
+  }
 }
 
 // (a) Two pulleys on fixed centres have spans of equal length l_0, and the
@@ -161,13 +182,20 @@ TEST(Slip, WhileSlippingTheBeltPassesTheCapstanLimitsTorque) {
             << "\n";
 }
 
+// `text` with each (from, to) replaced once.
+std::string withReplaced(std::string text,
+                         std::initializer_list<std::pair<std::string, std::string>> changes) {
+  for (const auto& [from, to] : changes) text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
 // (c) The energy balance, E(0) - E(t) = the integral of the power the span
 // damping and the sliding take, (F_t - F_s) ds/dt: no load, the crank at
 // constant speed, the alternator started 5 m/s ahead of the belt, which
 // slips on it until the damping and the friction have taken up the
 // difference (physics_support.hpp: 1e-6 is the trapezoidal rule's margin).
-TEST(Slip, TheSlidingDissipatesWhatTheEnergyBalanceLacks) {
-  const ir::Model ir = compiledModel(twoPulleys(0.1, 0.3, "0 N*m"));
+void expectTheBalanceCloses(const std::string& text, const std::string& what) {
+  const ir::Model ir = compiledModel(text);
   SwitchLog model(ir);
   model.setOperatingPoint(800 * kPi / 30);
   InterpretedModel::State y = InterpretedModel::State::Zero(model.stateSize());
@@ -179,8 +207,47 @@ TEST(Slip, TheSlidingDissipatesWhatTheEnergyBalanceLacks) {
     for (const std::string& name : s.names) slips += name.starts_with("pulley Alt slipping");
   EXPECT_GE(slips, 1);
   EXPECT_LT(b.worst, 1e-6);
-  std::cout << slips << " slips; dissipated " << b.dissipated << " J of " << b.initial
-            << " J; balance to " << b.worst << "\n";
+  std::cout << what << ": " << slips << " slips; dissipated " << b.dissipated << " J of "
+            << b.initial << " J; balance to " << b.worst << "\n";
+}
+
+TEST(Slip, TheSlidingDissipatesWhatTheEnergyBalanceLacks) {
+  expectTheBalanceCloses(twoPulleys(0.1, 0.3, "0 N*m"), "sliding");
+}
+
+// The same with creep on both pulleys (`slip = creep`; the crank's own
+// friction 0.8, so that it holds while the alternator slides: both sliding
+// would leave the belt's motion undetermined, which ends a run): the
+// creep's (F_leave - F_arrive) ds/dt closes the balance too.
+TEST(Slip, TheCreepAndTheSlidingDissipateWhatTheEnergyBalanceLacks) {
+  expectTheBalanceCloses(withReplaced(twoPulleys(0.1, 0.3, "0 N*m"),
+                                      {{"slip = capstan", "slip = creep"},
+                                       {"driven }", "driven  slip = creep  friction = 0.8 }"}}),
+                         "creeping and sliding");
+}
+
+// The reference drive with every pulley creeping (`slip = creep`; its
+// tensioner's pulley on the arm, its wrap and its arriving span moving) as
+// the A/C engagement of examples/reference-slip.belt makes the A/C pulley
+// slide: the exact Jacobian there, sliding and creeping, against central
+// differences.
+TEST(Slip, TheExactJacobianHoldsWhileTheReferenceDriveCreepsAndSlides) {
+  std::string text = testing::readExample("reference-slip.belt");
+  text.replace(text.find("slip = capstan"), 14, "slip = creep  ");
+  const ir::Model ir = compiledModel(text);
+  InterpretedModel model(ir);
+  model.setOperatingPoint(800 * kPi / 30);
+  InterpretedModel::State y(model.stateSize());
+  std::string message;
+  bool solved = false;
+  rt::staticEquilibrium(model, y, message, &solved);
+  ASSERT_TRUE(solved) << message;
+  model.setStaticMode(false);
+  const Recording run = simulate(model, 0.325, 1e-4, y, 1e-8);
+  ASSERT_TRUE(run.result.ok) << run.result.message;
+  ASSERT_EQ(run.outputs.back()[testing::column(model, "AC.slipping")], 1);
+  EXPECT_NE(run.outputs.back()[testing::column(model, "TensionerPulley.slip")], 0);
+  expectExactJacobian(model, run.times.back(), run.last);
 }
 
 // (d) Two neighbouring pulleys, A and B, sharing the span A->B, both slip
@@ -225,25 +292,60 @@ TEST(Slip, TwoNeighboursSlipTogetherEachAtItsLimit) {
   EXPECT_LT(worst, 1e-12);
   std::cout << together << " samples with both slipping; eq. (13) at both to " << worst << "\n";
   // The exact Jacobian while both slide (the route's slip rates on
-  // rt::Dual) against central differences, as jacobian_tests.cpp checks it.
-  // While both slide the spans' forces do not depend on A's and B's
-  // rotations (the chain's stretches add up to the same), so their rows are
-  // 0 but for rounding: the differences' is eps |f| / h = 2e-11 |f|, and
-  // 1e-7 of the row's rate |f| is the floor of its scale.
+  // rt::Dual).
   ASSERT_EQ(run.outputs.back()[slipsA], 1);
   ASSERT_EQ(run.outputs.back()[slipsB], 1);
-  const double t = run.times.back();
-  const Eigen::MatrixXd exact = model.jacobian(t, run.last);
-  const Eigen::MatrixXd numeric = testing::centralDifferences(model, t, run.last);
-  InterpretedModel::State rates(model.stateSize());
-  model.rhs(t, run.last, rates);
-  for (Eigen::Index i = 0; i < exact.rows(); ++i) {
-    const double scale = std::max(exact.row(i).cwiseAbs().maxCoeff(), std::abs(rates[i]));
-    for (Eigen::Index k = 0; k < exact.cols(); ++k)
-      EXPECT_NEAR(exact(i, k), numeric(i, k), 1e-7 * scale) << "row " << i << ", column " << k;
-  }
+  expectExactJacobian(model, run.times.back(), run.last);
+  const Eigen::MatrixXd exact = model.jacobian(run.times.back(), run.last);
   // The slip rates' rows are not 0: they carry the chain's solution.
   EXPECT_NE(exact(4, 0), 0);
+}
+
+// (e) Creep: in steady state the belt adheres where it arrives on each
+// pulley, so a pulley's surface runs at the belt's flow times 1 + eps_in,
+// eps = F / EA the strain of its arriving span (docs/model.md, "Creep"):
+// with both creeping (`slip = creep`), the alternator's surface speed over
+// the crank's is (EA + F_s) / (EA + F_t), a speed deficit of (F_t - F_s) /
+// (EA + F_t), about 1.5e-3 under 5 N*m. The drive's damping (DA = 150 N*s, zeta ~ 0.25) has the
+// start transient decay by e^-50 in 0.5 s.
+TEST(Slip, ACreepingPulleyLagsByTheStrainDifferenceOfItsSpans) {
+  const ir::Model ir = compiledModel(
+      withReplaced(twoPulleys(0.1, 0.8, "5 N*m"), {{"DA = 15 N*s", "DA = 150 N*s"},
+                                                   {"slip = capstan", "slip = creep"},
+                                                   {"driven }", "driven  slip = creep }"}}));
+  InterpretedModel model(ir);
+  model.setOperatingPoint(800 * kPi / 30);
+  const Recording run = simulate(model, 0.5, 1e-3);
+  ASSERT_TRUE(run.result.ok) << run.result.message;
+  const std::vector<double>& out = run.outputs.back();
+  const double tight = out[testing::column(model, "Alt->Crank.force")];
+  const double slack = out[testing::column(model, "Crank->Alt.force")];
+  const double crank = 0.08 * out[testing::column(model, "Crank.speed")];
+  const double alternator = 0.0275 * out[testing::column(model, "Alt.speed")];
+  const double deficit = 1 - alternator / crank, predicted = (tight - slack) / (120e3 + tight);
+  EXPECT_EQ(out[testing::column(model, "Alt.slipping")], 0);  // creeping, not sliding
+  EXPECT_NEAR(deficit, predicted, 1e-6 * predicted);
+  // Its slip output is the creep over the belt speed, (v + r w)(F_0 - F_s)
+  // / (EA + F_s) / v; the crank's, with its tight span arriving, negative.
+  const double v = 0.08 * 800 * kPi / 30;
+  // (The model's outputs are SI: speeds in rad/s, the slip as a fraction.)
+  EXPECT_NEAR(out[testing::column(model, "Alt.slip")],
+              alternator * (300 - slack) / (120e3 + slack) / v, 1e-12);
+  EXPECT_NEAR(out[testing::column(model, "Crank.slip")],
+              crank * (300 - tight) / (120e3 + tight) / v, 1e-12);
+  // The creep arcs' friction, q (F_out - F_in)^2 / (2 EA) on each pulley,
+  // adds up to what the model's creep dissipates, (F_out - F_in) ds/dt
+  // summed, to first order in the strains (docs/model.md, "Creep"): ~2e-3.
+  const double crankPower = out[testing::column(model, "Crank.slip_power")];
+  const double alternatorPower = out[testing::column(model, "Alt.slip_power")];
+  const double dissipated = (slack - tight) * out[testing::column(model, "Crank.slip")] * v +
+                            (tight - slack) * out[testing::column(model, "Alt.slip")] * v;
+  EXPECT_GT(crankPower, 0);
+  EXPECT_GT(alternatorPower, 0);
+  EXPECT_NEAR(crankPower + alternatorPower, dissipated, 1e-2 * dissipated);
+  std::cout << "creep: the alternator lags the crank by " << deficit << ", the strain difference "
+            << "says " << predicted << "; the creep arcs take " << crankPower + alternatorPower
+            << " W, the model dissipates " << dissipated << " W\n";
 }
 
 // The kernel on hand-made routes: a chain of two sliding pulleys between

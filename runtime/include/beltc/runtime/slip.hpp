@@ -98,6 +98,35 @@ T slipRate(std::span<const BasicSlipLink<T>> ring,
   }
 }
 
+// Creep (docs/model.md, "Creep"): where the belt sticks it still creeps
+// by its strain. Adhering where it arrives, the belt's flow is the pulley's
+// surface speed over 1 + eps_in, eps = F / EA the strain of the arriving
+// span's elastic part (clamped at 0: a slack span is unstretched), so the
+// belt runs at (v + r dtheta/dt)(1 + eps_0)/(1 + eps_in) in the model's
+// measure of belt at the installation strain eps_0 = F_0 / EA, and ds/dt =
+// -(v + r dtheta/dt)(F_in - F_0) / (EA + F_in).
+template <StateScalar T>
+T creepRate(const SpanParameters& arriving, const T& stretch,
+            const std::type_identity_t<T>& surfaceSpeed) {
+  const T elastic = arriving.tension + arriving.stiffnessPerLength * stretch;
+  const T force = elastic > 0 ? elastic : T(0.0);
+  return -surfaceSpeed * (force - arriving.tension) / (arriving.stiffness + force);
+}
+
+// The power a creeping pulley's friction takes: over the creep arc the
+// belt's speed relative to the surface rises from 0 to q (eps_out - eps_in)
+// as its force goes from F_in to F_out, q = (v + r dtheta/dt) / (1 + eps_in)
+// its flow, so the friction takes q (F_out - F_in)^2 / (2 EA) >= 0. Summed
+// over the route that is the creep's (F_out - F_in) ds/dt summed (to first
+// order in the strains; docs/model.md), which the model dissipates, but
+// shared among the pulleys as the creep arcs take it.
+inline double creepDissipation(const SpanParameters& arriving, double forceArriving,
+                               double forceLeaving, double surfaceSpeed) {
+  const double flow = surfaceSpeed * arriving.stiffness / (arriving.stiffness + forceArriving);
+  const double difference = forceLeaving - forceArriving;
+  return flow * difference * difference / (2 * arriving.stiffness);
+}
+
 // (The generated code's call, with the route a std::array.)
 inline double slipRate(std::span<const SlipLink> ring, double centrifugalTension, int pulley) {
   return slipRate<double>(ring, centrifugalTension, pulley);
@@ -177,15 +206,36 @@ inline std::string slipHaltGuardName(std::string_view pulley) {
   return "the belt lifting off pulley " + std::string(pulley) + " as it slips";
 }
 
-inline std::string slipHaltMessage(std::string_view pulley, double t, double forceArriving,
+// Why the run ends where pulley j's halt guard fired: the cause the guard
+// found, in the order it tests them.
+template <class T>
+std::string slipHaltMessage(std::span<const BasicSlipLink<T>> ring, int pulley,
+                            std::string_view name, double t, double forceArriving,
+                            double forceLeaving, double centrifugalTension) {
+  const std::size_t n = ring.size(), j = static_cast<std::size_t>(pulley);
+  std::string why;
+  std::size_t stuck = 0;
+  for (const BasicSlipLink<T>& l : ring) stuck += detail::slides(l) ? 0 : 1;
+  if (ring[detail::before(j, n)].span != SpanMode::Taut || ring[j].span != SpanMode::Taut)
+    why = "a span next to it slack: the capstan law passes no force there";
+  else if (stuck == 0)
+    why =
+        "every pulley of the route slipping at once: with no belt inertia in the model the "
+        "belt's motion is undetermined";
+  else
+    why = "its slack side at " +
+          formatShort(ring[j].mode == SlipMode::Forward ? forceArriving : forceLeaving, 4) +
+          " N, no more than the belt's centrifugal tension m'v^2 = " +
+          formatShort(centrifugalTension, 4) +
+          " N: the belt lifts off and the capstan law passes no force there";
+  return "at t = " + formatShort(t, 6) + " s pulley " + std::string(name) + " slips with " + why +
+         "; beltc does not model the belt past this";
+}
+inline std::string slipHaltMessage(std::span<const SlipLink> ring, int pulley,
+                                   std::string_view name, double t, double forceArriving,
                                    double forceLeaving, double centrifugalTension) {
-  return "at t = " + formatShort(t, 6) + " s pulley " + std::string(pulley) +
-         " slips with its slack side at " +
-         formatShort(forceArriving < forceLeaving ? forceArriving : forceLeaving, 4) +
-         " N, no more than the belt's centrifugal tension m'v^2 = " +
-         formatShort(centrifugalTension, 4) +
-         " N (or a span next to it slack, or every pulley slipping): the belt lifts off and "
-         "the capstan law passes no force there; beltc does not model the belt past this";
+  return slipHaltMessage<double>(ring, pulley, name, t, forceArriving, forceLeaving,
+                                 centrifugalTension);
 }
 
 // What a run reports: 1 while the pulley slides (the `slipping` output);
