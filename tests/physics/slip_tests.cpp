@@ -11,6 +11,7 @@
 #include <initializer_list>
 #include <iostream>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -346,6 +347,47 @@ TEST(Slip, ACreepingPulleyLagsByTheStrainDifferenceOfItsSpans) {
   std::cout << "creep: the alternator lags the crank by " << deficit << ", the strain difference "
             << "says " << predicted << "; the creep arcs take " << crankPower + alternatorPower
             << " W, the model dissipates " << dissipated << " W\n";
+}
+
+// A load at the capstan limit (2e-13 below it): the tension ratio hovers
+// there, and rounding decides between sticking and sliding at a slip speed
+// below 1e-9 of the belt's. The run does not stall (the events are spread over the run,
+// each located); where switches crowd, the event driver's chattering limit
+// names the pulley's guard and where the pulley is declared (here with a
+// limit of 1 event in 0.2 s, to make it speak).
+TEST(Slip, ARatioHoveringAtTheLimitNeitherStallsNorGoesUnnamed) {
+  const double r = 0.0275, beta = kPi - 2 * std::asin((0.08 - r) / 0.4), e = std::exp(0.5 * beta);
+  std::ostringstream load;
+  load.precision(17);
+  load << 2 * r * 300 * (e - 1) / (e + 1) * (1 - 2e-13) << " N*m";
+  const ir::Model ir = compiledModel(twoPulleys(0, 0.5, load.str()));
+  InterpretedModel model(ir);
+  model.setOperatingPoint(800 * kPi / 30);
+  InterpretedModel::State y(model.stateSize());
+  std::string message;
+  ASSERT_TRUE(rt::staticEquilibrium(model, y, message)) << message;
+  model.setStaticMode(false);
+  const Recording run = simulate(model, 0.2, 1e-3, y);
+  ASSERT_TRUE(run.result.ok) << run.result.message;
+  EXPECT_LT(run.result.events, 2000);
+  const std::size_t slip = testing::column(model, "Alt.slip");
+  for (const std::vector<double>& out : run.outputs) EXPECT_LT(std::abs(out[slip]), 1e-9);
+
+  rt::DormandPrince54<InterpretedModel> integrator(model, rt::Tolerances{1e-10, 1e-13});
+  model.resetModes(0, y);
+  rt::EventOptions crowded;
+  crowded.maxEventsPerInterval = 1;
+  crowded.chatteringInterval = 0.2;
+  const rt::SimulationResult chattering = rt::simulate(
+      integrator, model, 0.0, y, 0.2, rt::OutputGrid{0, 1e-3, 201},
+      [](double, const InterpretedModel::State&) {}, crowded);
+  ASSERT_GE(run.result.events, 2);
+  ASSERT_FALSE(chattering.ok);
+  EXPECT_NE(chattering.message.find("chattering"), std::string::npos) << chattering.message;
+  EXPECT_NE(chattering.message.find("pulley Alt"), std::string::npos) << chattering.message;
+  EXPECT_NE(chattering.message.find("test.belt:4:"), std::string::npos) << chattering.message;
+  std::cout << run.result.events
+            << " events in 0.2 s; with the limit lowered: " << chattering.message << "\n";
 }
 
 // The kernel on hand-made routes: a chain of two sliding pulleys between
