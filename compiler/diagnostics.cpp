@@ -75,6 +75,7 @@ constexpr std::array kCatalogue = {
     CodeInfo{"E805", Error, "a body between two couplings with a Coulomb term"},
     CodeInfo{"E900", Error, "a pulley that slips without a friction coefficient"},
     CodeInfo{"E901", Error, "belt slip without belt damping"},
+    CodeInfo{"W902", Warning, "creep on some of the belt's pulleys only"},
 };
 }  // namespace
 

@@ -90,6 +90,7 @@ enum class Code {
   // belt slip
   SlipWithoutFriction,  // E900
   SlipWithoutDamping,   // E901
+  PartialCreep,         // W902
 };
 
 struct CodeInfo {

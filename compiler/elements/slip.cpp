@@ -52,6 +52,30 @@ void resolved(CheckContext& c) {
       beltWithoutDamping = beltWithoutDamping || !own;
     }
   }
+  // Creep is measured against belt at the installation strain: a pulley
+  // that does not creep behaves as if its belt were at it, so creep on some
+  // pulleys only gives speeds that are no drive's (docs/model.md, "Creep").
+  std::string without;
+  int others = 0;
+  const ir::Pulley* creeping = nullptr;
+  for (const ir::Pulley& p : m.pulleys) {
+    if (p.slip == ir::SlipModel::Creep) {
+      creeping = creeping ? creeping : &p;
+    } else {
+      without += (without.empty() ? "`" : ", `") + p.name + "`";
+      ++others;
+    }
+  }
+  if (creeping && !without.empty())
+    c.diagnostics.report(
+        Code::PartialCreep,
+        creeping->slipLocation.valid() ? creeping->slipLocation : creeping->location,
+        "pulley `" + creeping->name + "` creeps but " + without +
+            (others == 1 ? " does not" : " do not") +
+            ": creep is counted from the installation strain, and a "
+            "pulley without it runs as if its belt were there, so the speeds "
+            "between them are not the belt's creep; give the belt `slip = "
+            "creep` instead");
 }
 
 }  // namespace beltc::elements::slip

@@ -336,30 +336,37 @@ TEST(Slip, ACreepingPulleyLagsByTheStrainDifferenceOfItsSpans) {
               crank * (300 - tight) / (120e3 + tight) / v, 1e-12);
   // The creep arcs' friction, q (F_out - F_in)^2 / (2 EA) on each pulley,
   // adds up to what the model's creep dissipates, (F_out - F_in) ds/dt
-  // summed, to first order in the strains (docs/model.md, "Creep"): ~2e-3.
+  // summed: exactly in steady state with every pulley creeping (docs/
+  // model.md, "Creep"), here to the transient's e^-50 and rounding.
   const double crankPower = out[testing::column(model, "Crank.slip_power")];
   const double alternatorPower = out[testing::column(model, "Alt.slip_power")];
   const double dissipated = (slack - tight) * out[testing::column(model, "Crank.slip")] * v +
                             (tight - slack) * out[testing::column(model, "Alt.slip")] * v;
   EXPECT_GT(crankPower, 0);
   EXPECT_GT(alternatorPower, 0);
-  EXPECT_NEAR(crankPower + alternatorPower, dissipated, 1e-2 * dissipated);
+  EXPECT_NEAR(crankPower + alternatorPower, dissipated, 1e-8 * dissipated);
   std::cout << "creep: the alternator lags the crank by " << deficit << ", the strain difference "
             << "says " << predicted << "; the creep arcs take " << crankPower + alternatorPower
             << " W, the model dissipates " << dissipated << " W\n";
 }
 
-// A load at the capstan limit (2e-13 below it): the tension ratio hovers
-// there, and rounding decides between sticking and sliding at a slip speed
-// below 1e-9 of the belt's. The run does not stall (the events are spread over the run,
-// each located); where switches crowd, the event driver's chattering limit
-// names the pulley's guard and where the pulley is declared (here with a
-// limit of 1 event in 0.2 s, to make it speak).
+// A load oscillating about the capstan torque M by 1e-6 of it over the
+// alternator's angle (the pulley turns some 7.8 times in 0.2 s): the tension
+// ratio hovers at the limit, the belt slides where the load passes M and
+// sticks where the pulley has regained the belt's speed, and the run does
+// not stall. The pulley falls behind only while the load exceeds M, at most
+// half a revolution (13 ms) under at most 1e-6 M = 1e-5 N*m, so by at most
+// 1e-5 / J * 13 ms = 5e-5 rad/s: a slip speed of 1.3e-6 m/s, 2e-7 of the
+// belt's (1e-6 is a margin of 5). Where switches crowd, the event driver's
+// chattering limit names the pulley's guard and where the pulley is
+// declared (here with a limit of 1 event in 0.2 s, to make it speak).
 TEST(Slip, ARatioHoveringAtTheLimitNeitherStallsNorGoesUnnamed) {
   const double r = 0.0275, beta = kPi - 2 * std::asin((0.08 - r) / 0.4), e = std::exp(0.5 * beta);
+  const double limit = 2 * r * 300 * (e - 1) / (e + 1);
   std::ostringstream load;
   load.precision(17);
-  load << 2 * r * 300 * (e - 1) / (e + 1) * (1 - 2e-13) << " N*m";
+  load << "table(angle) { 0 deg: " << limit * (1 - 1e-6) << " N*m  180 deg: " << limit * (1 + 1e-6)
+       << " N*m }";
   const ir::Model ir = compiledModel(twoPulleys(0, 0.5, load.str()));
   InterpretedModel model(ir);
   model.setOperatingPoint(800 * kPi / 30);
@@ -367,11 +374,17 @@ TEST(Slip, ARatioHoveringAtTheLimitNeitherStallsNorGoesUnnamed) {
   std::string message;
   ASSERT_TRUE(rt::staticEquilibrium(model, y, message)) << message;
   model.setStaticMode(false);
-  const Recording run = simulate(model, 0.2, 1e-3, y);
+  const Recording run = simulate(model, 0.2, 1e-4, y);
   ASSERT_TRUE(run.result.ok) << run.result.message;
-  EXPECT_LT(run.result.events, 2000);
+  const double revolutions = 0.2 * 0.08 * (800 * kPi / 30) / r / (2 * kPi);
+  // A slide and a stick at least; at most a slide and a stick each time the
+  // load passes M (twice a revolution).
+  EXPECT_GE(run.result.events, 2);
+  EXPECT_LE(run.result.events, static_cast<long>(4 * revolutions) + 4);
   const std::size_t slip = testing::column(model, "Alt.slip");
-  for (const std::vector<double>& out : run.outputs) EXPECT_LT(std::abs(out[slip]), 1e-9);
+  double most = 0;
+  for (const std::vector<double>& out : run.outputs) most = std::max(most, std::abs(out[slip]));
+  EXPECT_LT(most, 1e-6);
 
   rt::DormandPrince54<InterpretedModel> integrator(model, rt::Tolerances{1e-10, 1e-13});
   model.resetModes(0, y);
@@ -381,13 +394,13 @@ TEST(Slip, ARatioHoveringAtTheLimitNeitherStallsNorGoesUnnamed) {
   const rt::SimulationResult chattering = rt::simulate(
       integrator, model, 0.0, y, 0.2, rt::OutputGrid{0, 1e-3, 201},
       [](double, const InterpretedModel::State&) {}, crowded);
-  ASSERT_GE(run.result.events, 2);
   ASSERT_FALSE(chattering.ok);
   EXPECT_NE(chattering.message.find("chattering"), std::string::npos) << chattering.message;
   EXPECT_NE(chattering.message.find("pulley Alt"), std::string::npos) << chattering.message;
   EXPECT_NE(chattering.message.find("test.belt:4:"), std::string::npos) << chattering.message;
-  std::cout << run.result.events
-            << " events in 0.2 s; with the limit lowered: " << chattering.message << "\n";
+  std::cout << run.result.events << " events in 0.2 s (" << revolutions
+            << " revolutions), the slip at most " << most << " of the belt speed; with the limit "
+            << "lowered: " << chattering.message << "\n";
 }
 
 // The kernel on hand-made routes: a chain of two sliding pulleys between
