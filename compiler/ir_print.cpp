@@ -118,6 +118,9 @@ std::string print(const Model& m, bool positions) {
       out << ", inertia " << roundTrip(p.inertia) << " kg*m^2, load " << load(p.load);
       out << ", coordinate " << p.coordinate;
     }
+    if (p.slipState >= 0)
+      out << ", slips by the capstan law" << (p.slip == SlipModel::Creep ? " and creeps" : "")
+          << " at mu " << roundTrip(p.slipFriction) << ", state " << p.slipState;
     out << "\n";
   }
   for (const Tensioner& t : m.tensioners) {

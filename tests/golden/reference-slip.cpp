@@ -23,7 +23,7 @@ namespace {
 namespace rt = beltc::rt;
 
 constexpr rt::ProgramInfo kProgram = {
-    "ReferenceSlip", "reference-slip", "78f7a8e90fb4e633", "0.1.0"};
+    "ReferenceSlip", "reference-slip", "f4dad8ade362e3e9", "0.1.0"};
 
 // where the drive file declares each element: its line counted from the previous entry's, its
 // column (run-time messages name them)
