@@ -410,14 +410,14 @@ enum class Form : std::uint8_t {
   X(ClutchDissipation, rt::clutchDissipation, Call, "rt::clutchDissipation")            \
   X(CapstanLimit, rt::capstanLimit<T>, Call, "rt::capstanLimit")                        \
   X(MakeSlipLink, ops::slipLink<T>, Aggregate, "rt::SlipLink")                          \
-  X(SlipRate, rt::slipRate<T>, Call, "rt::slipRate")                                    \
+  X(SlipRate, rt::slipRate<T>, Call, "rt::slipRate<double>")                            \
   X(Slips, rt::slips, Call, "rt::slips")                                                \
   X(SlipGuard, rt::slipGuard, Call, "rt::slipGuard")                                    \
   X(SlipGuardName, rt::slipGuardName, Call, "rt::slipGuardName")                        \
   X(SlipModeAfterSwitch, rt::slipModeAfterSwitch, Call, "rt::slipModeAfterSwitch")      \
-  X(SlipHaltGuard, rt::slipHaltGuard<T>, Call, "rt::slipHaltGuard")                     \
+  X(SlipHaltGuard, rt::slipHaltGuard<T>, Call, "rt::slipHaltGuard<double>")             \
   X(SlipHaltGuardName, rt::slipHaltGuardName, Call, "rt::slipHaltGuardName")            \
-  X(SlipHaltMessage, rt::slipHaltMessage<T>, Call, "rt::slipHaltMessage")               \
+  X(SlipHaltMessage, rt::slipHaltMessage<T>, Call, "rt::slipHaltMessage<double>")       \
   X(SlippingFraction, rt::slippingIndicator, Call, "rt::slippingIndicator")             \
   X(SlipDissipation, rt::slipDissipation, Call, "rt::slipDissipation")                  \
   X(CreepRate, rt::creepRate<T>, Call, "rt::creepRate")                                 \

@@ -611,7 +611,7 @@ class Drive {
                 -1,
                 2.5174241072007133)),
         k.slipRate_Crank);
-    g[kGuard_Crank_LiftsOff] = rt::slipHaltGuard(
+    g[kGuard_Crank_LiftsOff] = rt::slipHaltGuard<double>(
         k.slipRing,
         centrifugal_,
         0,
@@ -633,7 +633,7 @@ class Drive {
                 1,
                 1.7099206681697834)),
         k.slipRate_TensionerPulley);
-    g[kGuard_TensionerPulley_LiftsOff] = rt::slipHaltGuard(
+    g[kGuard_TensionerPulley_LiftsOff] = rt::slipHaltGuard<double>(
         k.slipRing,
         centrifugal_,
         1,
@@ -656,7 +656,7 @@ class Drive {
                 -1,
                 1.595411618297304)),
         k.slipRate_WaterPump);
-    g[kGuard_WaterPump_LiftsOff] = rt::slipHaltGuard(
+    g[kGuard_WaterPump_LiftsOff] = rt::slipHaltGuard<double>(
         k.slipRing,
         centrifugal_,
         2,
@@ -670,7 +670,7 @@ class Drive {
         centrifugal_,
         kCapstan_Alternator,
         k.slipRate_Alternator);
-    g[kGuard_Alternator_LiftsOff] = rt::slipHaltGuard(
+    g[kGuard_Alternator_LiftsOff] = rt::slipHaltGuard<double>(
         k.slipRing,
         centrifugal_,
         3,
@@ -683,7 +683,7 @@ class Drive {
         centrifugal_,
         kCapstan_Idler,
         k.slipRate_Idler);
-    g[kGuard_Idler_LiftsOff] = rt::slipHaltGuard(
+    g[kGuard_Idler_LiftsOff] = rt::slipHaltGuard<double>(
         k.slipRing,
         centrifugal_,
         4,
@@ -696,7 +696,7 @@ class Drive {
         centrifugal_,
         kCapstan_SteeringPump,
         k.slipRate_SteeringPump);
-    g[kGuard_SteeringPump_LiftsOff] = rt::slipHaltGuard(
+    g[kGuard_SteeringPump_LiftsOff] = rt::slipHaltGuard<double>(
         k.slipRing,
         centrifugal_,
         5,
@@ -709,7 +709,7 @@ class Drive {
         centrifugal_,
         kCapstan_AC,
         k.slipRate_AC);
-    g[kGuard_AC_LiftsOff] = rt::slipHaltGuard(
+    g[kGuard_AC_LiftsOff] = rt::slipHaltGuard<double>(
         k.slipRing,
         centrifugal_,
         6,
@@ -914,7 +914,7 @@ class Drive {
           halt_ = rt::located(
               kSources,
               1,
-              rt::slipHaltMessage(
+              rt::slipHaltMessage<double>(
                   k.slipRing,
                   0,
                   "Crank",
@@ -949,7 +949,7 @@ class Drive {
           halt_ = rt::located(
               kSources,
               3,
-              rt::slipHaltMessage(
+              rt::slipHaltMessage<double>(
                   k.slipRing,
                   1,
                   "TensionerPulley",
@@ -986,7 +986,7 @@ class Drive {
           halt_ = rt::located(
               kSources,
               4,
-              rt::slipHaltMessage(
+              rt::slipHaltMessage<double>(
                   k.slipRing,
                   2,
                   "WaterPump",
@@ -1014,7 +1014,7 @@ class Drive {
           halt_ = rt::located(
               kSources,
               5,
-              rt::slipHaltMessage(
+              rt::slipHaltMessage<double>(
                   k.slipRing,
                   3,
                   "Alternator",
@@ -1040,7 +1040,7 @@ class Drive {
           halt_ = rt::located(
               kSources,
               8,
-              rt::slipHaltMessage(
+              rt::slipHaltMessage<double>(
                   k.slipRing,
                   4,
                   "Idler",
@@ -1065,7 +1065,7 @@ class Drive {
           halt_ = rt::located(
               kSources,
               9,
-              rt::slipHaltMessage(
+              rt::slipHaltMessage<double>(
                   k.slipRing,
                   5,
                   "SteeringPump",
@@ -1090,7 +1090,7 @@ class Drive {
           halt_ = rt::located(
               kSources,
               10,
-              rt::slipHaltMessage(
+              rt::slipHaltMessage<double>(
                   k.slipRing,
                   6,
                   "AC",
@@ -1837,19 +1837,19 @@ class Drive {
             mode_AC__Crank,
             kParameters_AC__Crank.dampingPerLength}};
     // ds/dt on Crank: 0 stuck, sliding what keeps eq. (13) at equality
-    k.slipRate_Crank = static_ ? 0.0 : rt::slipRate(k.slipRing, centrifugal_, 0);
+    k.slipRate_Crank = static_ ? 0.0 : rt::slipRate<double>(k.slipRing, centrifugal_, 0);
     // ds/dt on TensionerPulley: 0 stuck, sliding what keeps eq. (13) at equality
-    k.slipRate_TensionerPulley = static_ ? 0.0 : rt::slipRate(k.slipRing, centrifugal_, 1);
+    k.slipRate_TensionerPulley = static_ ? 0.0 : rt::slipRate<double>(k.slipRing, centrifugal_, 1);
     // ds/dt on WaterPump: 0 stuck, sliding what keeps eq. (13) at equality
-    k.slipRate_WaterPump = static_ ? 0.0 : rt::slipRate(k.slipRing, centrifugal_, 2);
+    k.slipRate_WaterPump = static_ ? 0.0 : rt::slipRate<double>(k.slipRing, centrifugal_, 2);
     // ds/dt on Alternator: 0 stuck, sliding what keeps eq. (13) at equality
-    k.slipRate_Alternator = static_ ? 0.0 : rt::slipRate(k.slipRing, centrifugal_, 3);
+    k.slipRate_Alternator = static_ ? 0.0 : rt::slipRate<double>(k.slipRing, centrifugal_, 3);
     // ds/dt on Idler: 0 stuck, sliding what keeps eq. (13) at equality
-    k.slipRate_Idler = static_ ? 0.0 : rt::slipRate(k.slipRing, centrifugal_, 4);
+    k.slipRate_Idler = static_ ? 0.0 : rt::slipRate<double>(k.slipRing, centrifugal_, 4);
     // ds/dt on SteeringPump: 0 stuck, sliding what keeps eq. (13) at equality
-    k.slipRate_SteeringPump = static_ ? 0.0 : rt::slipRate(k.slipRing, centrifugal_, 5);
+    k.slipRate_SteeringPump = static_ ? 0.0 : rt::slipRate<double>(k.slipRing, centrifugal_, 5);
     // ds/dt on AC: 0 stuck, sliding what keeps eq. (13) at equality
-    k.slipRate_AC = static_ ? 0.0 : rt::slipRate(k.slipRing, centrifugal_, 6);
+    k.slipRate_AC = static_ ? 0.0 : rt::slipRate<double>(k.slipRing, centrifugal_, 6);
     // Crank->TensionerPulley: its stretch rate and tension with the slip rates
     k.slippingStretchRate_Crank__TensionerPulley =
         k.stretchRate_Crank__TensionerPulley + k.slipRate_TensionerPulley - k.slipRate_Crank;

@@ -416,7 +416,7 @@ TEST(Slip, TheSlipRateOfAChainHoldsEquationThirteenAtEachPulley) {
       {rt::SlipMode::Stuck, 2.0, 200, rt::SpanMode::Taut, 60},    // 3, span 3->0
   }};
   std::array<double, 4> rate{};
-  for (int j = 0; j < 4; ++j) rate[j] = rt::slipRate(ring, c, j);
+  for (int j = 0; j < 4; ++j) rate[j] = rt::slipRate<double>(ring, c, j);
   EXPECT_EQ(rate[0], 0);
   EXPECT_EQ(rate[3], 0);
   std::array<double, 4> f{};
@@ -430,9 +430,9 @@ TEST(Slip, TheSlipRateOfAChainHoldsEquationThirteenAtEachPulley) {
   // the halt guard ends the run there.
   std::array<rt::SlipLink, 4> sliding = ring;
   for (rt::SlipLink& l : sliding) l.mode = rt::SlipMode::Forward;
-  EXPECT_EQ(rt::slipRate(sliding, c, 1), 0);
-  EXPECT_LT(rt::slipHaltGuard(sliding, c, 1, f[0], f[1]), 0);
-  EXPECT_GT(rt::slipHaltGuard(ring, c, 1, f[0], f[1]), 0);
+  EXPECT_EQ(rt::slipRate<double>(sliding, c, 1), 0);
+  EXPECT_LT(rt::slipHaltGuard<double>(sliding, c, 1, f[0], f[1]), 0);
+  EXPECT_GT(rt::slipHaltGuard<double>(ring, c, 1, f[0], f[1]), 0);
 }
 
 // (g) The three integrators agree on the slipping drive to their

@@ -24,8 +24,9 @@ enum class SlipMode : unsigned char { Stuck, Forward, Back };
 // One pulley of the route and the span that leaves it, in route order: the
 // pulley's mode (Stuck for a pulley that cannot slip) and capstan limit
 // e^{mu beta} at its current wrap, and the span's tension without the slip
-// rates (eq. 6 with ds/dt = 0), its mode and its DA / l_0. The arriving span of entry j is entry j
-// - 1's (cyclically). (T: the state's scalar type, geometry.hpp.)
+// rates (eq. 6 with ds/dt = 0), its mode and its DA / l_0. The arriving span
+// of entry j is entry j - 1's (cyclically). (T: the state's scalar type,
+// geometry.hpp.)
 template <class T>
 struct BasicSlipLink {
   SlipMode mode;
@@ -117,19 +118,14 @@ T creepRate(const SpanParameters& arriving, const T& stretch,
 // belt's speed relative to the surface rises from 0 to q (eps_out - eps_in)
 // as its force goes from F_in to F_out, q = (v + r dtheta/dt) / (1 + eps_in)
 // its flow, so the friction takes q (F_out - F_in)^2 / (2 EA) >= 0. Summed
-// over the route that is the creep's (F_out - F_in) ds/dt summed (to first
-// order in the strains; docs/model.md), which the model dissipates, but
-// shared among the pulleys as the creep arcs take it.
+// over the route in steady state, with every pulley creeping, that is the
+// creep's (F_out - F_in) ds/dt summed exactly (docs/model.md), which the
+// model dissipates, but shared among the pulleys as the creep arcs take it.
 inline double creepDissipation(const SpanParameters& arriving, double forceArriving,
                                double forceLeaving, double surfaceSpeed) {
   const double flow = surfaceSpeed * arriving.stiffness / (arriving.stiffness + forceArriving);
   const double difference = forceLeaving - forceArriving;
   return flow * difference * difference / (2 * arriving.stiffness);
-}
-
-// (The generated code's call, with the route a std::array.)
-inline double slipRate(std::span<const SlipLink> ring, double centrifugalTension, int pulley) {
-  return slipRate<double>(ring, centrifugalTension, pulley);
 }
 
 // The guard of pulley j (>= 0 while its mode holds). Stuck: the lesser
@@ -177,65 +173,70 @@ constexpr bool slips(SlipMode mode) {
   return mode != SlipMode::Stuck;
 }
 
-// The guard that ends a run where the model no longer holds: a sliding
-// pulley whose slack side carries no more than m'v^2 (the belt lifts off
-// and eq. (13) passes no force), or whose chain of sliding pulleys has a
-// slack span or reaches round the whole belt (no stuck pulley: the belt's
-// position is undetermined, as the model has no belt inertia).
+// Why a sliding pulley j is beyond the model, if it is: a span next to it
+// slack, or its chain of sliding pulleys reaching round the whole belt (no
+// stuck pulley: the belt's position is undetermined, as the model has no
+// belt inertia); LiftOff where only its slack side's force can tell.
+namespace detail {
+enum class Halt { None, SlackSpan, EverySliding, LiftOff };
+template <class T>
+Halt haltCause(std::span<const BasicSlipLink<T>> ring, std::size_t j) {
+  if (!slides(ring[j])) return Halt::None;
+  if (ring[before(j, ring.size())].span != SpanMode::Taut || ring[j].span != SpanMode::Taut)
+    return Halt::SlackSpan;
+  for (const BasicSlipLink<T>& l : ring)
+    if (!slides(l)) return Halt::LiftOff;
+  return Halt::EverySliding;
+}
+}  // namespace detail
+
+// The guard that ends a run where the model no longer holds (haltCause), or
+// where a sliding pulley's slack side carries no more than m'v^2: the belt
+// lifts off and eq. (13) passes no force.
 template <class T>
 double slipHaltGuard(std::span<const BasicSlipLink<T>> ring, double centrifugalTension, int pulley,
                      double forceArriving, double forceLeaving) {
-  const std::size_t n = ring.size(), j = static_cast<std::size_t>(pulley);
-  const BasicSlipLink<T>& self = ring[j];
-  if (!detail::slides(self)) return 1.0;
-  const BasicSlipLink<T>& arriving = ring[detail::before(j, n)];
-  if (arriving.span != SpanMode::Taut || self.span != SpanMode::Taut) return -1.0;
-  std::size_t stuck = 0;
-  for (const BasicSlipLink<T>& l : ring) stuck += detail::slides(l) ? 0 : 1;
-  if (stuck == 0) return -1.0;
-  const double slack = self.mode == SlipMode::Forward ? forceArriving : forceLeaving;
-  return slack - centrifugalTension;
-}
-
-inline double slipHaltGuard(std::span<const SlipLink> ring, double centrifugalTension, int pulley,
-                            double forceArriving, double forceLeaving) {
-  return slipHaltGuard<double>(ring, centrifugalTension, pulley, forceArriving, forceLeaving);
+  const std::size_t j = static_cast<std::size_t>(pulley);
+  switch (detail::haltCause(ring, j)) {
+    case detail::Halt::None:
+      return 1.0;
+    case detail::Halt::LiftOff:
+      return (ring[j].mode == SlipMode::Forward ? forceArriving : forceLeaving) -
+             centrifugalTension;
+    default:
+      return -1.0;
+  }
 }
 
 inline std::string slipHaltGuardName(std::string_view pulley) {
   return "the belt lifting off pulley " + std::string(pulley) + " as it slips";
 }
 
-// Why the run ends where pulley j's halt guard fired: the cause the guard
-// found, in the order it tests them.
+// Why the run ends where pulley j's halt guard fired.
 template <class T>
 std::string slipHaltMessage(std::span<const BasicSlipLink<T>> ring, int pulley,
                             std::string_view name, double t, double forceArriving,
                             double forceLeaving, double centrifugalTension) {
-  const std::size_t n = ring.size(), j = static_cast<std::size_t>(pulley);
+  const std::size_t j = static_cast<std::size_t>(pulley);
   std::string why;
-  std::size_t stuck = 0;
-  for (const BasicSlipLink<T>& l : ring) stuck += detail::slides(l) ? 0 : 1;
-  if (ring[detail::before(j, n)].span != SpanMode::Taut || ring[j].span != SpanMode::Taut)
-    why = "a span next to it slack: the capstan law passes no force there";
-  else if (stuck == 0)
-    why =
-        "every pulley of the route slipping at once: with no belt inertia in the model the "
-        "belt's motion is undetermined";
-  else
-    why = "its slack side at " +
-          formatShort(ring[j].mode == SlipMode::Forward ? forceArriving : forceLeaving, 4) +
-          " N, no more than the belt's centrifugal tension m'v^2 = " +
-          formatShort(centrifugalTension, 4) +
-          " N: the belt lifts off and the capstan law passes no force there";
+  switch (detail::haltCause(ring, j)) {
+    case detail::Halt::SlackSpan:
+      why = "a span next to it slack: the capstan law passes no force there";
+      break;
+    case detail::Halt::EverySliding:
+      why =
+          "every pulley of the route slipping at once: with no belt inertia in the model the "
+          "belt's motion is undetermined";
+      break;
+    default:
+      why = "its slack side at " +
+            formatShort(ring[j].mode == SlipMode::Forward ? forceArriving : forceLeaving, 4) +
+            " N, no more than the belt's centrifugal tension m'v^2 = " +
+            formatShort(centrifugalTension, 4) +
+            " N: the belt lifts off and the capstan law passes no force there";
+  }
   return "at t = " + formatShort(t, 6) + " s pulley " + std::string(name) + " slips with " + why +
          "; beltc does not model the belt past this";
-}
-inline std::string slipHaltMessage(std::span<const SlipLink> ring, int pulley,
-                                   std::string_view name, double t, double forceArriving,
-                                   double forceLeaving, double centrifugalTension) {
-  return slipHaltMessage<double>(ring, pulley, name, t, forceArriving, forceLeaving,
-                                 centrifugalTension);
 }
 
 // What a run reports: 1 while the pulley slides (the `slipping` output);
