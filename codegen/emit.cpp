@@ -1,11 +1,13 @@
 #include "codegen/emit.hpp"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "beltc/runtime/format.hpp"
 #include "codegen/cpp_writer.hpp"
 #include "codegen/emitter.hpp"
 #include "codegen/print_cpp.hpp"
+#include "compiler/description.hpp"
 #include "compiler/equation_builder.hpp"
 #include "compiler/results.hpp"
 
@@ -155,10 +157,18 @@ std::string Emitter::runRigsOnly() {
 // What the program says of itself: its drive, default output directory and
 // the identity its results are resumed by.
 void Emitter::programInfo() {
+  if (!m_.rigOnly) {
+    w_.line("// the drive's elements and nominal layout, for summary.json and the report");
+    w_.line("constexpr std::string_view kDescription = R\"json(" + driveDescription(m_) +
+            ")json\";");
+    w_.line();
+  }
   w_.line("constexpr rt::ProgramInfo kProgram = {");
   w_.indent(4);
   w_.line(quoted(m_.name) + ", " + quoted(m_.resultsName) + ", " + quoted(m_.identity) + ", " +
-          quoted(kBeltcVersion) + "};");
+          quoted(kBeltcVersion) + ",");
+  w_.line(quoted(std::filesystem::path(m_.sourceFile).filename().string()) + ", " +
+          quoted(m_.sourceHash) + ", " + (m_.rigOnly ? "\"\"" : "kDescription") + "};");
   w_.outdent(4);
   w_.line();
 }

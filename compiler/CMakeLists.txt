@@ -32,6 +32,7 @@ add_library(beltc_compiler STATIC
   lower.cpp
   ir_print.cpp
   results.cpp
+  description.cpp
   kernels.cpp
   equations.cpp
   equation_builder.cpp
@@ -39,7 +40,8 @@ add_library(beltc_compiler STATIC
   hash.cpp
   frontend.cpp)
 target_include_directories(beltc_compiler PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(beltc_compiler PUBLIC beltc_runtime PRIVATE beltc_grammar)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(beltc_compiler PUBLIC beltc_runtime PRIVATE beltc_grammar nlohmann_json::nlohmann_json)
 target_compile_options(beltc_compiler PRIVATE ${BELTC_WARNINGS})
 target_compile_definitions(beltc_compiler PUBLIC BELTC_VERSION="${PROJECT_VERSION}")
 # syntax.cpp includes ANTLR's headers, which do not compile as C++20 with char8_t.

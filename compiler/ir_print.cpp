@@ -7,6 +7,7 @@
 namespace beltc::ir {
 namespace {
 
+using rt::integratorName;
 using rt::roundTrip;
 
 std::string point(const Vec2& v) {
@@ -23,18 +24,6 @@ std::string table(const Table& t, const char* keyUnit, const char* valueUnit) {
 
 std::string speedDependent(const SpeedDependent& v, const char* unit) {
   return v.isTable ? table(v.table, "rad/s", unit) : roundTrip(v.constant) + " " + unit;
-}
-
-const char* integratorName(IntegratorKind k) {
-  switch (k) {
-    case IntegratorKind::DormandPrince:
-      return "dopri5";
-    case IntegratorKind::BulirschStoer:
-      return "bulirsch_stoer";
-    case IntegratorKind::Cvode:
-      return "cvode";
-  }
-  return "?";
 }
 
 std::string duration(const Duration& d) {

@@ -65,17 +65,7 @@ std::vector<rt::AnalysisSpec> runtimeAnalyses(const ir::Model& model) {
     s.record = a.record.value;
     s.recordInCycles = a.record.inCycles;
     s.outputInterval = a.outputInterval;
-    switch (a.integrator) {
-      case ir::IntegratorKind::DormandPrince:
-        s.integrator = rt::IntegratorKind::DormandPrince;
-        break;
-      case ir::IntegratorKind::BulirschStoer:
-        s.integrator = rt::IntegratorKind::BulirschStoer;
-        break;
-      case ir::IntegratorKind::Cvode:
-        s.integrator = rt::IntegratorKind::Cvode;
-        break;
-    }
+    s.integrator = a.integrator;
     s.relativeTolerance = a.relativeTolerance;
     s.absoluteTolerance = a.absoluteTolerance;
     s.uniformCrank = a.uniformCrank;

@@ -12,6 +12,14 @@ function(beltc_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The Python of the Debian packages the tests use (python3-pandas): Debian's
+# own, ahead of any other on the PATH.
+find_program(BELTC_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT BELTC_PYTHON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  set(BELTC_PYTHON ${Python3_EXECUTABLE})
+endif()
+
 add_subdirectory(unit)
 add_subdirectory(runtime)
 add_subdirectory(physics)
@@ -21,3 +29,4 @@ add_subdirectory(errors)
 add_subdirectory(golden)
 add_subdirectory(cli)
 add_subdirectory(docs)
+add_subdirectory(report)

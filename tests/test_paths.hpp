@@ -45,6 +45,17 @@ inline std::map<std::string, std::string> filesIn(const std::filesystem::path& d
     files[entry.path().filename().string()] = readFile(entry.path().string());
   return files;
 }
+// The results of a run in a directory, as filesIn gives them, without
+// manifest.txt (its `run` lines hold each point's run time) and the design
+// and modes (beltc run and sim write them, a program on its own does not):
+// what two runs of the same drive and options must give byte for byte.
+inline std::map<std::string, std::string> resultFilesIn(const std::filesystem::path& directory) {
+  std::map<std::string, std::string> files = filesIn(directory);
+  for (const char* name :
+       {"manifest.txt", "design.json", "modes.csv", "campbell.csv", "modes.json"})
+    files.erase(name);
+  return files;
+}
 inline std::string readExample(const std::string& name) {
   return readFile(sourcePath("examples/" + name));
 }

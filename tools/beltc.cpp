@@ -76,6 +76,17 @@ int main(int argc, char** argv) {
   std::string modesOut;
   modes->add_option("--out", modesOut,
                     "also write DIR/modes.csv, DIR/campbell.csv and DIR/modes.json");
+  auto* report = app.add_subcommand(
+      "report", "write DIR/report.html: the results in DIR as one self-contained web page");
+  std::string reportDirectory, reportDrive;
+  std::size_t reportBudget = 0;
+  report->add_option("dir", reportDirectory, "results directory (of beltc run or sim)")
+      ->required();
+  report->add_option("drive", reportDrive,
+                     "the drive file: refuse results that are not of it as it is now");
+  report->add_option("--series-bytes", reportBudget,
+                     "bytes of time-series samples the report may hold (default 3000000); "
+                     "longer series are decimated, their least and greatest values kept");
   auto* cache = app.add_subcommand("cache", "show the program cache: where it is, its programs");
   auto* clean = cache->add_subcommand("clean", "remove the cached programs");
   double olderThanDays = 0;
@@ -103,6 +114,8 @@ int main(int argc, char** argv) {
     command->add_flag("--quiet", options.quiet, "no progress lines");
     command->add_flag("--resume", options.resume,
                       "keep the complete results of an interrupted run and run only the rest");
+    command->add_flag("--report", options.report,
+                      "then write DIR/report.html, the results as one web page");
     command
         ->add_option("-j,--jobs", options.jobs,
                      "operating points simulated at once (default: one per processor)")
@@ -149,6 +162,7 @@ int main(int argc, char** argv) {
     if (*sim) return beltc::simCommand(file, options);
     if (*design) return beltc::designCommand(file, designOut);
     if (*modes) return beltc::modesCommand(file, modesOut);
+    if (*report) return beltc::reportCommand(reportDirectory, reportDrive, reportBudget);
     if (*clean) return beltc::cacheCleanCommand(olderThanDays);
     if (*cache) return beltc::cacheCommand();
   } catch (const std::bad_alloc&) {

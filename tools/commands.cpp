@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "beltc/runtime/output.hpp"
+#include "beltc/runtime/program.hpp"
 #include "beltc/runtime/suggest.hpp"
 #include "codegen/emit.hpp"
 #include "compiler/equation_builder.hpp"
@@ -199,7 +200,51 @@ int writeRunModes(const ir::Model& m, const rt::RunOptions& options, int status)
   return status;
 }
 
+// The static design (design.json, as `beltc design --out` writes it) beside
+// the results of a run that wrote them (status 0 or 2), for the report.
+int writeRunDesign(const ir::Model& m, const rt::RunOptions& options, int status) {
+  if (status != 0 && status != 2) return status;
+  if (!writeFiles(options.outputDirectory,
+                  {{"design.json", design::json(design::designOf(m), kBeltcVersion)}}))
+    return 1;
+  return status;
+}
+
+// What beltc run and sim write after the analyses: the modes, the design,
+// and with --report the report.
+int afterRun(const ir::Model& m, const std::string& file, const rt::RunOptions& options,
+             int status) {
+  if (m.analyses.empty()) return status;
+  status = writeRunDesign(m, options, writeRunModes(m, options, status));
+  if (!options.report) return status;
+  return rt::reportAfterRun(options, kBeltcVersion, m.identity, file, status);
+}
+
 }  // namespace
+
+int reportCommand(const std::string& directory, const std::string& driveFile,
+                  std::size_t seriesBudget) {
+  rt::ReportRequest request;
+  request.directory = directory;
+  request.version = kBeltcVersion;
+  if (seriesBudget) request.seriesBudget = seriesBudget;
+  if (!driveFile.empty()) {
+    const auto model = frontEnd(driveFile);
+    if (!model) return 1;
+    request.identity = model->identity;
+    request.driveFile = driveFile;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const rt::ReportOutcome outcome = rt::writeReport(request);
+  if (!rt::sayReport(outcome, directory, true)) return 1;
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  char line[96];
+  std::snprintf(line, sizeof line, " (%.2f MB, written in %.2f s)\n",
+                static_cast<double>(outcome.bytes) / 1e6, seconds);
+  std::cout << "report in " << directory << "/" << rt::kReportFile << line;
+  return 0;
+}
 
 int runCommand(const std::string& file, const rt::RunOptions& options) {
   const auto model = frontEnd(file);
@@ -214,7 +259,7 @@ int runCommand(const std::string& file, const rt::RunOptions& options) {
     std::cerr << "error: cannot start " << program->string() << ": " << r.startError << "\n";
     return 1;
   }
-  return writeRunModes(*model, options, r.exitCode);
+  return afterRun(*model, file, options, r.exitCode);
 }
 
 namespace {
@@ -297,7 +342,7 @@ int modesCommand(const std::string& file, const std::string& outputDirectory) {
 int simCommand(const std::string& file, const rt::RunOptions& options) {
   const auto model = frontEnd(file);
   if (!model || !analysisNamed(*model, file, options.onlyAnalysis)) return 1;
-  return writeRunModes(*model, options, interp::simulate(*model, options));
+  return afterRun(*model, file, options, interp::simulate(*model, options));
 }
 
 }  // namespace beltc

@@ -26,6 +26,11 @@ int designCommand(const std::string& file, const std::string& outputDirectory);
 int modesCommand(const std::string& file, const std::string& outputDirectory);
 // `beltc cache`: where the program cache is, its size and entries.
 int cacheCommand();
+// `beltc report DIR [DRIVE]`: DIR/report.html from the results in DIR (of
+// DRIVE as it is now, when given); at most `seriesBudget` bytes of samples
+// (0: the default).
+int reportCommand(const std::string& directory, const std::string& driveFile,
+                  std::size_t seriesBudget);
 // `beltc cache clean [--older-than DAYS]`: removes the entries unused for
 // that long (all by default).
 int cacheCleanCommand(double olderThanDays);

@@ -5,12 +5,14 @@
 #include <string>
 #include <vector>
 
+#include "beltc/runtime/model.hpp"
 #include "compiler/ir_values.hpp"
 #include "compiler/source.hpp"
 
 namespace beltc::ir {
 
-enum class IntegratorKind { DormandPrince, BulirschStoer, Cvode };
+// The runtime's: the analysis passes it on as it is.
+using IntegratorKind = rt::IntegratorKind;
 
 struct Analysis {
   std::string name;

@@ -7,6 +7,8 @@
 #include "beltc/runtime/format.hpp"
 #include "beltc/runtime/interrupt.hpp"
 #include "beltc/runtime/parallel.hpp"
+#include "beltc/runtime/progress.hpp"
+#include "beltc/runtime/summary_json.hpp"
 
 namespace beltc::rt {
 
@@ -105,6 +107,9 @@ int runAnalyses(std::string_view modelName, const std::vector<OutputColumn>& col
     o.cells.insert(o.cells.end(), values.begin(), values.end());
     o.cells.push_back(joinWarnings(r.warnings));
     o.progress = r.ok ? progressLine(r) : std::string();
+    o.run = {std::to_string(r.simulation.stats.steps),
+             std::to_string(r.simulation.stats.rejectedSteps), std::to_string(r.simulation.events),
+             formatShort(r.wallSeconds, 4)};
     return o;
   };
   int failures = 0;
@@ -133,9 +138,18 @@ int runAnalyses(std::string_view modelName, const std::vector<OutputColumn>& col
   std::vector<std::string> header = summaryHeader(columns);
   header.push_back("warnings");
   std::vector<std::size_t> interrupted;
-  const int written =
-      runTable(directory, "summary.csv", header, tasks, workers, run, report, notRun, interrupted);
+  std::vector<TaskOutcome> outcomes;
+  const int written = runTable(directory, "summary.csv", header, tasks, workers, run, report,
+                               notRun, interrupted, &outcomes,
+                               progressWanted(options.quiet) ? "operating points" : nullptr);
   if (written == 1) return 1;
+  std::vector<SummaryPoint> summary;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    summary.push_back({points[k].analysis, points[k].speed, tasks[k].seriesFile, &outcomes[k]});
+  if (std::string error; !writeSummaryJson(directory, options, columns, analyses, summary, error)) {
+    std::cerr << "error: " << error << "\n";
+    return 1;
+  }
   if (!interrupted.empty()) {
     std::string list;
     for (std::size_t i = 0; i < interrupted.size() && i < 3; ++i)

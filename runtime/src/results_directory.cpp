@@ -14,6 +14,7 @@
 #include "beltc/runtime/files.hpp"
 #include "beltc/runtime/interrupt.hpp"
 #include "beltc/runtime/parallel.hpp"
+#include "beltc/runtime/progress.hpp"
 
 namespace beltc::rt {
 namespace fs = std::filesystem;
@@ -72,11 +73,12 @@ std::string manifestLine(const std::vector<std::string>& fields) {
 // run is not).
 struct Manifest {
   bool valid = false;
-  std::string program, settings;
+  std::string program, settings, end;
   std::set<std::string> files;
   struct Row {
     std::string table, key, seriesFile;
     std::vector<std::string> cells;
+    std::vector<std::string> run;  // the `run` line after it
   };
   std::vector<Row> rows;
 };
@@ -102,8 +104,13 @@ Manifest readManifest(const fs::path& path) {
       m.settings = f[1];
     } else if (f[0] == "file" && f.size() == 2) {
       m.files.insert(f[1]);
+    } else if (f[0] == "end" && f.size() == 2) {
+      m.end = f[1];
     } else if (f[0] == "row" && f.size() >= 4) {
-      m.rows.push_back({f[1], f[2], f[3], {f.begin() + 4, f.end()}});
+      m.rows.push_back({f[1], f[2], f[3], {f.begin() + 4, f.end()}, {}});
+    } else if (f[0] == "run" && f.size() >= 3 && !m.rows.empty() && m.rows.back().table == f[1] &&
+               m.rows.back().key == f[2]) {
+      m.rows.back().run.assign(f.begin() + 3, f.end());
     }
   }
   return m;
@@ -115,6 +122,22 @@ std::string reason(int why) {
 
 }  // namespace
 
+ManifestInfo readManifestInfo(const std::string& directory) {
+  const fs::path path = fs::path(directory) / kManifest;
+  ManifestInfo info;
+  std::error_code e;
+  info.exists = fs::is_regular_file(path, e);
+  if (!info.exists) return info;
+  const Manifest m = readManifest(path);
+  info.valid = m.valid;
+  info.program = m.program;
+  info.end = m.end;
+  for (const Manifest::Row& row : m.rows)
+    if (row.table == "summary.csv" && row.cells.size() >= 2 && !row.run.empty())
+      info.runs[{row.cells[0], row.cells[1]}] = row.run;
+  return info;
+}
+
 ResultsDirectory::~ResultsDirectory() {
   if (manifest_) std::fclose(manifest_);
   if (lock_ >= 0) close(lock_);
@@ -124,10 +147,12 @@ std::string ResultsDirectory::path(const std::string& name) const {
   return (fs::path(directory_) / name).string();
 }
 
-bool ResultsDirectory::open(const std::string& directory, const std::string& identity,
+bool ResultsDirectory::open(const std::string& directory, const ProgramInfo& program,
                             const std::string& settings, const std::vector<std::string>& files,
                             bool resume, std::string& error) {
   directory_ = directory;
+  program_ = program;
+  const std::string identity(program.identity);
   std::error_code e;
   fs::create_directories(directory, e);
   if (e) {
@@ -179,6 +204,7 @@ bool ResultsDirectory::open(const std::string& directory, const std::string& ide
       if (!row.seriesFile.empty() && !fs::exists(fs::path(directory) / row.seriesFile, e))
         continue;  // its series went missing: it runs again
       resumed_[{row.table, row.key}] = row.cells;
+      resumedRun_[{row.table, row.key}] = row.run;
       if (!row.seriesFile.empty()) keep.insert(row.seriesFile);
     }
   }
@@ -227,11 +253,22 @@ bool ResultsDirectory::append(const std::vector<std::string>& fields, std::strin
   return true;
 }
 
+const std::vector<std::string>* ResultsDirectory::resumedRun(const std::string& table,
+                                                             const std::string& key) const {
+  const auto it = resumedRun_.find({table, key});
+  return it == resumedRun_.end() ? nullptr : &it->second;
+}
+
 bool ResultsDirectory::recordRow(const std::string& table, const std::string& key,
                                  const std::string& seriesFile,
-                                 const std::vector<std::string>& cells, std::string& error) {
+                                 const std::vector<std::string>& cells,
+                                 const std::vector<std::string>& run, std::string& error) {
   std::vector<std::string> fields = {"row", table, key, seriesFile};
   fields.insert(fields.end(), cells.begin(), cells.end());
+  if (!append(fields, error)) return false;
+  if (run.empty()) return true;
+  fields = {"run", table, key};
+  fields.insert(fields.end(), run.begin(), run.end());
   return append(fields, error);
 }
 
@@ -251,13 +288,18 @@ int runTable(ResultsDirectory& directory, const std::string& table,
              int workers, const std::function<TaskOutcome(std::size_t, int, CsvWriter*)>& run,
              const std::function<void(std::size_t, const TaskOutcome&)>& report,
              const std::function<std::vector<std::string>(std::size_t)>& notRun,
-             std::vector<std::size_t>& interrupted) {
+             std::vector<std::size_t>& interrupted, std::vector<TaskOutcome>* committed,
+             const char* progressOf) {
+  std::vector<std::string> labels;
+  for (const TableTask& t : tasks) labels.push_back(t.key);
+  ProgressLine progressLine(progressOf, labels, workers);
   CsvWriter writer;
   if (!writer.open(directory.path(table), header)) {
     std::cerr << "error: " << writer.error() << "\n";
     return 1;
   }
   std::vector<TaskOutcome> outcomes(tasks.size());
+  if (committed) committed->assign(tasks.size(), {});
   // On a worker: the task's files are complete (committed) or not there.
   const auto perform = [&](std::size_t k, int worker) noexcept {
     const TableTask& task = tasks[k];
@@ -265,6 +307,8 @@ int runTable(ResultsDirectory& directory, const std::string& table,
     try {
       if (const std::vector<std::string>* row = directory.resumedRow(table, task.key)) {
         o.cells = *row;
+        if (const std::vector<std::string>* run = directory.resumedRun(table, task.key))
+          o.run = *run;
         o.resumed = true;
         return true;
       }
@@ -278,7 +322,12 @@ int runTable(ResultsDirectory& directory, const std::string& table,
         o.writeError = series.error();
         return false;
       }
+      progress::Slot* slot = progressLine.slot(worker);
+      if (slot) slot->task = static_cast<int>(k);
+      progress::current = slot;
       o = run(k, worker, series.isOpen() ? &series : nullptr);
+      progress::current = nullptr;
+      if (slot) slot->task = -1;
       if (o.interrupted) return true;  // its series is dropped with `series`
       if (series.isOpen() && !series.commit()) {
         o.writeError = series.error();
@@ -297,18 +346,25 @@ int runTable(ResultsDirectory& directory, const std::string& table,
     if (error.empty() && o.interrupted) {
       interrupted.push_back(k);
       writer.rawRow(notRun(k));
+      if (committed) {
+        TaskOutcome& c = (*committed)[k];
+        c.interrupted = true;
+        c.cells = notRun(k);
+      }
       return true;
     }
     if (error.empty()) {
       writer.rawRow(o.cells);
-      directory.recordRow(table, tasks[k].key, tasks[k].seriesFile, o.cells, error);
+      directory.recordRow(table, tasks[k].key, tasks[k].seriesFile, o.cells, o.run, error);
+      if (committed) (*committed)[k] = o;
     }
     if (!error.empty()) {
       std::cerr << "error: " << error << "\n";
       writeFailed = true;
       return false;
     }
-    report(k, o);
+    progressLine.taskDone();
+    progressLine.hold([&] { report(k, o); });
     return true;
   };
   runInOrder(tasks.size(), workers, perform, commit);

@@ -50,6 +50,7 @@ fs::path workDirectory() {
 }
 
 using testing::filesIn;
+using testing::resultFilesIn;
 
 int countLines(const std::string& text, const std::string& start) {
   int n = 0;
@@ -383,19 +384,21 @@ TEST(Results, ARunRemovesThePreviousRunsFiles) {
   const fs::path out = work / "out";
   const std::string drive = example("reference.belt");
   ASSERT_EQ(runProcess({beltc(), "sim", drive, "--quiet", "--out", out.string()}, true).exitCode, 0);
-  EXPECT_EQ(filesIn(out).size(), 8u);
+  // The summary and its JSON, the design, the modes (three files), six series
+  // and the manifest.
+  EXPECT_EQ(filesIn(out).size(), 13u);
   std::ofstream(out / "notes.txt") << "the user's own file\n";
   const ProcessResult r = runProcess(
       {beltc(), "sim", drive, "--quiet", "--analysis", "Idle", "--out", out.string()}, true);
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_NE(r.output.find("note: removed 5 files of the previous run in " + out.string() +
+  EXPECT_NE(r.output.find("note: removed 8 files of the previous run in " + out.string() +
                           " that this run does not write"),
             std::string::npos)
       << r.output;
   std::vector<std::string> names;
   for (const auto& [name, text] : filesIn(out)) names.push_back(name);
-  EXPECT_EQ(names, (std::vector<std::string>{"Idle-800rpm.csv", "manifest.txt", "notes.txt",
-                                             "summary.csv"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"Idle-800rpm.csv", "design.json", "manifest.txt",
+                                             "notes.txt", "summary.csv", "summary.json"}));
   EXPECT_EQ(testing::readCsv((out / "summary.csv").string()).size(), 2u);
 }
 
@@ -439,7 +442,7 @@ class Interruption : public ::testing::Test {
 TEST_F(Interruption, AStoppedRunResumesToTheSameFiles) {
   const fs::path whole = work_ / "whole";
   ASSERT_EQ(runProcess({program(), "--quiet", "-j1", "--out", whole.string()}, true).exitCode, 0);
-  const auto reference = filesIn(whole);
+  const auto reference = resultFilesIn(whole);
   for (const int signal : {SIGINT, SIGTERM}) {
     for (const bool generated : {true, false}) {
       const fs::path out = work_ / ("stopped-" + std::to_string(signal) + (generated ? "g" : "i"));
@@ -455,11 +458,11 @@ TEST_F(Interruption, AStoppedRunResumesToTheSameFiles) {
       ASSERT_EQ(rows.size(), 23u);  // the header and 22 points, the last ones not run
       EXPECT_EQ(rows[1][2], "ok");
       EXPECT_EQ(rows.back()[2], "not run (interrupted)");
-      EXPECT_LT(filesIn(out).size(), reference.size());
+      EXPECT_LT(resultFilesIn(out).size(), reference.size());
       command.push_back("--resume");
       const ProcessResult resumed = runProcess(command, true);
       EXPECT_EQ(resumed.exitCode, 0) << resumed.output;
-      EXPECT_TRUE(filesIn(out) == reference) << out;
+      EXPECT_TRUE(resultFilesIn(out) == reference) << out;
     }
   }
 }
@@ -489,7 +492,7 @@ TEST_F(Interruption, TheProgramDiesWithBeltc) {
   EXPECT_EQ(resumed.exitCode, 0) << resumed.output;
   const fs::path whole = work_ / "whole";
   ASSERT_EQ(runProcess({program(), "--quiet", "--out", whole.string()}, true).exitCode, 0);
-  EXPECT_TRUE(filesIn(group) == filesIn(whole));
+  EXPECT_TRUE(resultFilesIn(group) == resultFilesIn(whole));
 }
 
 // --resume keeps only results of the same drive and settings.

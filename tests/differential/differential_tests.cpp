@@ -5,6 +5,8 @@
 // both call the same kernels in the same order.)
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -62,6 +64,37 @@ double compareCsv(const fs::path& a, const fs::path& b) {
   return worst;
 }
 
+// The same for JSON: equal but for numbers within a relative 1e-9.
+double compareJson(const nlohmann::json& x, const nlohmann::json& y, const std::string& where) {
+  if (x.is_number() && y.is_number()) {
+    const double u = x.get<double>(), v = y.get<double>();
+    const double difference = std::abs(u - v) / std::max({std::abs(u), std::abs(v), 1e-300});
+    EXPECT_LE(difference, 1e-9) << where << ": " << u << " vs " << v;
+    return u == v ? 0.0 : difference;
+  }
+  EXPECT_EQ(x.type(), y.type()) << where;
+  double worst = 0;
+  if (x.is_object() && y.is_object()) {
+    EXPECT_EQ(x.size(), y.size()) << where;
+    for (const auto& [key, value] : x.items()) {
+      EXPECT_TRUE(y.contains(key)) << where << "." << key;
+      if (y.contains(key)) worst = std::max(worst, compareJson(value, y[key], where + "." + key));
+    }
+  } else if (x.is_array() && y.is_array()) {
+    EXPECT_EQ(x.size(), y.size()) << where;
+    for (std::size_t i = 0; i < std::min(x.size(), y.size()); ++i)
+      worst = std::max(worst, compareJson(x[i], y[i], where + "[" + std::to_string(i) + "]"));
+  } else {
+    EXPECT_EQ(x, y) << where;
+  }
+  return worst;
+}
+
+double compareJson(const fs::path& a, const fs::path& b) {
+  std::ifstream x(a), y(b);
+  return compareJson(nlohmann::json::parse(x), nlohmann::json::parse(y), a.filename().string());
+}
+
 class Differential : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Differential, GeneratedProgramAgreesWithTheInterpreter) {
@@ -85,9 +118,14 @@ TEST_P(Differential, GeneratedProgramAgreesWithTheInterpreter) {
   int files = 0;
   double worst = 0;
   for (const auto& entry : fs::directory_iterator(work / "generated")) {
+    // The manifest's run lines hold each point's run time.
+    if (entry.path().filename() == "manifest.txt") continue;
     const fs::path other = work / "interpreted" / entry.path().filename();
     ASSERT_TRUE(fs::exists(other)) << other;
-    worst = std::max(worst, compareCsv(entry.path(), other));
+    if (entry.path().extension() == ".json")
+      worst = std::max(worst, compareJson(entry.path(), other));
+    else
+      worst = std::max(worst, compareCsv(entry.path(), other));
     ++files;
   }
   EXPECT_GE(files, 2);  // the summary and at least one time series
@@ -134,7 +172,7 @@ TEST(Parallel, OperatingPointsOnSeveralThreadsWriteTheSameFiles) {
                       : std::vector<std::string>{beltcPath(), "sim", drive};
         command.insert(command.end(), {"--out", out.string(), "--quiet", "--jobs", jobs});
         const ProcessResult r = runProcess(command, true);
-        const auto files = filesIn(out);
+        const auto files = testing::resultFilesIn(out);
         if (jobs == "1") {
           referenceStatus[generated] = r.exitCode;
           referenceMessages[generated] = r.output;
@@ -165,7 +203,7 @@ TEST(Parallel, OperatingPointsOnSeveralThreadsWriteTheSameFiles) {
       EXPECT_GE(files, 3u);  // rigs.csv and a loop per condition
     } else {
       EXPECT_EQ(referenceStatus[true], 0);
-      EXPECT_EQ(files, 8u);  // the summary, six time series and the manifest
+      EXPECT_EQ(files, 8u);  // the summary, its JSON and six time series
     }
   }
   fs::remove_all(work);

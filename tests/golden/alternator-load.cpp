@@ -18,8 +18,64 @@ namespace {
 
 namespace rt = beltc::rt;
 
+// the drive's elements and nominal layout, for summary.json and the report
+constexpr std::string_view kDescription = R"json({
+  "belt": {"name":"PK6","mass_per_length_kg_per_m":0.1,"circulates":"clockwise"},
+  "elements": [
+    {"name":"Crank","kind":"pulley"},
+    {"name":"WaterPump","kind":"pulley"},
+    {"name":"Alternator","kind":"pulley"},
+    {"name":"Idler","kind":"pulley"},
+    {"name":"AC","kind":"pulley"},
+    {"name":"AlternatorRotor","kind":"rotor"},
+    {"name":"OAP","kind":"clutch"},
+    {"name":"Crank->WaterPump","kind":"span"},
+    {"name":"WaterPump->Alternator","kind":"span"},
+    {"name":"Alternator->Idler","kind":"span"},
+    {"name":"Idler->AC","kind":"span"},
+    {"name":"AC->Crank","kind":"span"}
+  ],
+  "pulleys": [
+    {"name":"Crank","centre_mm":[0.0,0.0],"radius_mm":80.0,"side":"inner","rotation":"clockwise",
+     "crank":true,"tensioner":null,"slip":"none","wrap_deg":85.17778731468898},
+    {"name":"WaterPump","centre_mm":[-122.0,270.0],"radius_mm":55.0,"side":"inner",
+     "rotation":"clockwise","crank":false,"tensioner":null,"slip":"none",
+     "wrap_deg":52.49910399865504},
+    {"name":"Alternator","centre_mm":[-69.0,402.0],"radius_mm":27.5,"side":"inner",
+     "rotation":"clockwise","crank":false,"tensioner":null,"slip":"none",
+     "wrap_deg":113.90632632412249},
+    {"name":"Idler","centre_mm":[44.0,343.0],"radius_mm":35.0,"side":"back",
+     "rotation":"counter-clockwise","crank":false,"tensioner":null,"slip":"none",
+     "wrap_deg":25.500431602762593},
+    {"name":"AC","centre_mm":[320.0,63.0],"radius_mm":60.0,"side":"inner","rotation":"clockwise",
+     "crank":false,"tensioner":null,"slip":"none","wrap_deg":133.91721396529607}
+  ],
+  "tensioners": [],
+  "spans": [
+    {"name":"Crank->WaterPump","from":"Crank","to":"WaterPump",
+     "leaves_at_mm":[-75.42267241987669,-26.672466797129466],
+     "arrives_at_mm":[-173.85308728866522,251.6626790769735]},
+    {"name":"WaterPump->Alternator","from":"WaterPump","to":"Alternator",
+     "leaves_at_mm":[-168.11460306759693,299.9740451710806],
+     "arrives_at_mm":[-92.05730153379847,416.98702258554033]},
+    {"name":"Alternator->Idler","from":"Alternator","to":"Idler",
+     "leaves_at_mm":[-45.95492658300421,417.00581857831406],
+     "arrives_at_mm":[14.669906560187156,323.9016854457822]},
+    {"name":"Idler->AC","from":"Idler","to":"AC",
+     "leaves_at_mm":[25.749350587206287,313.1350741502462],
+     "arrives_at_mm":[351.28682756478923,114.19701574243508]},
+    {"name":"AC->Crank","from":"AC","to":"Crank",
+     "leaves_at_mm":[335.1782837683108,4.95157451016752],
+     "arrives_at_mm":[20.237711691081028,-77.39790065310997]}
+  ],
+  "couplings": [
+    {"name":"OAP","kind":"clutch","from":"Alternator","to":"AlternatorRotor"}
+  ]
+})json";
+
 constexpr rt::ProgramInfo kProgram = {
-    "AlternatorLoad", "alternator-load", "36319f230c8e9e63", "0.1.0"};
+    "AlternatorLoad", "alternator-load", "36319f230c8e9e63", "0.1.0",
+    "alternator-load.belt", "17ac952f1c34fb54", kDescription};
 
 // where the drive file declares each element: its line counted from the previous entry's, its
 // column (run-time messages name them)

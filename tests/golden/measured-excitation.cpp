@@ -18,8 +18,37 @@ namespace {
 
 namespace rt = beltc::rt;
 
+// the drive's elements and nominal layout, for summary.json and the report
+constexpr std::string_view kDescription = R"json({
+  "belt": {"name":"PK6","mass_per_length_kg_per_m":0.1,"circulates":"clockwise"},
+  "elements": [
+    {"name":"Crank","kind":"pulley"},
+    {"name":"Alternator","kind":"pulley"},
+    {"name":"Crank->Alternator","kind":"span"},
+    {"name":"Alternator->Crank","kind":"span"}
+  ],
+  "pulleys": [
+    {"name":"Crank","centre_mm":[0.0,0.0],"radius_mm":80.0,"side":"inner","rotation":"clockwise",
+     "crank":true,"tensioner":null,"slip":"none","wrap_deg":195.083661995592},
+    {"name":"Alternator","centre_mm":[0.0,400.0],"radius_mm":27.5,"side":"inner",
+     "rotation":"clockwise","crank":false,"tensioner":null,"slip":"none",
+     "wrap_deg":164.91633800440798}
+  ],
+  "tensioners": [],
+  "spans": [
+    {"name":"Crank->Alternator","from":"Crank","to":"Alternator",
+     "leaves_at_mm":[-79.30794411658898,10.499999999999998],
+     "arrives_at_mm":[-27.26210579007746,403.60937500000006]},
+    {"name":"Alternator->Crank","from":"Alternator","to":"Crank",
+     "leaves_at_mm":[27.26210579007746,403.60937500000006],
+     "arrives_at_mm":[79.30794411658898,10.499999999999998]}
+  ],
+  "couplings": []
+})json";
+
 constexpr rt::ProgramInfo kProgram = {
-    "MeasuredExcitation", "measured-excitation", "b55e6e736e51abc7", "0.1.0"};
+    "MeasuredExcitation", "measured-excitation", "b55e6e736e51abc7", "0.1.0",
+    "measured-excitation.belt", "452f39dfe21cbaa2", kDescription};
 
 // where the drive file declares each element: its line counted from the previous entry's, its
 // column (run-time messages name them)

@@ -17,8 +17,81 @@ namespace {
 
 namespace rt = beltc::rt;
 
+// the drive's elements and nominal layout, for summary.json and the report
+constexpr std::string_view kDescription = R"json({
+  "belt": {"name":"PK6","mass_per_length_kg_per_m":0.1,"circulates":"clockwise"},
+  "elements": [
+    {"name":"Crank","kind":"pulley"},
+    {"name":"TensionerPulley","kind":"pulley"},
+    {"name":"WaterPump","kind":"pulley"},
+    {"name":"Alternator","kind":"pulley"},
+    {"name":"Idler","kind":"pulley"},
+    {"name":"SteeringPump","kind":"pulley"},
+    {"name":"AC","kind":"pulley"},
+    {"name":"Tensioner","kind":"tensioner"},
+    {"name":"Crank->TensionerPulley","kind":"span"},
+    {"name":"TensionerPulley->WaterPump","kind":"span"},
+    {"name":"WaterPump->Alternator","kind":"span"},
+    {"name":"Alternator->Idler","kind":"span"},
+    {"name":"Idler->SteeringPump","kind":"span"},
+    {"name":"SteeringPump->AC","kind":"span"},
+    {"name":"AC->Crank","kind":"span"}
+  ],
+  "pulleys": [
+    {"name":"Crank","centre_mm":[0.0,0.0],"radius_mm":80.0,"side":"inner","rotation":"clockwise",
+     "crank":true,"tensioner":null,"slip":"none","wrap_deg":144.23777658709017},
+    {"name":"TensionerPulley","centre_mm":[-49.99999999999999,120.00000000000001],"radius_mm":35.0,
+     "side":"back","rotation":"counter-clockwise","crank":false,"tensioner":"Tensioner",
+     "slip":"none","wrap_deg":97.9712375883183},
+    {"name":"WaterPump","centre_mm":[-122.0,270.0],"radius_mm":55.0,"side":"inner",
+     "rotation":"clockwise","crank":false,"tensioner":null,"slip":"none",
+     "wrap_deg":91.41035231457218},
+    {"name":"Alternator","centre_mm":[-69.0,402.0],"radius_mm":27.5,"side":"inner",
+     "rotation":"clockwise","crank":false,"tensioner":null,"slip":"none",
+     "wrap_deg":113.90632632412249},
+    {"name":"Idler","centre_mm":[44.0,343.0],"radius_mm":35.0,"side":"back",
+     "rotation":"counter-clockwise","crank":false,"tensioner":null,"slip":"none",
+     "wrap_deg":88.22442740090702},
+    {"name":"SteeringPump","centre_mm":[225.0,336.0],"radius_mm":65.0,"side":"inner",
+     "rotation":"clockwise","crank":false,"tensioner":null,"slip":"none",
+     "wrap_deg":103.09860612584998},
+    {"name":"AC","centre_mm":[320.0,63.0],"radius_mm":60.0,"side":"inner","rotation":"clockwise",
+     "crank":false,"tensioner":null,"slip":"none","wrap_deg":93.5426036375905}
+  ],
+  "tensioners": [
+    {"name":"Tensioner","type":"mechanical","pulley":"TensionerPulley","pivot_mm":[-50.0,200.0],
+     "arm_length_mm":80.0,"nominal_angle_deg":-90.0,
+     "stops_deg":[-119.99999999999999,-59.99999999999999],"locked":false}
+  ],
+  "spans": [
+    {"name":"Crank->TensionerPulley","from":"Crank","to":"TensionerPulley",
+     "leaves_at_mm":[-61.65497463568892,50.97709390179629],
+     "arrives_at_mm":[-23.025948596886085,97.69752141796413]},
+    {"name":"TensionerPulley->WaterPump","from":"TensionerPulley","to":"WaterPump",
+     "leaves_at_mm":[-31.653664977947248,149.80624081058534],
+     "arrives_at_mm":[-150.8299550346543,223.16162158336599]},
+    {"name":"WaterPump->Alternator","from":"WaterPump","to":"Alternator",
+     "leaves_at_mm":[-168.11460306759693,299.9740451710806],
+     "arrives_at_mm":[-92.05730153379847,416.98702258554033]},
+    {"name":"Alternator->Idler","from":"Alternator","to":"Idler",
+     "leaves_at_mm":[-45.95492658300421,417.00581857831406],
+     "arrives_at_mm":[14.669906560187156,323.9016854457822]},
+    {"name":"Idler->SteeringPump","from":"Idler","to":"SteeringPump",
+     "leaves_at_mm":[62.18036267588687,313.0922349050749],
+     "arrives_at_mm":[191.2364693162101,391.5429923191466]},
+    {"name":"SteeringPump->AC","from":"SteeringPump","to":"AC",
+     "leaves_at_mm":[286.74959427023634,356.2974778596061],
+     "arrives_at_mm":[376.9996254802181,81.73613340886712]},
+    {"name":"AC->Crank","from":"AC","to":"Crank",
+     "leaves_at_mm":[335.1782837683108,4.95157451016752],
+     "arrives_at_mm":[20.237711691081028,-77.39790065310997]}
+  ],
+  "couplings": []
+})json";
+
 constexpr rt::ProgramInfo kProgram = {
-    "ReferenceRigid", "reference-rigid", "4033405b0fab2442", "0.1.0"};
+    "ReferenceRigid", "reference-rigid", "4033405b0fab2442", "0.1.0",
+    "reference-rigid.belt", "c71e56a2bf9e434a", kDescription};
 
 // where the drive file declares each element: its line counted from the previous entry's, its
 // column (run-time messages name them)

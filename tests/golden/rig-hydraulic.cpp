@@ -12,7 +12,8 @@ namespace {
 namespace rt = beltc::rt;
 
 constexpr rt::ProgramInfo kProgram = {
-    "TensionerRigHydraulic", "rig-hydraulic", "7566c0deb8621a01", "0.1.0"};
+    "TensionerRigHydraulic", "rig-hydraulic", "7566c0deb8621a01", "0.1.0",
+    "rig-hydraulic.belt", "9d2b3b09798cf3fc", ""};
 
 const std::vector<rt::RigSpec>& rigs() {
   static const std::vector<rt::RigSpec> list = {

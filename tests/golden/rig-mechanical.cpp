@@ -12,7 +12,8 @@ namespace {
 namespace rt = beltc::rt;
 
 constexpr rt::ProgramInfo kProgram = {
-    "TensionerRigMechanical", "rig-mechanical", "17acda388ecf5f7d", "0.1.0"};
+    "TensionerRigMechanical", "rig-mechanical", "17acda388ecf5f7d", "0.1.0",
+    "rig-mechanical.belt", "c689ebc7f4e25ec8", ""};
 
 const std::vector<rt::RigSpec>& rigs() {
   static const std::vector<rt::RigSpec> list = {

@@ -17,8 +17,45 @@ namespace {
 
 namespace rt = beltc::rt;
 
+// the drive's elements and nominal layout, for summary.json and the report
+constexpr std::string_view kDescription = R"json({
+  "belt": {"name":"PK6","mass_per_length_kg_per_m":0.1,"circulates":"clockwise"},
+  "elements": [
+    {"name":"Crank","kind":"pulley"},
+    {"name":"Compressor","kind":"pulley"},
+    {"name":"Idler","kind":"pulley"},
+    {"name":"Crank->Idler","kind":"span"},
+    {"name":"Idler->Compressor","kind":"span"},
+    {"name":"Compressor->Crank","kind":"span"}
+  ],
+  "pulleys": [
+    {"name":"Crank","centre_mm":[0.0,0.0],"radius_mm":80.0,"side":"inner","rotation":"clockwise",
+     "crank":true,"tensioner":null,"slip":"none","wrap_deg":192.98515098958953},
+    {"name":"Compressor","centre_mm":[320.0,63.0],"radius_mm":60.0,"side":"inner",
+     "rotation":"clockwise","crank":false,"tensioner":null,"slip":"none",
+     "wrap_deg":180.84096246955409},
+    {"name":"Idler","centre_mm":[170.0,120.0],"radius_mm":35.0,"side":"back",
+     "rotation":"counter-clockwise","crank":false,"tensioner":null,"slip":"none",
+     "wrap_deg":13.826113459143615}
+  ],
+  "tensioners": [],
+  "spans": [
+    {"name":"Crank->Idler","from":"Crank","to":"Idler",
+     "leaves_at_mm":[-2.3290055154356524,79.96609114686719],
+     "arrives_at_mm":[171.0189399130031,85.01483512324559]},
+    {"name":"Idler->Compressor","from":"Idler","to":"Compressor",
+     "leaves_at_mm":[179.35003285413717,86.27201628281708],
+     "arrives_at_mm":[303.9713722500506,120.81940065802785]},
+    {"name":"Compressor->Crank","from":"Compressor","to":"Crank",
+     "leaves_at_mm":[335.1782837683108,4.95157451016752],
+     "arrives_at_mm":[20.237711691081028,-77.39790065310997]}
+  ],
+  "couplings": []
+})json";
+
 constexpr rt::ProgramInfo kProgram = {
-    "ThreePulley", "three-pulley", "3e3c076ece613325", "0.1.0"};
+    "ThreePulley", "three-pulley", "3e3c076ece613325", "0.1.0",
+    "three-pulley.belt", "629227f9071bed4e", kDescription};
 
 // where the drive file declares each element: its line counted from the previous entry's, its
 // column (run-time messages name them)

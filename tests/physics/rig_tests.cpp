@@ -186,7 +186,7 @@ TEST(Rig, AFailedConditionIsReportedWithTheDrivesName) {
   std::filesystem::remove_all(options.outputDirectory);
   std::ostringstream errors;
   std::streambuf* before = std::cerr.rdbuf(errors.rdbuf());
-  const int status = rt::runProgram({"RigDrive", "rig", "identity", "0"}, {}, rigs, options,
+  const int status = rt::runProgram({"RigDrive", "rig", "identity", "0", "", "", ""}, {}, rigs, options,
                                     [](rt::ResultsDirectory&) { return 0; });
   std::cerr.rdbuf(before);
   EXPECT_EQ(status, 2);

@@ -99,7 +99,7 @@ TEST(Robustness, MutatedExamplesGetDiagnosticsNeverCrashes) {
         options.writeSeries = false;
         options.quiet = true;
         int status = 0;
-        ASSERT_NO_THROW(status = rt::runProgram({"Mutant", "mutant", "mutant", "0"}, {}, rigs,
+        ASSERT_NO_THROW(status = rt::runProgram({"Mutant", "mutant", "mutant", "0", "", "", ""}, {}, rigs,
                                                 options, [](rt::ResultsDirectory&) { return 0; }))
             << text;
         EXPECT_NE(status, 1) << text;

@@ -39,6 +39,8 @@ struct RunOptions {
   // Keep the complete results of an earlier run of the same program and
   // settings in the output directory, and run only the rest.
   bool resume = false;
+  // Write DIR/report.html once the run is done (report.hpp).
+  bool report = false;
 };
 
 // The file of an operating point's time series: "<analysis>-<speed>rpm.csv".

@@ -47,6 +47,7 @@
 
 #include "beltc/runtime/integrators/common.hpp"
 #include "beltc/runtime/interrupt.hpp"
+#include "beltc/runtime/progress.hpp"
 
 namespace beltc::rt {
 
@@ -404,7 +405,9 @@ SimulationResult simulate(Integrator& integrator, Hybrid& model, double t0,
   // step over a few ulp).
   const double negligible =
       16.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t0), std::abs(tEnd));
+  progress::span(t0, tEnd);
   while (t < tEnd) {
+    progress::at(t);
     if (stopSignal()) {
       result.interrupted = true;
       return finish(false, std::string("interrupted by ") + signalName(stopSignal()), t);

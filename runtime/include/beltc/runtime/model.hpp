@@ -14,6 +14,16 @@ namespace beltc::rt {
 
 enum class IntegratorKind { DormandPrince, BulirschStoer, Cvode };
 
+// Its name in the drive file (`integrator = dopri5`).
+inline const char* integratorName(IntegratorKind k) {
+  switch (k) {
+    case IntegratorKind::DormandPrince: return "dopri5";
+    case IntegratorKind::BulirschStoer: return "bulirsch_stoer";
+    case IntegratorKind::Cvode: return "cvode";
+  }
+  return "?";
+}
+
 // Which integrators a model type needs. A generated model declares
 // `static constexpr IntegratorSet kIntegrators` with the ones its analyses
 // name, so that its program compiles only those; others get all three.

@@ -8,20 +8,11 @@
 
 #include "beltc/runtime/analysis.hpp"
 #include "beltc/runtime/interrupt.hpp"
+#include "beltc/runtime/report.hpp"
 #include "beltc/runtime/results_directory.hpp"
 #include "beltc/runtime/rig.hpp"
 
 namespace beltc::rt {
-
-// What a program (generated, or the interpreter's run) says of itself.
-struct ProgramInfo {
-  std::string_view drive;    // the drive's name, in messages
-  std::string_view results;  // default output directory: results/<this>
-  // What determines the results (the drive file, its time series, beltc's
-  // version): a run resumes only the results of the same identity.
-  std::string_view identity;
-  std::string_view version;  // of the beltc that generated it
-};
 
 enum class OptionsResult { Run, Help, Version, Error };
 
@@ -47,6 +38,14 @@ int runProgram(const ProgramInfo& info, const std::vector<AnalysisSpec>& analyse
 int programMain(int argc, char** argv, const ProgramInfo& info,
                 const std::vector<AnalysisSpec>& analyses, const std::vector<RigSpec>& rigs,
                 const std::function<int(const RunOptions&, ResultsDirectory&)>& runTheAnalyses);
+
+// After a run that wrote its results (status 0 or 2), DIR/report.html
+// (report.hpp) from what is in DIR: results of `identity` only. Says where
+// it is (or why not); returns the status, or 1 if no report was written.
+int reportAfterRun(const RunOptions& options, std::string_view version, std::string_view identity,
+                   const std::string& driveFile, int status);
+// Prints the report's warnings, and where it is or why not: false if not.
+bool sayReport(const ReportOutcome& outcome, const std::string& directory, bool quiet);
 
 // The `main` of a generated program that holds rigs only.
 int rigMain(int argc, char** argv, const ProgramInfo& info, const std::vector<RigSpec>& rigs);
