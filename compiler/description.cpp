@@ -35,13 +35,18 @@ std::string bodyName(const ir::Model& m, const ir::Body& b) {
                                           : m.rotors[static_cast<std::size_t>(b.index)].name;
 }
 
+// Names are the drive file's bytes: invalid UTF-8 is replaced, not thrown at.
+std::string dumped(const Json& j) {
+  return j.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
 // An entry on as few lines of at most 100 characters as its members fill.
 std::string entry(const Json& j) {
   std::string text = "    {";
   std::size_t column = text.size();
   bool first = true;
   for (const auto& [key, value] : j.items()) {
-    const std::string member = (first ? "" : ",") + Json(key).dump() + ":" + value.dump();
+    const std::string member = (first ? "" : ",") + dumped(Json(key)) + ":" + dumped(value);
     if (!first && column + member.size() > 98) {
       text += ",\n     ";
       column = 5;

@@ -246,6 +246,7 @@
     });
     let forceScale = 1;
     function update(state) {
+      update.wraps = {};
       const centres = pulleys.map((p) => p.centre_mm.slice());
       tensioners.forEach((t, i) => {
         const angle = state && state.arms ? state.arms[i] : t.nominal_angle_deg;
@@ -299,6 +300,7 @@
         const turn = (Math.atan2(to[1] - c[1], to[0] - c[0]) -
                       Math.atan2(from[1] - c[1], from[0] - c[0])) * sense(p);
         const wrap = ((turn % (2 * Math.PI)) + 2 * Math.PI) % (2 * Math.PI);
+        update.wraps[p.name] = wrap * 180 / Math.PI;
         // y is flipped on the screen: counter-clockwise is SVG's sweep 0.
         wraps[i].setAttribute("d", "M " + X(from[0]) + " " + Y(from[1]) + " A " + p.radius_mm +
           " " + p.radius_mm + " 0 " + (wrap > Math.PI ? 1 : 0) + " " + (sense(p) > 0 ? 0 : 1) +
@@ -335,6 +337,12 @@
     tangentError = Math.max(tangentError, d);
   }
   layoutSvg.dataset.tangentErrorMm = String(tangentError);
+  // The drawn belt's wrap on each pulley against the compiler's.
+  let wrapError = 0;
+  for (const p of pulleys)
+    if (p.name in drawLayout.wraps)
+      wrapError = Math.max(wrapError, Math.abs(drawLayout.wraps[p.name] - p.wrap_deg));
+  layoutSvg.dataset.wrapErrorDeg = String(wrapError);
   // The design's figures in the hover texts, at the first operating point.
   const design = data.design;
   if (design && design.operating_points && design.operating_points.length) {
@@ -360,8 +368,11 @@
       if (l.points) one.paths = () => null;  // points only
       series.push(one);
       values.push(l.values);
-      if (l.band) bands.push({series: [values.length - 1, l.band], fill: l.colour + "22"});
+      // uPlot's band: [the upper series, the lower one]
+      if (l.band) bands.push({series: [l.band, values.length - 1], fill: l.colour + "22"});
     });
+    // Which summary column each line shows (for the browser test).
+    box.dataset.columns = JSON.stringify(lines.map((l) => l.column || null));
     const width = Math.max(400, Math.min(1100, (parent.clientWidth || 1000) - 10));
     const u = new uPlot({
       title: title, width: width, height: (options && options.height) || 320,
@@ -388,10 +399,11 @@
           (!kind || c.kind === kind) && !seen.includes(c.element)) seen.push(c.element);
     return seen;
   };
-  function speedPlot(parent, list, title, yLabel, quantity, stats, kind, only) {
+  function speedPlot(parent, unsorted, title, yLabel, quantity, stats, kind, only) {
     const elements = elementsWith(quantity, stats.line, kind).filter((e) =>
       !only || only.includes(e));
     if (!elements.length) return;
+    const list = unsorted.slice().sort((a, b) => a.speed_rpm - b.speed_rpm);
     const x = list.map((p) => p.speed_rpm);
     const value = (p, name) => (p.values && p.values[name] != null ? p.values[name] : null);
     const lines = [];
@@ -399,13 +411,13 @@
       const c = colour(i);
       const main = columnOf(e, quantity, stats.line);
       lines.push({label: e + (stats.line ? " " + stats.line : ""), colour: c, width: 2,
-                  values: list.map((p) => value(p, main.name))});
+                  column: main.name, values: list.map((p) => value(p, main.name))});
       const mainIndex = lines.length;
       for (const extra of stats.band || []) {
         const col = columnOf(e, quantity, extra);
         if (!col) continue;
         lines.push({label: e + " " + extra, colour: c, width: 0.75, dash: [4, 3],
-                    values: list.map((p) => value(p, col.name))});
+                    column: col.name, values: list.map((p) => value(p, col.name))});
       }
       if ((stats.band || []).length === 2 && lines.length === mainIndex + 2)
         lines[mainIndex + 1].band = mainIndex + 1;
@@ -472,13 +484,15 @@
     const pointSelect = el("select", {id: "trace-point"});
     series.forEach((s, i) => pointSelect.append(el("option", {value: i,
       text: pointLabel(points[s.point])})));
+    // Picked by kind and quantity: the crank's angle is not on the arms' axis.
+    const keyOf = (c) => (c.kind ? c.kind + " " : "") + c.quantity;
     const quantities = [];
     seriesColumns.slice(1).forEach((c) => {
-      if (!quantities.includes(c.quantity)) quantities.push(c.quantity);
+      if (!quantities.includes(keyOf(c))) quantities.push(keyOf(c));
     });
     const quantitySelect = el("select", {id: "trace-quantity"});
     for (const q of quantities) quantitySelect.append(el("option", {value: q, text: q}));
-    quantitySelect.value = quantities.includes("force") ? "force" : quantities[0];
+    quantitySelect.value = quantities.includes("span force") ? "span force" : quantities[0];
     const picks = el("div", {class: "picks"});
     const box = el("div", {class: "trace"});
     const note = el("p", {class: "note"});
@@ -490,7 +504,7 @@
     let chosen = {};
     function columnsOfQuantity(q) {
       const list = [];
-      seriesColumns.forEach((c, i) => { if (i > 0 && c.quantity === q) list.push(i); });
+      seriesColumns.forEach((c, i) => { if (i > 0 && keyOf(c) === q) list.push(i); });
       return list;
     }
     function rebuildPicks() {
@@ -572,13 +586,25 @@
     campbellSection.append(el("p", {class: "note", text: "No modes.json in the results: an " +
       "analysis with modes = true has beltc run and sim write it (docs/modes.md)."}));
   } else {
-    for (const [name, list] of Object.entries(groupBy(modes.operating_points, "analysis"))) {
-      const x = list.map((p) => p.speed_rpm);
+    for (const [name, unsorted] of Object.entries(groupBy(modes.operating_points, "analysis"))) {
+      const list = unsorted.slice().sort((a, b) => a.speed_rpm - b.speed_rpm);
+      // The modes at the operating points; the orders' lines over a fine
+      // grid between them (straight on the log axis only piecewise).
+      const at = list.map((p) => p.speed_rpm);
+      const x = [];
+      for (let i = 0; i < at.length; ++i) {
+        x.push(at[i]);
+        if (i + 1 < at.length)
+          for (let k = 1; k < 20; ++k) x.push(at[i] + (at[i + 1] - at[i]) * k / 20);
+      }
+      const pointAt = (s) => list.find((p) => p.speed_rpm === s);
       const most = Math.max(0, ...list.map((p) => (p.arms_free ? p.arms_free.modes.length : 0)));
       const lines = [];
       for (let m = 0; m < most; ++m)
-        lines.push({label: "mode " + (m + 1), colour: colour(m), points: true, values: list.map((p) =>
-          p.arms_free && p.arms_free.modes[m] ? p.arms_free.modes[m].frequency_Hz : null)});
+        lines.push({label: "mode " + (m + 1), colour: colour(m), points: true, values: x.map((s) => {
+          const p = pointAt(s);
+          return p && p.arms_free && p.arms_free.modes[m] ? p.arms_free.modes[m].frequency_Hz : null;
+        })});
       for (const order of modes.excitation_orders || [])
         lines.push({label: "order " + order, colour: "#555555", width: 1, dash: [6, 4],
                     values: x.map((s) => order * s / 60)});
@@ -613,13 +639,14 @@
     for (const r of [1, 0.1, 0.01, 0.001, 0.0001])
       rate.append(el("option", {value: r, text: r === 1 ? "real time" : r + " × real time"}));
     rate.value = "0.01";
-    const slider = el("input", {id: "animation-time", type: "range", min: 0, max: 1000,
-                                value: 0, step: 1});
+    const slider = el("input", {id: "animation-time", type: "range", min: 0, max: 1,
+                                value: 0, step: 1});  // a sample index
     const clock = el("span", {id: "animation-clock", class: "clock"});
     const readout = el("div", {class: "readout", id: "animation-readout"});
     const picture = svg("svg", {id: "animation-drawing", class: "drive"});
+    const sampling = el("p", {class: "note", id: "animation-sampling"});
     animationSection.append(el("div", {class: "controls"}, pointSelect, play, rate, slider, clock),
-      picture, readout, el("p", {class: "note", text: "Spans coloured by their force, blue " +
+      picture, readout, sampling, el("p", {class: "note", text: "Spans coloured by their force, blue " +
         "(none) to red (the greatest of the operating point); slack spans grey and dashed. " +
         "A mark on each pulley turns with it (its speed integrated over the samples)."}));
     const drawFrame = drawDrive(picture);
@@ -630,6 +657,12 @@
       const cols = decoded[i];
       const t = cols[0];
       const n = t.length;
+      const step = n > 1 ? (t[n - 1] - t[0]) / (n - 1) : 0;
+      sampling.textContent = series[i].decimated ?
+        "Drawn from the decimated series (" + series[i].shown + " of " + series[i].rows +
+        " samples, each pair a run's least and greatest value): events shorter than " +
+        fmt(2 * step * 1e3, 2) + " ms blur; the series file has every sample." :
+        "Every sample, " + fmt(step * 1e3, 3) + " ms apart: the slider steps through them.";
       // Each pulley's turn: the crank's angle where there is one, else its
       // speed [rpm] integrated by trapezoids.
       const turns = pulleys.map((p) => {
@@ -664,7 +697,8 @@
       drawFrame({turns: c.turns.map((a) => a[k]),
                  arms: c.arms.map((a, i) => (a ? a[k] : tensioners[i].nominal_angle_deg)),
                  forces: c.forces.map((f) => (f ? f[k] : null))});
-      slider.value = String(Math.round(1000 * (c.time - t[0]) / ((t[t.length - 1] - t[0]) || 1)));
+      slider.max = String(t.length - 1);
+      slider.value = String(k);
       clock.textContent = "t = " + c.time.toFixed(5) + " s";
       picture.dataset.time = String(c.time);
       picture.dataset.sample = String(k);
@@ -691,7 +725,7 @@
     });
     slider.addEventListener("input", () => {
       const t = current.t;
-      setTime(t[0] + Number(slider.value) / 1000 * (t[t.length - 1] - t[0]));
+      setTime(t[Math.min(t.length - 1, Number(slider.value))]);
     });
     pointSelect.addEventListener("change", prepare);
     prepare();
@@ -712,8 +746,8 @@
     if (tab === "traces" && traceSection.drawTrace) traceSection.drawTrace();
     if (tab === "animation" && controls.setTime) {
       if (h.point !== undefined) controls.select(Number(h.point));
-      if (h.t !== undefined) controls.setTime(Number(h.t));
-      if (h.at !== undefined) controls.setFraction(Number(h.at));
+      if (Number.isFinite(Number(h.t)) && h.t !== "") controls.setTime(Number(h.t));
+      if (Number.isFinite(Number(h.at)) && h.at !== "") controls.setFraction(Number(h.at));
     }
   }
   window.addEventListener("hashchange", route);

@@ -59,6 +59,16 @@ inline std::map<std::string, std::string> resultFilesIn(const std::filesystem::p
 inline std::string readExample(const std::string& name) {
   return readFile(sourcePath("examples/" + name));
 }
+// The reference drive's text with its Sweep in steps of `step` rpm, settling
+// for `settle` engine cycles (longer runs, for interruption and progress).
+inline std::string referenceWithSweep(int step, int settle) {
+  std::string text = readExample("reference.belt");
+  text.replace(text.find("speed = 700 rpm .. 1700 rpm step 250 rpm"), 40,
+               "speed = 700 rpm .. 1700 rpm step " + std::to_string(step) + " rpm");
+  text.replace(text.rfind("settle = 20 cycles"), 18,
+               "settle = " + std::to_string(settle) + " cycles");
+  return text;
+}
 // The reference drive without belt mass and with its tensioner's spring and
 // stops taken out: a drive with no static equilibrium.
 inline std::string referenceWithoutSpring() {

@@ -214,7 +214,11 @@ int writeRunDesign(const ir::Model& m, const rt::RunOptions& options, int status
 // and with --report the report.
 int afterRun(const ir::Model& m, const std::string& file, const rt::RunOptions& options,
              int status) {
-  if (m.analyses.empty()) return status;
+  // Not for a drive without analyses, nor for `--analysis RIG`.
+  if (std::none_of(m.analyses.begin(), m.analyses.end(), [&](const ir::Analysis& a) {
+        return options.onlyAnalysis.empty() || a.name == options.onlyAnalysis;
+      }))
+    return status;
   status = writeRunDesign(m, options, writeRunModes(m, options, status));
   if (!options.report) return status;
   return rt::reportAfterRun(options, kBeltcVersion, m.identity, file, status);

@@ -220,19 +220,26 @@ int programMain(int argc, char** argv, const ProgramInfo& info,
   const int status = runProgram(info, analyses, rigs, options, [&](ResultsDirectory& directory) {
     return runTheAnalyses(options, directory);
   });
-  if (!options.report || analyses.empty()) return status;
+  // Not for a drive without analyses, nor for `--analysis RIG`.
+  if (!options.report || std::none_of(analyses.begin(), analyses.end(), [&](const AnalysisSpec& a) {
+        return options.onlyAnalysis.empty() || a.name == options.onlyAnalysis;
+      }))
+    return status;
   return reportAfterRun(options, info.version, info.identity, "", status);
 }
 
 int reportAfterRun(const RunOptions& options, std::string_view version,
                    std::string_view identity, const std::string& driveFile, int status) {
-  if (status != 0 && status != 2) return status;
+  // After an interruption too: the report of the points that ran (it says
+  // the others did not); the status stays the interruption's.
+  if (status == 1) return status;
   ReportRequest request;
   request.directory = options.outputDirectory;
   request.version = version;
   request.identity = identity;
   request.driveFile = driveFile;
-  return sayReport(writeReport(request), options.outputDirectory, options.quiet) ? status : 1;
+  const bool written = sayReport(writeReport(request), options.outputDirectory, options.quiet);
+  return written || status >= 128 ? status : 1;
 }
 
 bool sayReport(const ReportOutcome& outcome, const std::string& directory, bool quiet) {

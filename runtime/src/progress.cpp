@@ -1,5 +1,6 @@
 #include "beltc/runtime/progress.hpp"
 
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -46,7 +47,7 @@ void ProgressLine::clear() {
 }
 
 std::string ProgressLine::line() const {
-  const std::size_t total = labels_.size(), done = done_.load();
+  const std::size_t total = labels_.size() - skipped_.load(), done = done_.load();
   double fraction = static_cast<double>(done);
   std::string running;
   for (const progress::Slot& s : slots_) {
@@ -56,8 +57,8 @@ std::string ProgressLine::line() const {
     const double end = s.end.load(std::memory_order_relaxed);
     const double t = s.time.load(std::memory_order_relaxed);
     char text[64];
-    std::snprintf(text, sizeof text, " %.3g/%.3g s", t, end);
-    running += (running.empty() ? "; " : ", ") + labels_[static_cast<std::size_t>(task)] +
+    std::snprintf(text, sizeof text, ": %.3g/%.3g s", t, end);
+    running += (running.empty() ? "; running " : ", ") + labels_[static_cast<std::size_t>(task)] +
                (end > 0 ? text : "");
     if (end > start) fraction += std::min(1.0, std::max(0.0, (t - start) / (end - start)));
   }
@@ -65,15 +66,21 @@ std::string ProgressLine::line() const {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   char head[160];
   std::snprintf(head, sizeof head, "%zu of %zu %s done", done, total, noun_.c_str());
-  std::string text = head + running;
+  std::string text = head;
+  // The time left, first (a narrow terminal cuts the end of the line).
   if (fraction > 0.02 * static_cast<double>(total) || done > 0) {
     const double left = elapsed * (static_cast<double>(total) - fraction) / fraction;
     char tail[64];
-    std::snprintf(tail, sizeof tail, "; about %.0f s left", left);
+    std::snprintf(tail, sizeof tail, ", about %.0f s left", left);
     text += tail;
   }
-  // One terminal line: what does not fit is cut.
-  if (text.size() > 150) text = text.substr(0, 147) + "...";
+  text += running;
+  // One terminal line: what does not fit is cut (a line that wrapped would
+  // not be cleared whole).
+  winsize size{};
+  const std::size_t width =
+      ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 8 ? size.ws_col - 1 : 79;
+  if (text.size() > width) text = text.substr(0, width - 3) + "...";
   return text;
 }
 

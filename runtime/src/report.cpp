@@ -137,11 +137,60 @@ std::string base64Floats(const std::vector<double>& values) {
   return out;
 }
 
-// JSON inside <script>: "</" would end the element.
-std::string scriptSafe(std::string text) {
-  for (std::size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3)
-    text.replace(at, 2, "<\\/");
-  return text;
+// JSON inside <script>: no `<`, `>` or `&` at all (they occur only inside
+// its strings, where \u003c and the like read the same), so that nothing in
+// a name can end the element or open a comment in it.
+std::string scriptSafe(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    if (c == '<') out += "\\u003c";
+    else if (c == '>') out += "\\u003e";
+    else if (c == '&') out += "\\u0026";
+    else out += c;
+  }
+  return out;
+}
+
+// A string member, or "" where it is absent or not a string.
+std::string member(const Json& j, const char* key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
+// What in summary.json is not as this beltc writes it (the members the
+// report reads), or empty.
+std::string structureProblem(const Json& s) {
+  const auto isArrayOfObjects = [&](const char* key) {
+    const auto it = s.find(key);
+    return it != s.end() && it->is_array() &&
+           std::all_of(it->begin(), it->end(), [](const Json& e) { return e.is_object(); });
+  };
+  for (const char* key : {"operating_points", "columns", "series_columns", "analyses"})
+    if (!isArrayOfObjects(key)) return std::string("`") + key + "` is not a list of records";
+  if (!s.contains("model") || !s["model"].is_object()) return "`model` is not a record";
+  for (const Json& c : s["series_columns"])
+    if (member(c, "name").empty()) return "a series column has no name";
+  for (const Json& c : s["columns"])
+    if (member(c, "name").empty()) return "a summary column has no name";
+  for (const Json& p : s["operating_points"]) {
+    if (member(p, "analysis").empty() || !p.contains("speed_rpm") || !p["speed_rpm"].is_number() ||
+        !p.contains("status") || !p["status"].is_string() || !p.contains("values") ||
+        !p["values"].is_object())
+      return "an operating point lacks its analysis, speed, status or values";
+    if (p.contains("series") && !p["series"].is_null()) {
+      // A file of the directory itself, never a path out of it.
+      const std::string file = member(p, "series");
+      if (file.empty() || file.find('/') != std::string::npos || file.starts_with("."))
+        return "an operating point's series is not a file name of the directory";
+    }
+  }
+  return {};
+}
+
+std::string dumped(const Json& j, int indent = -1) {
+  // Names are the drive file's bytes: invalid UTF-8 is replaced, not thrown at.
+  return j.dump(indent, ' ', false, Json::error_handler_t::replace);
 }
 
 std::string htmlEscape(std::string_view text) {
@@ -183,7 +232,8 @@ std::vector<std::vector<double>> decimateMinMax(const std::vector<std::vector<do
   return out;
 }
 
-ReportOutcome writeReport(const ReportRequest& request) {
+namespace {
+ReportOutcome reportOf(const ReportRequest& request) {
   ReportOutcome outcome;
   const fs::path dir(request.directory);
   const std::string shown = request.directory;
@@ -209,24 +259,29 @@ ReportOutcome writeReport(const ReportRequest& request) {
     outcome.error = shown + "/summary.json is truncated or not JSON: run the drive again";
     return outcome;
   }
-  const std::string format = summary.value("format", "");
-  const std::string version = summary.value("beltc", "");
+  const std::string format = member(summary, "format");
+  const std::string version = member(summary, "beltc");
   if (format != kSummaryFormat || version != request.version) {
     outcome.error = shown + " holds results of beltc " + (version.empty() ? "?" : version) + " (" +
                     (format.empty() ? "no format" : format) + "); this is beltc " +
                     std::string(request.version) + " (" + kSummaryFormat + "): run the drive again";
     return outcome;
   }
-  const std::string identity = summary.value("identity", "");
+  if (const std::string problem = structureProblem(summary); !problem.empty()) {
+    outcome.error = shown + "/summary.json is not as beltc " + std::string(request.version) +
+                    " writes it (" + problem + "): run the drive again";
+    return outcome;
+  }
+  const std::string identity = member(summary, "identity");
   if (identity != manifest.program) {
     outcome.error = shown + "/summary.json is of another run than its manifest.txt (identity " +
                     identity + ", the manifest's " + manifest.program + "): run the drive again";
     return outcome;
   }
   if (!request.identity.empty() && identity != request.identity) {
-    outcome.error = shown + " holds results of another drive: " + summary.value("source", "?") +
-                    " (drive " + summary.value("drive", "?") + ", content hash " +
-                    summary.value("source_hash", "?") + "), not of " + request.driveFile +
+    outcome.error = shown + " holds results of another drive: " + member(summary, "source") +
+                    " (drive " + member(summary, "drive") + ", content hash " +
+                    member(summary, "source_hash") + "), not of " + request.driveFile +
                     " as it is now; run it again";
     return outcome;
   }
@@ -241,7 +296,7 @@ ReportOutcome writeReport(const ReportRequest& request) {
   for (Json& p : summary["operating_points"]) {
     p["run_time_s"] = nullptr;
     for (const auto& [key, run] : manifest.runs)
-      if (key.first == p.value("analysis", "") && p["speed_rpm"].is_number() &&
+      if (key.first == member(p, "analysis") &&
           std::strtod(key.second.c_str(), nullptr) == p["speed_rpm"].get<double>() &&
           run.size() == 4)
         p["run_time_s"] = std::strtod(run[3].c_str(), nullptr);
@@ -258,12 +313,12 @@ ReportOutcome writeReport(const ReportRequest& request) {
   const Json& points = summary["operating_points"];
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Json& p = points[k];
-    if (!p["series"].is_string()) continue;
-    const std::string file = p["series"].get<std::string>();
+    const std::string file = member(p, "series");
+    if (file.empty()) continue;
     std::string text;
     if (!readText(dir / file, text)) {
-      outcome.warnings.push_back(file + " is missing: " + p.value("analysis", "") + " at " +
-                                 p["speed_rpm"].dump() + " rpm has no time traces");
+      outcome.warnings.push_back(file + " is missing: " + member(p, "analysis") + " at " +
+                                 dumped(p["speed_rpm"]) + " rpm has no time traces");
       continue;
     }
     Series s = readSeries(text);
@@ -275,20 +330,31 @@ ReportOutcome writeReport(const ReportRequest& request) {
     }
     if (!s.problem.empty())
       outcome.warnings.push_back(file + " is truncated: " + s.problem + "; its traces stop at " +
-                                 (s.rows ? Json(s.columns[0].back()).dump() + " s" : "the start"));
+                                 (s.rows ? dumped(Json(s.columns[0].back())) + " s" : "the start"));
     if (s.rows == 0) continue;
     samples += s.rows * s.header.size();
     all.push_back({k, std::move(s)});
   }
   const std::size_t budget = request.seriesBudget * 3 / 16;  // floats
-  // Equal samples per series when they must be cut; at fewest 500 rows a
-  // series, and only as many series as then fit (spread over the points).
+  // When they must be cut: the longest series cut to the same number of
+  // rows, as many as the budget leaves once the shorter ones are whole; at
+  // fewest 500 rows a series, and then only as many series as fit (spread
+  // over the points).
   std::vector<std::size_t> keep(all.size());
   for (std::size_t i = 0; i < all.size(); ++i) keep[i] = i;
   std::size_t rowsEach = 0;  // 0: not decimated
   if (samples > budget && !all.empty()) {
     const std::size_t width = all[0].series.header.size();
-    rowsEach = budget / (width * all.size());
+    std::vector<std::size_t> lengths;
+    for (const PointSeries& ps : all) lengths.push_back(ps.series.rows);
+    std::sort(lengths.begin(), lengths.end());
+    std::size_t rowsLeft = budget / width;
+    rowsEach = rowsLeft / lengths.size();
+    for (std::size_t i = 0; i < lengths.size(); ++i) {
+      rowsEach = rowsLeft / (lengths.size() - i);
+      if (lengths[i] > rowsEach) break;
+      rowsLeft -= lengths[i];
+    }
     if (rowsEach < 500) {
       rowsEach = 500;
       const std::size_t fit = std::max<std::size_t>(1, budget / (width * rowsEach));
@@ -335,12 +401,12 @@ ReportOutcome writeReport(const ReportRequest& request) {
 
   std::string html;
   html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  html += "<title>" + htmlEscape(summary.value("drive", "drive")) + ": beltc report</title>\n";
+  html += "<title>" + htmlEscape(member(summary, "drive")) + ": beltc report</title>\n";
   html += "<style>\n" + std::string(assetText("uplot.css")) + "\n</style>\n";
   html += "<style>\n" + std::string(assetText("report.css")) + "\n</style>\n";
   html += "<script>\n" + std::string(assetText("uplot.js")) + "\n</script>\n";
   html += "</head>\n<body>\n<noscript>The report draws its plots with JavaScript.</noscript>\n";
-  html += "<script type=\"application/json\" id=\"beltc-data\">" + scriptSafe(data.dump()) +
+  html += "<script type=\"application/json\" id=\"beltc-data\">" + scriptSafe(dumped(data)) +
           "</script>\n";
   html += "<script>\n" + std::string(assetText("report.js")) + "\n</script>\n";
   html += "</body>\n</html>\n";
@@ -348,6 +414,23 @@ ReportOutcome writeReport(const ReportRequest& request) {
   outcome.written = true;
   outcome.bytes = html.size();
   return outcome;
+}
+}  // namespace
+
+ReportOutcome writeReport(const ReportRequest& request) {
+  try {
+    return reportOf(request);
+  } catch (const std::bad_alloc&) {
+    ReportOutcome outcome;
+    outcome.error = "out of memory writing the report of " + request.directory;
+    return outcome;
+  } catch (const std::exception& e) {
+    // What the checks above let through (summary.json's members are checked
+    // before they are read): a message, never a crash.
+    ReportOutcome outcome;
+    outcome.error = "cannot write the report of " + request.directory + ": " + e.what();
+    return outcome;
+  }
 }
 
 }  // namespace beltc::rt

@@ -322,12 +322,10 @@ int runTable(ResultsDirectory& directory, const std::string& table,
         o.writeError = series.error();
         return false;
       }
-      progress::Slot* slot = progressLine.slot(worker);
-      if (slot) slot->task = static_cast<int>(k);
-      progress::current = slot;
-      o = run(k, worker, series.isOpen() ? &series : nullptr);
-      progress::current = nullptr;
-      if (slot) slot->task = -1;
+      {
+        const progress::Running running(progressLine.slot(worker), static_cast<int>(k));
+        o = run(k, worker, series.isOpen() ? &series : nullptr);
+      }
       if (o.interrupted) return true;  // its series is dropped with `series`
       if (series.isOpen() && !series.commit()) {
         o.writeError = series.error();
@@ -359,18 +357,18 @@ int runTable(ResultsDirectory& directory, const std::string& table,
       if (committed) (*committed)[k] = o;
     }
     if (!error.empty()) {
-      std::cerr << "error: " << error << "\n";
+      progressLine.hold([&] { std::cerr << "error: " << error << "\n"; });
       writeFailed = true;
       return false;
     }
-    progressLine.taskDone();
+    progressLine.taskDone(o.resumed);
     progressLine.hold([&] { report(k, o); });
     return true;
   };
   runInOrder(tasks.size(), workers, perform, commit);
   if (writeFailed) return 1;
   if (!writer.commit()) {
-    std::cerr << "error: " << writer.error() << "\n";
+    progressLine.hold([&] { std::cerr << "error: " << writer.error() << "\n"; });
     return 1;
   }
   return interrupted.empty() ? 0 : 128 + stopSignal();

@@ -152,7 +152,9 @@ bool writeSummaryJson(const ResultsDirectory& directory, const RunOptions& optio
     list.push_back(point);
   }
   j["operating_points"] = list;
-  return writeFileAtomically(directory.path(kSummaryJson), j.dump(1) + "\n", error);
+  // (names are the drive file's bytes: invalid UTF-8 is replaced, not thrown at)
+  return writeFileAtomically(directory.path(kSummaryJson),
+                             j.dump(1, ' ', false, Json::error_handler_t::replace) + "\n", error);
 }
 
 }  // namespace beltc::rt

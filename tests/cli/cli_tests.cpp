@@ -61,12 +61,8 @@ int countLines(const std::string& text, const std::string& start) {
 // The reference drive with a long sweep (22 points of about 0.2 s each in
 // the generated program): long enough to be interrupted midway.
 fs::path longSweep(const fs::path& dir) {
-  std::string text = testing::readExample("reference.belt");
-  text.replace(text.find("speed = 700 rpm .. 1700 rpm step 250 rpm"), 40,
-               "speed = 700 rpm .. 1700 rpm step 50 rpm");
-  text.replace(text.rfind("settle = 20 cycles"), 18, "settle = 100 cycles");
   const fs::path drive = dir / "long-sweep.belt";
-  std::ofstream(drive) << text;
+  std::ofstream(drive) << testing::referenceWithSweep(50, 100);
   return drive;
 }
 
@@ -465,6 +461,22 @@ TEST_F(Interruption, AStoppedRunResumesToTheSameFiles) {
       EXPECT_TRUE(resultFilesIn(out) == reference) << out;
     }
   }
+}
+
+// Interrupted with --report, a run still writes the report of the points it
+// finished; the page says the others were not run, and the status stays the
+// interruption's.
+TEST_F(Interruption, AnInterruptedRunWithReportReportsWhatItFinished) {
+  const fs::path out = work_ / "out";
+  Background run({beltc(), "run", drive_, "--quiet", "-j1", "--report", "--out", out.string()});
+  ASSERT_TRUE(committed(out, 2));
+  kill(run.pid(), SIGINT);
+  EXPECT_EQ(run.wait(), 128 + SIGINT);
+  ASSERT_TRUE(fs::exists(out / "report.html"));
+  const std::string page = testing::readFile((out / "report.html").string());
+  EXPECT_NE(page.find("the run was interrupted: the operating points not run have no results"),
+            std::string::npos);
+  EXPECT_NE(page.find("not run (interrupted)"), std::string::npos);
 }
 
 // Killing beltc, even with SIGKILL, orphaned the generated program, which

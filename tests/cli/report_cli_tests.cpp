@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -162,6 +163,55 @@ TEST(ReportCommand, RefusesResultsOfAnotherBeltcAndDirectoriesThatHoldNone) {
   EXPECT_NE(r.output.find("is not a beltc results directory"), std::string::npos) << r.output;
 }
 
+// A summary.json whose members are not as beltc writes them is refused with
+// a message, never a crash; nor does a series name lead out of the directory.
+TEST(ReportCommand, RefusesASummaryJsonOfAnotherShape) {
+  const fs::path out = simulated(workDirectory());
+  const Json original = readJson(out / "summary.json");
+  const auto refused = [&](const std::function<void(Json&)>& change, const std::string& why) {
+    Json j = original;
+    change(j);
+    std::ofstream(out / "summary.json", std::ios::trunc) << j.dump();
+    const ProcessResult r = report(out);
+    EXPECT_EQ(r.exitCode, 1) << why << ": " << r.output;
+    EXPECT_NE(r.output.find("summary.json is not as beltc " BELTC_VERSION " writes it (" + why),
+              std::string::npos)
+        << r.output;
+  };
+  refused([](Json& j) { j["operating_points"] = 3; }, "`operating_points` is not a list");
+  refused([](Json& j) { j["operating_points"][0] = "x"; }, "`operating_points` is not a list");
+  refused([](Json& j) { j["operating_points"][0]["values"] = 1; },
+          "an operating point lacks its analysis, speed, status or values");
+  refused([](Json& j) { j["operating_points"][0]["series"] = "../../etc/passwd"; },
+          "an operating point's series is not a file name of the directory");
+  refused([](Json& j) { j["series_columns"][1].erase("name"); }, "a series column has no name");
+  refused([](Json& j) { j.erase("model"); }, "`model` is not a record");
+  Json j = original;
+  j["beltc"] = 7;  // of the wrong type: taken as no version
+  std::ofstream(out / "summary.json", std::ios::trunc) << j.dump();
+  const ProcessResult r = report(out);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("holds results of beltc ?"), std::string::npos) << r.output;
+}
+
+// `--analysis RIG` with --report runs the rig only: no design, no report, and
+// nothing left that the next run would refuse to overwrite.
+TEST(ReportCommand, ARigRunAloneWritesNoReportAndNoDesign) {
+  const fs::path dir = workDirectory();
+  const std::string drive = testing::sourcePath("tests/differential/drives/tensioner-and-rig.belt");
+  ProcessResult r = runProcess({beltc(), "sim", drive, "--analysis", "Mapping", "--report",
+                                "--quiet", "--out", (dir / "out").string()},
+                               true);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out/design.json"));
+  EXPECT_FALSE(fs::exists(dir / "out/report.html"));
+  r = runProcess({beltc(), "sim", drive, "--report", "--quiet", "--out", (dir / "out").string()},
+                 true);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "out/design.json"));
+  EXPECT_TRUE(fs::exists(dir / "out/report.html"));
+}
+
 TEST(ReportCommand, MissingOrTruncatedFilesGiveAReportOfTheRestAndWarningsNamingThem) {
   const fs::path dir = workDirectory();
   const fs::path out = simulated(dir, "three-pulley.belt");
@@ -213,19 +263,16 @@ TEST(ReportCommand, ABuiltProgramWritesItsReportWithReport) {
 // with --quiet, there is none.
 TEST(Progress, ALineRedrawnInPlaceOnATerminalAndNoneInAPipe) {
   const fs::path dir = workDirectory();
-  std::string text = testing::readExample("reference.belt");
-  text.replace(text.find("speed = 700 rpm .. 1700 rpm step 250 rpm"), 40,
-               "speed = 700 rpm .. 1700 rpm step 100 rpm");
-  text.replace(text.rfind("settle = 20 cycles"), 18, "settle = 60 cycles");
   const fs::path drive = dir / "long-sweep.belt";
-  std::ofstream(drive) << text;
+  std::ofstream(drive) << testing::referenceWithSweep(100, 60);
   const std::string command =
       beltc() + " sim " + drive.string() + " -j2 --out " + (dir / "results").string();
   const ProcessResult terminal =
       runProcess({"script", "-qfec", command, (dir / "typescript").string()}, true);
   ASSERT_EQ(terminal.exitCode, 0) << terminal.output;
   EXPECT_NE(terminal.output.find("operating points done"), std::string::npos) << terminal.output;
-  EXPECT_NE(terminal.output.find("of 12 operating points done; "), std::string::npos);
+  EXPECT_NE(terminal.output.find("of 12 operating points done"), std::string::npos);
+  EXPECT_NE(terminal.output.find("; running Sweep "), std::string::npos);
   EXPECT_NE(terminal.output.find(" s left"), std::string::npos);
   // Each redraw starts by clearing the line, and no point's own line shares
   // a line with the progress line (the terminal shows \n as \r\n).

@@ -25,6 +25,7 @@ import sys
 import time
 
 FLOAT32_EPSILON = 2.0 ** -23
+BELTC = []  # the beltc under test
 
 
 class Browser:
@@ -54,6 +55,7 @@ class Browser:
                                  {"targetId": target, "flatten": True})["sessionId"]
         self.page("Runtime.enable")
         self.page("Page.enable")
+        self.page("Log.enable")  # Chromium's own errors (an SVG attribute it cannot take)
         self.page("Emulation.setDeviceMetricsOverride",
                   {"width": width, "height": height, "deviceScaleFactor": 1, "mobile": False})
 
@@ -112,6 +114,9 @@ class Browser:
             elif (e.get("method") == "Runtime.consoleAPICalled" and
                   e["params"]["type"] in ("error", "assert")):
                 found.append(json.dumps(e["params"]["args"])[:500])
+            elif (e.get("method") == "Log.entryAdded" and
+                  e["params"]["entry"]["level"] == "error"):
+                found.append(json.dumps(e["params"]["entry"])[:500])
         return found
 
     def close(self):
@@ -127,6 +132,10 @@ READ_PAGE = """JSON.stringify({
   errors: document.body.dataset.errors,
   loadMs: document.body.dataset.loadMs,
   tangent: document.getElementById("layout-drawing").dataset.tangentErrorMm,
+  wrap: document.getElementById("layout-drawing").dataset.wrapErrorDeg,
+  plots: [...document.querySelectorAll("#speed .plot")].map((box) => ({
+    columns: JSON.parse(box.dataset.columns), data: box.uplot.data,
+    bands: box.uplot.bands.map((b) => b.series)})),
   figures: [...document.querySelectorAll("#points td[data-column]")].map((td) =>
     [td.parentNode.dataset.analysis, td.parentNode.dataset.speed, td.dataset.column,
      td.dataset.value]),
@@ -168,6 +177,7 @@ def main():
         fail("report.html is %d bytes, not under 5 MB" % size)
     url = "file://" + os.path.abspath(report)
 
+    BELTC.append(o.beltc)
     started = time.monotonic()
     browser = Browser(1200, 1300)
     try:
@@ -204,7 +214,39 @@ def check_page(browser, url, out, shots_directory, started, decimated):
         if (cell == "") != (value == "") or (cell and float(cell) != float(value)):
             fail("%s of %s at %s rpm: the page shows %r, summary.csv has %r" %
                  (column, analysis, speed, value, cell))
-    print("%d summary figures equal summary.csv's" % len(page["figures"]))
+    shown = {(a, format(float(sp), ".3f").rstrip("0").rstrip("."), c)
+             for a, sp, c, _ in page["figures"]}
+    if shown != set(csv_values):
+        fail("the page shows %d summary figures, summary.csv has %d (missing, e.g.: %s)" %
+             (len(shown), len(csv_values), sorted(set(csv_values) - shown)[:3]))
+    print("%d summary figures equal summary.csv's, all of them" % len(page["figures"]))
+
+    # The plots over speed show the summary's columns, bands upper over lower.
+    by_point = {(a, format(float(sp), ".3f").rstrip("0").rstrip(".")): None
+                for a, sp, _, _ in page["figures"]}
+    plotted = 0
+    for plot in page["plots"]:
+        x = plot["data"][0]
+        for line, column in enumerate(plot["columns"]):
+            if column is None:
+                continue
+            values = plot["data"][line + 1]
+            # The analysis is the one whose points have these speeds and values.
+            for speed, value in zip(x, values):
+                label = format(float(speed), ".3f").rstrip("0").rstrip(".")
+                cells = [csv_values[(a, sp, column)] for (a, sp) in by_point
+                         if sp == label and (a, sp, column) in csv_values]
+                expected = [float(c) if c else None for c in cells]
+                if value not in expected:
+                    fail("a plot over speed shows %r for %s at %s rpm; summary.csv has %s" %
+                         (value, column, speed, expected))
+                plotted += 1
+        for upper, lower in plot["bands"]:
+            for u, l in zip(plot["data"][upper], plot["data"][lower]):
+                if u is not None and l is not None and u < l:
+                    fail("a band's upper line %s lies below its lower one %s" %
+                         (plot["columns"][upper - 1], plot["columns"][lower - 1]))
+    print("%d points of %d plots over speed are summary.csv's" % (plotted, len(page["plots"])))
 
     check_extremes(page, out)
 
@@ -212,6 +254,10 @@ def check_page(browser, url, out, shots_directory, started, decimated):
     if not error < 1e-6:
         fail("the drawing's span tangents are %g mm from the compiler's" % error)
     print("the drawing's tangents are within %.2g mm of the compiler's" % error)
+    wrap = float(page["wrap"] or "inf")
+    if not wrap < 1e-6:
+        fail("the drawing's wraps are %g deg from the compiler's" % wrap)
+    print("the drawing's wraps are within %.2g deg of the compiler's" % wrap)
 
     # Screenshots for a reviewer, and every page visited without an error.
     shutil.rmtree(shots_directory, ignore_errors=True)
@@ -224,6 +270,19 @@ def check_page(browser, url, out, shots_directory, started, decimated):
         browser.evaluate("location.hash = %s; 1" % json.dumps(fragment))
         time.sleep(0.3)
         browser.screenshot(os.path.join(shots_directory, name + ".png"))
+    # Playback: at real time the clock advances.
+    if browser.evaluate("document.getElementById('animation-play') !== null"):
+        before = float(browser.evaluate(
+            "document.getElementById('animation-drawing').dataset.time"))
+        browser.evaluate("document.getElementById('animation-rate').value = '1';"
+                         "document.getElementById('animation-play').click(); 1")
+        time.sleep(0.6)
+        after = float(browser.evaluate(
+            "document.getElementById('animation-drawing').dataset.time"))
+        browser.evaluate("document.getElementById('animation-play').click(); 1")
+        if after == before:
+            fail("the animation did not advance while playing (t = %g s)" % before)
+        print("playing, the animation went from t = %.4f s to %.4f s" % (before, after))
     errors = browser.evaluate("document.body.dataset.errors")
     if errors != "[]":
         fail("JavaScript errors on the pages: " + errors)
@@ -254,6 +313,32 @@ def check_page(browser, url, out, shots_directory, started, decimated):
         browser.evaluate("location.hash = 'tab=traces'; 1")
         time.sleep(0.3)
         browser.screenshot(os.path.join(shots_directory, "traces-decimated.png"))
+        if browser.console_errors():
+            fail("errors on the console:\n" + "\n".join(browser.console_errors()))
+
+    # A directory with a series missing: a report of the rest, the warning
+    # on the page, no error.
+    series = [p["series"] for p in json.load(open(os.path.join(out, "summary.json")))[
+        "operating_points"] if p["series"]]
+    if series:
+        os.remove(os.path.join(out, series[0]))
+        r = subprocess.run([BELTC[0], "report", out], capture_output=True, text=True)
+        if r.returncode != 0 or (series[0] + " is missing") not in r.stderr:
+            fail("beltc report on a directory without %s: %d\n%s%s" %
+                 (series[0], r.returncode, r.stdout, r.stderr))
+        browser.open(url + "?damaged")
+        warning = browser.evaluate("(document.getElementById('report-warnings') || {})"
+                                   ".textContent || ''")
+        if series[0] + " is missing" not in warning:
+            fail("the page does not say %s is missing: %r" % (series[0], warning))
+        for tab in ("traces", "animation"):
+            browser.evaluate("location.hash = 'tab=%s'; 1" % tab)
+            time.sleep(0.2)
+        if browser.evaluate("document.body.dataset.errors") != "[]" or browser.console_errors():
+            fail("errors on the page of the damaged directory: %s %s" % (
+                browser.evaluate("document.body.dataset.errors"), browser.console_errors()))
+        browser.screenshot(os.path.join(shots_directory, "damaged.png"))
+        print("without %s: the report of the rest, and its warning on the page" % series[0])
 
 
 def check_extremes(page, out):

@@ -39,9 +39,10 @@ int programMain(int argc, char** argv, const ProgramInfo& info,
                 const std::vector<AnalysisSpec>& analyses, const std::vector<RigSpec>& rigs,
                 const std::function<int(const RunOptions&, ResultsDirectory&)>& runTheAnalyses);
 
-// After a run that wrote its results (status 0 or 2), DIR/report.html
-// (report.hpp) from what is in DIR: results of `identity` only. Says where
-// it is (or why not); returns the status, or 1 if no report was written.
+// After a run that wrote its results (status 0 or 2, or 128 + a signal:
+// interrupted), DIR/report.html (report.hpp) from what is in DIR: results of
+// `identity` only. Says where it is (or why not); returns the status, or 1
+// if no report could be written after a run that was not interrupted.
 int reportAfterRun(const RunOptions& options, std::string_view version, std::string_view identity,
                    const std::string& driveFile, int status);
 // Prints the report's warnings, and where it is or why not: false if not.

@@ -34,6 +34,28 @@ inline void span(double start, double end) {
   current->time.store(start, std::memory_order_relaxed);
   current->end.store(end, std::memory_order_relaxed);
 }
+// This thread runs task `task` in `slot` (null: no progress line) while it
+// lives: the slot starts afresh, and is let go however the task ends.
+class Running {
+ public:
+  Running(Slot* slot, int task) : slot_(slot) {
+    if (!slot_) return;
+    slot_->start = 0;
+    slot_->time = 0;
+    slot_->end = 0;
+    slot_->task = task;
+    current = slot_;
+  }
+  ~Running() {
+    current = nullptr;
+    if (slot_) slot_->task = -1;
+  }
+  Running(const Running&) = delete;
+  Running& operator=(const Running&) = delete;
+
+ private:
+  Slot* slot_;
+};
 }  // namespace progress
 
 // Whether a run shows a progress line: stderr is a terminal and the run is
@@ -54,7 +76,9 @@ class ProgressLine {
   progress::Slot* slot(int worker) {
     return shown_ ? &slots_[static_cast<std::size_t>(worker)] : nullptr;
   }
-  void taskDone() { ++done_; }
+  // A task committed; a resumed one (taken from an earlier run) counts in
+  // neither the done nor the total, so that the estimate is of this run.
+  void taskDone(bool resumed) { ++(resumed ? skipped_ : done_); }
   // Runs `print` (which writes whole lines) with the progress line cleared.
   template <class F>
   void hold(const F& print) {
@@ -70,7 +94,7 @@ class ProgressLine {
   std::string noun_;
   std::vector<std::string> labels_;
   std::vector<progress::Slot> slots_;
-  std::atomic<std::size_t> done_{0};
+  std::atomic<std::size_t> done_{0}, skipped_{0};
   std::chrono::steady_clock::time_point started_;
   std::mutex mutex_;  // the terminal
   std::condition_variable wake_;
