@@ -1,5 +1,9 @@
 #include "beltc/runtime/report.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -144,10 +148,14 @@ std::string scriptSafe(const std::string& text) {
   std::string out;
   out.reserve(text.size());
   for (const char c : text) {
-    if (c == '<') out += "\\u003c";
-    else if (c == '>') out += "\\u003e";
-    else if (c == '&') out += "\\u0026";
-    else out += c;
+    if (c == '<')
+      out += "\\u003c";
+    else if (c == '>')
+      out += "\\u003e";
+    else if (c == '&')
+      out += "\\u0026";
+    else
+      out += c;
   }
   return out;
 }
@@ -237,6 +245,19 @@ ReportOutcome reportOf(const ReportRequest& request) {
   ReportOutcome outcome;
   const fs::path dir(request.directory);
   const std::string shown = request.directory;
+  // Not while a run writes the directory (it holds the lock exclusively).
+  const int lock = ::open(request.directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (lock >= 0 && flock(lock, LOCK_SH | LOCK_NB) != 0) {
+    ::close(lock);
+    outcome.error = shown + " is in use by a run: write its report when the run is done";
+    return outcome;
+  }
+  struct Unlock {
+    int fd;
+    ~Unlock() {
+      if (fd >= 0) ::close(fd);
+    }
+  } unlock{lock};
   const ManifestInfo manifest = readManifestInfo(request.directory);
   if (!manifest.exists) {
     outcome.error = shown + " is not a beltc results directory (it has no manifest.txt)";

@@ -2,12 +2,15 @@
 // and "The report"): the same numbers as summary.csv with the metadata, and
 // the report's refusals and partial reports. What the page shows is checked
 // in a browser by tests/report/report_test.py.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <cstdlib>
-#include <functional>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
@@ -156,6 +159,14 @@ TEST(ReportCommand, RefusesResultsOfAnotherBeltcAndDirectoriesThatHoldNone) {
   EXPECT_NE(r.output.find("has no summary.json: its results are of an older beltc"),
             std::string::npos)
       << r.output;
+
+  // Not while a run holds the directory.
+  const int fd = ::open(out.c_str(), O_RDONLY | O_DIRECTORY);
+  ASSERT_EQ(flock(fd, LOCK_EX), 0);
+  r = report(out);
+  close(fd);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find(out.string() + " is in use by a run"), std::string::npos) << r.output;
 
   fs::create_directories(dir / "empty");
   r = report(dir / "empty");
