@@ -60,6 +60,7 @@
   const pointLabel = (p) => p.analysis + " at " + p.speed_rpm + " rpm";
 
   // ---- the page's frame: a heading, tabs, sections -----------------------
+  document.title = (summary.drive || "Drive") + ": beltc report";
   const tabs = el("nav", {class: "tabs"});
   const main = el("main");
   document.body.append(el("header", {},

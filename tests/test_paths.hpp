@@ -18,6 +18,17 @@ inline std::string sourcePath(const std::string& relative) {
 inline std::string buildPath(const std::string& relative) {
   return std::string(BELTC_BUILD_DIR) + "/" + relative;
 }
+// The beltc under test.
+inline std::string beltcBinary() {
+  return buildPath("tools/beltc");
+}
+// An empty directory `name` in the temporary directory (what was there is removed).
+inline std::filesystem::path freshDirectory(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
 inline std::string readFile(const std::string& path) {
   std::ifstream in(path);
   std::ostringstream text;

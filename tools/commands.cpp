@@ -18,6 +18,7 @@
 #include "compiler/equation_builder.hpp"
 #include "compiler/frontend.hpp"
 #include "compiler/hash.hpp"
+#include "compiler/results.hpp"
 #include "compiler/version.hpp"
 #include "design/design.hpp"
 #include "design/modes.hpp"
@@ -214,11 +215,7 @@ int writeRunDesign(const ir::Model& m, const rt::RunOptions& options, int status
 // and with --report the report.
 int afterRun(const ir::Model& m, const std::string& file, const rt::RunOptions& options,
              int status) {
-  // Not for a drive without analyses, nor for `--analysis RIG`.
-  if (std::none_of(m.analyses.begin(), m.analyses.end(), [&](const ir::Analysis& a) {
-        return options.onlyAnalysis.empty() || a.name == options.onlyAnalysis;
-      }))
-    return status;
+  if (!rt::runsAnalyses(runtimeAnalyses(m), options)) return status;
   status = writeRunDesign(m, options, writeRunModes(m, options, status));
   if (!options.report) return status;
   return rt::reportAfterRun(options, kBeltcVersion, m.identity, file, status);

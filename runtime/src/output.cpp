@@ -99,38 +99,63 @@ std::string speedLabel(double crankSpeed) {
   return decimalLabel(crankSpeed * 30 / std::numbers::pi);
 }
 
-std::vector<std::string> summaryHeader(const std::vector<OutputColumn>& columns) {
-  std::vector<std::string> names = {"analysis", "speed [rpm]", "status"};
-  for (const OutputColumn& c : columns) {
-    const std::string unit = " [" + c.unit + "]";
-    switch (c.statistic) {
+std::string SummaryColumn::name() const {
+  return element + "." + quantity + (statistic.empty() ? "" : "." + statistic);
+}
+
+SummaryColumn seriesColumn(const OutputColumn& column) {
+  const std::size_t dot = column.name.find('.');
+  SummaryColumn c;
+  c.element = column.name.substr(0, dot);
+  c.quantity = dot == std::string::npos ? std::string() : column.name.substr(dot + 1);
+  c.unit = column.unit;
+  return c;
+}
+
+std::vector<SummaryColumn> summaryColumns(const std::vector<OutputColumn>& columns) {
+  std::vector<SummaryColumn> list;
+  for (const OutputColumn& column : columns) {
+    const SummaryColumn c = seriesColumn(column);
+    const auto add = [&](const char* statistic) {
+      list.push_back(c);
+      list.back().statistic = statistic;
+    };
+    switch (column.statistic) {
       case Statistic::None:
         break;
       case Statistic::MinMeanMax:
-        names.push_back(c.name + ".min" + unit);
-        names.push_back(c.name + ".mean" + unit);
-        names.push_back(c.name + ".max" + unit);
+        add("min");
+        add("mean");
+        add("max");
         break;
       case Statistic::MinMax:
-        names.push_back(c.name + ".min" + unit);
-        names.push_back(c.name + ".max" + unit);
+        add("min");
+        add("max");
         break;
       case Statistic::Irregularity:
-        names.push_back(c.name + ".mean" + unit);
-        names.push_back(c.name + "_irregularity [%]");
+        add("mean");
+        list.push_back({c.element, c.quantity + "_irregularity", "", "%"});
         break;
       case Statistic::MeanAmplitude:
-        names.push_back(c.name + ".mean" + unit);
-        names.push_back(c.name + ".amplitude" + unit);
+        add("mean");
+        add("amplitude");
         break;
       case Statistic::Amplitude:
-        names.push_back(c.name + ".amplitude" + unit);
+        add("amplitude");
         break;
       case Statistic::Fraction:
-        names.push_back(c.name + ".fraction [%]");
+        add("fraction");
+        list.back().unit = "%";
         break;
     }
   }
+  return list;
+}
+
+std::vector<std::string> summaryHeader(const std::vector<OutputColumn>& columns) {
+  std::vector<std::string> names = {"analysis", "speed [rpm]", "status"};
+  for (const SummaryColumn& c : summaryColumns(columns))
+    names.push_back(c.name() + " [" + c.unit + "]");
   return names;
 }
 

@@ -138,7 +138,7 @@ int runProgram(const ProgramInfo& info, const std::vector<AnalysisSpec>& analyse
               << meantOrListed(only, names, "it has") << "\n";
     return 1;
   }
-  const bool runAnalyses = !analyses.empty() && (only.empty() || analysisNamed);
+  const bool runAnalyses = runsAnalyses(analyses, options);
   const bool runRigs = !rigs.empty() && (only.empty() || rigNamed);
   if (!runAnalyses && !runRigs) {
     std::cout << info.drive << " has no analysis; nothing to run\n";
@@ -220,12 +220,14 @@ int programMain(int argc, char** argv, const ProgramInfo& info,
   const int status = runProgram(info, analyses, rigs, options, [&](ResultsDirectory& directory) {
     return runTheAnalyses(options, directory);
   });
-  // Not for a drive without analyses, nor for `--analysis RIG`.
-  if (!options.report || std::none_of(analyses.begin(), analyses.end(), [&](const AnalysisSpec& a) {
-        return options.onlyAnalysis.empty() || a.name == options.onlyAnalysis;
-      }))
-    return status;
+  if (!options.report || !runsAnalyses(analyses, options)) return status;
   return reportAfterRun(options, info.version, info.identity, "", status);
+}
+
+bool runsAnalyses(const std::vector<AnalysisSpec>& analyses, const RunOptions& options) {
+  return std::any_of(analyses.begin(), analyses.end(), [&](const AnalysisSpec& a) {
+    return options.onlyAnalysis.empty() || a.name == options.onlyAnalysis;
+  });
 }
 
 int reportAfterRun(const RunOptions& options, std::string_view version,

@@ -201,22 +201,6 @@ std::string dumped(const Json& j, int indent = -1) {
   return j.dump(indent, ' ', false, Json::error_handler_t::replace);
 }
 
-std::string htmlEscape(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
-  }
-  return out;
-}
 }  // namespace
 
 std::vector<std::vector<double>> decimateMinMax(const std::vector<std::vector<double>>& columns,
@@ -422,7 +406,7 @@ ReportOutcome reportOf(const ReportRequest& request) {
 
   std::string html;
   html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  html += "<title>" + htmlEscape(member(summary, "drive")) + ": beltc report</title>\n";
+  html += "<title>beltc report</title>\n";  // the drive's name: report.js
   html += "<style>\n" + std::string(assetText("uplot.css")) + "\n</style>\n";
   html += "<style>\n" + std::string(assetText("report.css")) + "\n</style>\n";
   html += "<script>\n" + std::string(assetText("uplot.js")) + "\n</script>\n";

@@ -15,27 +15,6 @@ using Json = nlohmann::ordered_json;
 
 constexpr double kRpmPerRadPerSecond = 30 / 3.14159265358979323846;
 
-// "Crank->Alt.force.min [N]": element, quantity, statistic (none for
-// "Alt.speed_irregularity [%]") and unit.
-struct ColumnName {
-  std::string name, element, quantity, statistic, unit;
-};
-
-ColumnName splitColumn(const std::string& header) {
-  ColumnName c;
-  const std::size_t bracket = header.rfind(" [");
-  c.name = header.substr(0, bracket);
-  if (bracket != std::string::npos)
-    c.unit = header.substr(bracket + 2, header.size() - bracket - 3);
-  const std::size_t first = c.name.find('.');
-  c.element = c.name.substr(0, first);
-  if (first == std::string::npos) return c;
-  const std::size_t second = c.name.find('.', first + 1);
-  c.quantity = c.name.substr(first + 1, second == std::string::npos ? second : second - first - 1);
-  if (second != std::string::npos) c.statistic = c.name.substr(second + 1);
-  return c;
-}
-
 // A cell of summary.csv as a JSON value: its number (the text is the
 // shortest that reads back as the double; so does JSON's), or null.
 Json number(const std::string& cell) {
@@ -46,8 +25,8 @@ Json number(const std::string& cell) {
   return v;
 }
 
-Json columnJson(const ColumnName& c, const std::map<std::string, std::string>& kinds) {
-  Json j = {{"name", c.name}, {"element", c.element}};
+Json columnJson(const SummaryColumn& c, const std::map<std::string, std::string>& kinds) {
+  Json j = {{"name", c.name()}, {"element", c.element}};
   const auto kind = kinds.find(c.element);
   j["kind"] = kind == kinds.end() ? Json() : Json(kind->second);
   j["quantity"] = c.quantity.empty() ? Json() : Json(c.quantity);
@@ -116,14 +95,12 @@ bool writeSummaryJson(const ResultsDirectory& directory, const RunOptions& optio
       analysisList.push_back(analysisJson(a));
   j["analyses"] = analysisList;
 
-  const std::vector<std::string> header = summaryHeader(columns);  // analysis, speed, status, ...
-  Json summaryColumns = Json::array();
-  for (std::size_t i = 3; i < header.size(); ++i)
-    summaryColumns.push_back(columnJson(splitColumn(header[i]), kinds));
-  j["columns"] = summaryColumns;
+  const std::vector<SummaryColumn> summary = summaryColumns(columns);
+  Json summaryList = Json::array();
+  for (const SummaryColumn& c : summary) summaryList.push_back(columnJson(c, kinds));
+  j["columns"] = summaryList;
   Json seriesColumns = Json::array({{{"name", "time"}, {"unit", "s"}}});
-  for (const OutputColumn& c : columns)
-    seriesColumns.push_back(columnJson(splitColumn(c.name + " [" + c.unit + "]"), kinds));
+  for (const OutputColumn& c : columns) seriesColumns.push_back(columnJson(seriesColumn(c), kinds));
   j["series_columns"] = seriesColumns;
 
   Json list = Json::array();
@@ -135,8 +112,8 @@ bool writeSummaryJson(const ResultsDirectory& directory, const RunOptions& optio
                   {"status", cells.at(2)},
                   {"series", o.interrupted || p.seriesFile.empty() ? Json() : Json(p.seriesFile)}};
     Json values = Json::object();
-    for (std::size_t i = 3; i + 1 < cells.size() && i < header.size(); ++i)
-      values[splitColumn(header[i]).name] = number(cells[i]);
+    for (std::size_t i = 0; i < summary.size() && i + 4 < cells.size(); ++i)
+      values[summary[i].name()] = number(cells[i + 3]);
     point["values"] = values;
     point["warnings"] = splitWarnings(cells.back());
     // What running it took (null for a point not run); its run time is in

@@ -32,7 +32,7 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
 std::string beltc() {
-  return testing::buildPath("tools/beltc");
+  return testing::beltcBinary();
 }
 
 std::string example(const std::string& name) {
@@ -41,12 +41,8 @@ std::string example(const std::string& name) {
 
 // A fresh directory for one test, named after it.
 fs::path workDirectory() {
-  const fs::path dir =
-      fs::temp_directory_path() /
-      ("beltc-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return testing::freshDirectory(
+      "beltc-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
 }
 
 using testing::filesIn;

@@ -20,17 +20,13 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string beltc() {
-  return testing::buildPath("tools/beltc");
+  return testing::beltcBinary();
 }
 
 fs::path workDirectory() {
-  const fs::path dir =
-      fs::temp_directory_path() /
-      ("beltc-design-" +
-       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return testing::freshDirectory(
+      "beltc-design-" +
+      std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
 }
 
 // design.csv's rows by analysis, speed, element and quantity.

@@ -25,17 +25,13 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 std::string beltc() {
-  return testing::buildPath("tools/beltc");
+  return testing::beltcBinary();
 }
 
 fs::path workDirectory() {
-  const fs::path dir =
-      fs::temp_directory_path() /
-      ("beltc-report-" +
-       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return testing::freshDirectory(
+      "beltc-report-" +
+      std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
 }
 
 Json readJson(const fs::path& file) {

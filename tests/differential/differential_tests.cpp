@@ -23,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string beltcPath() {
-  return testing::buildPath("tools/beltc");
+  return testing::beltcBinary();
 }
 
 // Every drive in examples/, and the drives in tests/differential/drives/ that

@@ -57,7 +57,19 @@ std::string resultsName(std::string_view stem);
 // "800" for 800 rpm, "812.5" for 812.5 rpm.
 std::string speedLabel(double crankSpeed);
 
-// The header of summary.csv for these output columns.
+// A column of summary.csv (after analysis, speed and status): its element
+// and quantity (an output column's name, "Crank->Alt.force", split at its
+// first dot), statistic ("min", ...; empty for "speed_irregularity") and unit.
+struct SummaryColumn {
+  std::string element, quantity, statistic, unit;
+  // "Crank->Alt.force.min", "Alt.speed_irregularity"
+  std::string name() const;
+};
+// An output column's element and quantity, statistic empty.
+SummaryColumn seriesColumn(const OutputColumn& column);
+// The summary's columns for these output columns, in summary.csv's order.
+std::vector<SummaryColumn> summaryColumns(const std::vector<OutputColumn>& columns);
+// The header of summary.csv for these output columns ("name [unit]").
 std::vector<std::string> summaryHeader(const std::vector<OutputColumn>& columns);
 // The summary cells (after analysis, speed and status) from the statistics.
 std::vector<std::string> summaryCells(const std::vector<OutputColumn>& columns,

@@ -39,6 +39,10 @@ int programMain(int argc, char** argv, const ProgramInfo& info,
                 const std::vector<AnalysisSpec>& analyses, const std::vector<RigSpec>& rigs,
                 const std::function<int(const RunOptions&, ResultsDirectory&)>& runTheAnalyses);
 
+// Whether a run with these options runs analyses (not for a drive without
+// any, nor for `--analysis RIG`).
+bool runsAnalyses(const std::vector<AnalysisSpec>& analyses, const RunOptions& options);
+
 // After a run that wrote its results (status 0 or 2, or 128 + a signal:
 // interrupted), DIR/report.html (report.hpp) from what is in DIR: results of
 // `identity` only. Says where it is (or why not); returns the status, or 1
